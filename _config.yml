@@ -1,0 +1,30 @@
+# Jupyter Book 1 configuration: https://jupyterbook.org/en/stable/customize/config.html
+title: "Damped oscillation of a motorcycle suspension: a reproduction"
+author: The suspension reproduction project
+copyright: "2026"
+only_build_toc_files: true   # README.md, data/README.md and notes never become pages
+
+execute:
+  execute_notebooks: force   # every build runs every notebook: the book shows what the code gives now
+  timeout: 300               # seconds per notebook; the slowest takes a few seconds
+  allow_errors: false
+  raise_on_error: true       # a failing cell fails the build
+  exclude_patterns: []
+
+exclude_patterns: [".venv/*", "_build/*", "**/.ipynb_checkpoints", ".pytest_cache/*", "benchmarks/*"]
+
+html:
+  use_download_button: true
+  home_page_in_navbar: true
+
+launch_buttons:
+  notebook_interface: classic
+  binderhub_url: ""           # no public repository URL exists yet: no launch buttons
+  colab_url: ""
+  thebe: false
+
+sphinx:
+  extra_extensions:
+    - sphinx-mathjax-offline   # MathJax served from the build, no CDN
+  config:
+    nb_mime_priority_overrides: [["html", "text/latex", 0]]

@@ -1,0 +1,155 @@
+"""Least-squares line fits of the bench tests: the spring rate and the damping coefficients.
+
+The paper takes k as the slope of the trendline of force against displacement
+(Figure 2) and c as the slope of the trendline of force against velocity on
+the rebound stroke (Figure 3). A trendline is the ordinary least-squares line
+``y = slope * x + intercept``; here it comes with its standard errors, a 95 %
+confidence interval from Student's t distribution with n - 2 degrees of
+freedom, R^2 and the residuals.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import stats
+
+from .data import MIN_ROWS, STROKES
+
+__all__ = ["LineFit", "damping_coefficients", "line_fit", "spring_rate"]
+
+
+@dataclass(frozen=True)
+class LineFit:
+    """An ordinary least-squares line ``y = slope * x + intercept`` and its uncertainty.
+
+    Attributes
+    ----------
+    slope, intercept : float
+        The fitted coefficients.
+    slope_se, intercept_se : float
+        Their standard errors.
+    slope_ci, intercept_ci : tuple of float
+        Confidence intervals at ``level``.
+    level : float
+        The confidence level of the intervals, 0.95 by default.
+    r_squared : float
+        Coefficient of determination.
+    residuals : ndarray
+        ``y - (slope * x + intercept)``, in the order of the data.
+    n : int
+        Number of points.
+    """
+
+    slope: float
+    intercept: float
+    slope_se: float
+    intercept_se: float
+    slope_ci: tuple
+    intercept_ci: tuple
+    level: float
+    r_squared: float
+    residuals: np.ndarray
+    n: int
+
+    @property
+    def dof(self):
+        """Residual degrees of freedom, n - 2."""
+        return self.n - 2
+
+
+def line_fit(x, y, level=0.95):
+    """Fit ``y = slope * x + intercept`` by ordinary least squares.
+
+    Parameters
+    ----------
+    x, y : array_like
+        The data, 1-D, of equal length, at least 3 points, finite, with ``x``
+        not all equal.
+    level : float, optional
+        Confidence level of the intervals, in (0, 1).
+
+    Returns
+    -------
+    LineFit
+
+    Raises
+    ------
+    ValueError
+        If the arrays differ in length, have fewer than 3 points, contain a
+        non-finite value, ``x`` is constant, or ``level`` is outside (0, 1).
+
+    Examples
+    --------
+    >>> fit = line_fit([0.0, 1.0, 2.0, 3.0], [1.0, 3.1, 4.9, 7.0])
+    >>> round(fit.slope, 3), round(fit.intercept, 3)
+    (1.98, 1.03)
+    """
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    if x.ndim != 1 or x.shape != y.shape:
+        raise ValueError(f"x and y must be 1-D arrays of equal length, got shapes {x.shape} and {y.shape}")
+    if x.size < MIN_ROWS:
+        raise ValueError(f"a line fit with a standard error needs at least {MIN_ROWS} points, got {x.size}")
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
+        raise ValueError("x and y must be finite")
+    if np.all(x == x[0]):
+        raise ValueError(f"x is constant ({x[0]!r}): the slope is undetermined")
+    if not 0 < level < 1:
+        raise ValueError(f"level must be in (0, 1), got level={level!r}")
+    res = stats.linregress(x, y)
+    half = stats.t.ppf(0.5 + level / 2, x.size - 2)
+    slope, intercept = float(res.slope), float(res.intercept)
+    slope_se, intercept_se = float(res.stderr), float(res.intercept_stderr)
+    return LineFit(
+        slope=slope,
+        intercept=intercept,
+        slope_se=slope_se,
+        intercept_se=intercept_se,
+        slope_ci=(slope - half * slope_se, slope + half * slope_se),
+        intercept_ci=(intercept - half * intercept_se, intercept + half * intercept_se),
+        level=level,
+        r_squared=float(res.rvalue**2),
+        residuals=y - (slope * x + intercept),
+        n=int(x.size),
+    )
+
+
+def spring_rate(spring_test, level=0.95):
+    """The spring rate k: slope of force against displacement (paper, Figure 2).
+
+    Parameters
+    ----------
+    spring_test : pandas.DataFrame
+        As returned by :func:`suspension.data.load_spring_test`.
+    level : float, optional
+        Confidence level.
+
+    Returns
+    -------
+    LineFit
+        ``slope`` is k in N/m, ``intercept`` the force at zero deflection in N.
+    """
+    return line_fit(spring_test["displacement_m"], spring_test["force_N"], level)
+
+
+def damping_coefficients(damper_test, level=0.95):
+    """Damping coefficients: slope of force against velocity on each stroke (paper, Figure 3).
+
+    Parameters
+    ----------
+    damper_test : pandas.DataFrame
+        As returned by :func:`suspension.data.load_damper_test`.
+    level : float, optional
+        Confidence level.
+
+    Returns
+    -------
+    dict of str to LineFit
+        ``{'rebound': ..., 'compression': ...}``; each ``slope`` is a damping
+        coefficient in N s/m, each ``intercept`` the force extrapolated to zero
+        velocity (friction) in N. The paper's c is the rebound slope.
+    """
+    out = {}
+    for stroke in STROKES:
+        rows = damper_test[damper_test["stroke"] == stroke]
+        out[stroke] = line_fit(rows["velocity_m_per_s"], rows["force_N"], level)
+    return out

@@ -1,0 +1,102 @@
+"""Tests of suspension.fit against an exact rational least-squares computation."""
+
+import pathlib
+from fractions import Fraction
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from suspension.data import load_damper_test, load_spring_test
+from suspension.fit import damping_coefficients, line_fit, spring_rate
+
+DATA = pathlib.Path(__file__).resolve().parents[1] / "data"
+
+
+def exact_fit(x, y):
+    """Slope, intercept, their standard errors and R^2 by the textbook formulas, in exact rationals."""
+    x = [Fraction(float(v)) for v in x]
+    y = [Fraction(float(v)) for v in y]
+    n = len(x)
+    mx, my = sum(x) / n, sum(y) / n
+    sxx = sum((v - mx) ** 2 for v in x)
+    sxy = sum((u - mx) * (v - my) for u, v in zip(x, y, strict=True))
+    syy = sum((v - my) ** 2 for v in y)
+    slope = sxy / sxx
+    intercept = my - slope * mx
+    sse = sum((v - intercept - slope * u) ** 2 for u, v in zip(x, y, strict=True))
+    s2 = sse / (n - 2)
+    slope_se = sp.sqrt(sp.Rational(s2 / sxx))
+    intercept_se = sp.sqrt(sp.Rational(s2 * (Fraction(1, n) + mx * mx / sxx)))
+    return float(slope), float(intercept), float(slope_se), float(intercept_se), float(1 - sse / syy)
+
+
+def t_quantile(p, dof):
+    """Student's t quantile by bisection on sympy's exact CDF, independent of scipy."""
+    from sympy.stats import StudentT, cdf
+
+    T = StudentT("T", dof)
+    F = sp.lambdify(sp.Symbol("z"), cdf(T)(sp.Symbol("z")), "mpmath")
+    lo, hi = 0.0, 50.0
+    for _ in range(80):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if float(F(mid)) < p else (lo, mid)
+    return (lo + hi) / 2
+
+
+def check_fit(fit, x, y):
+    slope, intercept, slope_se, intercept_se, r2 = exact_fit(x, y)
+    assert fit.slope == pytest.approx(slope, rel=1e-12)
+    assert fit.intercept == pytest.approx(intercept, rel=1e-9, abs=1e-9 * abs(slope))
+    assert fit.slope_se == pytest.approx(slope_se, rel=1e-9)
+    assert fit.intercept_se == pytest.approx(intercept_se, rel=1e-9)
+    assert fit.r_squared == pytest.approx(r2, rel=1e-12)
+    half = t_quantile(0.975, len(x) - 2) * slope_se
+    assert fit.slope_ci == pytest.approx((slope - half, slope + half), rel=1e-9)
+    np.testing.assert_allclose(fit.residuals, np.asarray(y) - (slope * np.asarray(x) + intercept), atol=1e-9)
+
+
+def test_spring_rate_of_the_committed_data():
+    df = load_spring_test(DATA / "spring_test.csv")
+    fit = spring_rate(df)
+    check_fit(fit, df.displacement_m, df.force_N)
+    # the generator used the paper's 3065 N/m: the 95 % interval must recover it
+    assert fit.slope_ci[0] < 3065 < fit.slope_ci[1]
+
+
+def test_damping_coefficients_of_the_committed_data():
+    df = load_damper_test(DATA / "damper_test.csv")
+    fits = damping_coefficients(df)
+    for stroke, fit in fits.items():
+        rows = df[df.stroke == stroke]
+        check_fit(fit, rows.velocity_m_per_s, rows.force_N)
+    assert fits["rebound"].slope_ci[0] < 700 < fits["rebound"].slope_ci[1]
+    assert fits["compression"].slope < fits["rebound"].slope / 1.5  # the damper is asymmetric
+
+
+def test_perfect_line():
+    x = np.array([0.0, 0.1, 0.2, 0.3])
+    fit = line_fit(x, 3065 * x + 2)
+    assert fit.slope == pytest.approx(3065, rel=1e-14)
+    assert fit.slope_se == pytest.approx(0, abs=1e-9)
+    assert fit.r_squared == pytest.approx(1)
+    assert fit.dof == 2
+
+
+@pytest.mark.parametrize(
+    ("x", "y", "message"),
+    [
+        ([0, 1], [0, 1], "at least 3 points, got 2"),
+        ([0, 1, 2], [0, 1], "equal length"),
+        ([1, 1, 1], [0, 1, 2], "x is constant"),
+        ([0, 1, np.nan], [0, 1, 2], "finite"),
+    ],
+)
+def test_line_fit_rejects(x, y, message):
+    with pytest.raises(ValueError, match=message):
+        line_fit(x, y)
+
+
+def test_level_is_checked():
+    with pytest.raises(ValueError, match="level must be in"):
+        line_fit([0, 1, 2], [0, 1, 3], level=95)

@@ -4,6 +4,8 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
+NOTEBOOKS := $(wildcard notebooks/*.ipynb)
+
 .PHONY: book test lint bench notebooks clean
 
 # The pinned environment, rebuilt when the pins change.
@@ -26,6 +28,9 @@ lint: $(STAMP)  ## ruff lint and format check.
 
 bench: $(STAMP)  ## Time free_response against the floor, solve_ivp and python-control.
 	$(BIN)/python benchmarks/bench_free_response.py
+
+notebooks: $(STAMP)  ## Re-execute every notebook in place, after a change meant to change outputs.
+	$(BIN)/jupyter nbconvert --to notebook --execute --inplace --ExecutePreprocessor.record_timing=False $(NOTEBOOKS)
 
 clean:
 	rm -rf _build

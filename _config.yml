@@ -23,8 +23,13 @@ launch_buttons:
   colab_url: ""
   thebe: false
 
+bibtex_bibfiles:
+  - book/references.bib
+
 sphinx:
   extra_extensions:
     - sphinx-mathjax-offline   # MathJax served from the build, no CDN
   config:
-    nb_mime_priority_overrides: [["html", "text/latex", 0]]
+    bibtex_reference_style: author_year
+    nb_mime_priority_overrides: [["html", "text/latex", 0]]   # sympy output as typeset LaTeX, not PNG
+    suppress_warnings: []

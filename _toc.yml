@@ -1,3 +1,27 @@
 # Table of contents: https://jupyterbook.org/en/stable/structure/toc.html
+# Figures are numbered through the whole book in this order: Figure 1 (the model, in the
+# derivation) and Figures 2-5 (results) carry the numbers of the paper's figures.
 format: jb-book
 root: book/index
+parts:
+  - caption: The paper, reproduced
+    chapters:
+      - file: book/introduction
+      - file: notebooks/derivation
+      - file: book/method
+      - file: book/results
+        sections:
+          - file: notebooks/spring_test
+          - file: notebooks/damper_test
+          - file: notebooks/free_response
+      - file: book/conclusion
+  - caption: Reproduction report
+    chapters:
+      - file: notebooks/claims
+      - file: notebooks/errata
+      - file: book/data
+      - file: book/status
+      - file: notebooks/environment
+  - caption: References
+    chapters:
+      - file: book/references

@@ -28,6 +28,7 @@ __all__ = [
     "critical_mass",
     "damped_frequency",
     "damping_ratio",
+    "decay_envelope",
     "free_response",
     "free_velocity",
     "mass_for_damping_ratio",
@@ -529,3 +530,49 @@ def free_velocity(t, m, c, k, x0=0.1, v0=0.0):
     -0.3
     """
     return _response(t, m, c, k, x0, v0, velocity=True)
+
+
+def decay_envelope(t, m, c, k, x0=0.1, v0=0.0):
+    r"""Exponential envelope :math:`R e^{-at}` of an underdamped free response.
+
+    With :math:`x(t) = e^{-at}(x_0\cos\omega_d t + B\sin\omega_d t)`,
+    :math:`B = (v_0 + a x_0)/\omega_d`, the amplitude is
+    :math:`R = \sqrt{x_0^2 + B^2}`, and :math:`|x(t)| \le R e^{-at}` with
+    equality once per half period.
+
+    Parameters
+    ----------
+    t : array_like
+        Times (s), finite and non-negative.
+    m, c, k : array_like
+        Mass (kg), damping coefficient (N s/m) and stiffness (N/m); the motion
+        must be underdamped (:math:`c^2 < 4mk`).
+    x0, v0 : array_like, optional
+        Initial displacement (m) and velocity (m/s).
+
+    Returns
+    -------
+    ndarray
+        :math:`R e^{-at}` in m.
+
+    Raises
+    ------
+    ValueError
+        If a parameter is invalid, or the motion is not underdamped.
+
+    Examples
+    --------
+    >>> round(float(decay_envelope(0.0, 640.0, 700.0, 3065.0)), 6)
+    0.103277
+    """
+    m, c, k = _params(m, c, k)
+    x0 = check_finite(x0, "initial displacement", "x0", "m")
+    v0 = check_finite(v0, "initial velocity", "v0", "m/s")
+    t = check_nonnegative(t, "time", "t", "s")
+    a, _, d = _decay_and_discriminant(m, c, k)
+    if np.any(d >= 0):
+        zeta = damping_ratio(m, c, k)
+        shown = float(np.broadcast_to(zeta, d.shape)[d >= 0].flat[0])
+        raise ValueError(f"the decay envelope is defined for underdamped motion only, got zeta={shown!r}")
+    b = (v0 + a * x0) / np.sqrt(-d)
+    return np.hypot(x0, b) * np.exp(-a * t)

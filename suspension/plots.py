@@ -1,0 +1,241 @@
+"""The figures of the book, as functions of named data.
+
+Each function returns a :class:`matplotlib.figure.Figure` and draws nothing
+but what it is given (data frames, fits, parameters), so a notebook cell makes
+each figure from named inputs and the tests can read back what was plotted.
+"""
+
+import matplotlib as mpl
+import numpy as np
+from matplotlib.figure import Figure
+
+from . import model
+
+__all__ = ["STYLE", "damper_figure", "envelope_figure", "response_figure", "schematic_figure", "spring_figure"]
+
+#: rcParams used by every figure: fixed size and fonts so that the output is stable.
+STYLE = {
+    "figure.figsize": (7.0, 5.2),
+    "figure.dpi": 100,
+    "savefig.dpi": 100,
+    "font.size": 10,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "legend.frameon": False,
+    "svg.hashsalt": "suspension",
+}
+
+_STROKE_COLOURS = {"rebound": "tab:blue", "compression": "tab:orange"}
+
+
+def _two_panels():
+    with mpl.rc_context(STYLE):
+        fig = Figure(layout="constrained")
+        main, resid = fig.subplots(2, 1, sharex=True, height_ratios=(3, 1))
+    return fig, main, resid
+
+
+def spring_figure(spring_test, fit, source="data/spring_test.csv"):
+    """Figure 2: load against deflection of the spring test, with the least-squares line.
+
+    Parameters
+    ----------
+    spring_test : pandas.DataFrame
+        From :func:`suspension.data.load_spring_test`.
+    fit : suspension.fit.LineFit
+        From :func:`suspension.fit.spring_rate`.
+    source : str
+        Name of the data, shown in the legend.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Top: the data and the line; bottom: the residuals.
+    """
+    fig, main, resid = _two_panels()
+    x_mm = spring_test["displacement_m"].to_numpy() * 1e3
+    force = spring_test["force_N"].to_numpy()
+    line = np.array([0.0, x_mm.max() * 1.02])
+    lo, hi = fit.slope_ci
+    main.plot(x_mm, force, "o", color="black", label=f"{source} (reconstruction)")
+    main.plot(
+        line,
+        fit.slope * line / 1e3 + fit.intercept,
+        "-",
+        color="tab:red",
+        label=f"least squares: k = {fit.slope:.0f} N/m (95 % CI {lo:.0f} to {hi:.0f})",
+    )
+    main.set_ylabel("load F (N)")
+    main.set_title("Spring load test: load against deflection")
+    main.legend(loc="upper left")
+    resid.axhline(0, color="tab:red", lw=1)
+    resid.plot(x_mm, fit.residuals, "o", color="black")
+    resid.set_xlabel("deflection x (mm)")
+    resid.set_ylabel("residual (N)")
+    return fig
+
+
+def damper_figure(damper_test, fits, source="data/damper_test.csv"):
+    """Figure 3: damper force against piston velocity, both strokes, each with its line.
+
+    Parameters
+    ----------
+    damper_test : pandas.DataFrame
+        From :func:`suspension.data.load_damper_test`.
+    fits : dict of str to suspension.fit.LineFit
+        From :func:`suspension.fit.damping_coefficients`.
+    source : str
+        Name of the data, shown in the title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Top: the data and the lines; bottom: the residuals of each stroke.
+    """
+    fig, main, resid = _two_panels()
+    for stroke, fit in fits.items():
+        rows = damper_test[damper_test["stroke"] == stroke]
+        v, f = rows["velocity_m_per_s"].to_numpy(), rows["force_N"].to_numpy()
+        colour = _STROKE_COLOURS[stroke]
+        span = np.array([0.0, v[np.argmax(np.abs(v))] * 1.03])
+        main.plot(v, f, "o", color=colour, label=f"{stroke} ({source}, reconstruction)")
+        main.plot(
+            span,
+            fit.slope * span + fit.intercept,
+            "-",
+            color=colour,
+            label=f"{stroke}: c = {fit.slope:.0f} N s/m (95 % CI {fit.slope_ci[0]:.0f} to {fit.slope_ci[1]:.0f})",
+        )
+        resid.plot(v, fit.residuals, "o", color=colour)
+    main.axhline(0, color="grey", lw=0.8)
+    main.axvline(0, color="grey", lw=0.8)
+    main.set_ylabel("damper force F (N)")
+    main.set_title("Absorber test: force against velocity (compression negative)")
+    main.legend(loc="upper left", fontsize=8)
+    resid.axhline(0, color="grey", lw=1)
+    resid.set_xlabel("piston velocity v (m/s)")
+    resid.set_ylabel("residual (N)")
+    return fig
+
+
+def response_figure(t, curves, title, reference=None):
+    """x(t) of the free vibration for several parameter sets (Figure 4).
+
+    Parameters
+    ----------
+    t : ndarray
+        Times (s).
+    curves : sequence of dict
+        Each with keys ``m``, ``c``, ``k``, ``x0``, ``v0``, ``label`` and
+        optionally ``style`` (a matplotlib format string) and ``color``.
+    title : str
+    reference : dict, optional
+        A parameter set (keys as in ``curves``); if given, a lower panel shows
+        each curve's difference from it.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    with mpl.rc_context(STYLE):
+        fig = Figure(layout="constrained", figsize=(7.0, 5.6 if reference else 4.2))
+        if reference:
+            ax, diff = fig.subplots(2, 1, sharex=True, height_ratios=(2, 1))
+        else:
+            ax, diff = fig.subplots(), None
+    if reference:
+        x_ref = model.free_response(t, reference["m"], reference["c"], reference["k"], reference["x0"], reference["v0"])
+    for curve in curves:
+        x = model.free_response(t, curve["m"], curve["c"], curve["k"], curve["x0"], curve["v0"])
+        style, colour = curve.get("style", "-"), curve.get("color")
+        ax.plot(t, x * 1e3, style, color=colour, label=curve["label"])
+        if diff is not None:
+            diff.plot(t, (x - x_ref) * 1e3, style, color=colour)
+    ax.axhline(0, color="grey", lw=0.8)
+    ax.set_ylabel("displacement x (mm)")
+    ax.set_title(title)
+    ax.legend()
+    bottom = ax
+    if diff is not None:
+        diff.axhline(0, color="grey", lw=0.8)
+        diff.set_ylabel("x - x_critical (mm)")
+        bottom = diff
+    bottom.set_xlabel("time t (s)")
+    return fig
+
+
+def envelope_figure(t, m, c, k, x0, v0, label, title, extra=()):
+    """x(t) with its exponential decay envelope (Figure 5).
+
+    Parameters
+    ----------
+    t : ndarray
+        Times (s).
+    m, c, k, x0, v0 : float
+        The parameter set whose envelope is drawn.
+    label : str
+        Legend entry of that response.
+    title : str
+    extra : sequence of dict
+        Further responses, as in :func:`response_figure`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig = response_figure(t, [dict(m=m, c=c, k=k, x0=x0, v0=v0, label=label, color="tab:blue"), *extra], title)
+    fig.axes[0].set_xlabel("time t (s)")
+    ax = fig.axes[0]
+    env = model.decay_envelope(t, m, c, k, x0, v0) * 1e3
+    ax.plot(t, env, "--", color="tab:red", lw=1, label=r"envelope $\pm R\,e^{-ct/2m}$")
+    ax.plot(t, -env, "--", color="tab:red", lw=1)
+    ax.legend()
+    return fig
+
+
+def schematic_figure():
+    """Figure 1: the mass-spring-damper model of the suspension, drawn as a sketch.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The mass ``m`` on a spring ``k`` and a viscous damper ``c`` in
+        parallel, with the displacement ``x`` measured upward from static
+        equilibrium.
+    """
+    from matplotlib.patches import FancyArrowPatch, Rectangle
+
+    with mpl.rc_context(STYLE):
+        fig = Figure(layout="constrained", figsize=(4.2, 3.6))
+        ax = fig.subplots()
+    ax.set_axis_off()
+    ax.set_aspect("equal")
+    ax.set_xlim(-0.2, 4.2)
+    ax.set_ylim(-0.5, 4.0)
+    # ground with hatching
+    ax.plot([0.2, 3.8], [0, 0], color="black", lw=1.5)
+    for xh in np.linspace(0.3, 3.8, 15):
+        ax.plot([xh - 0.2, xh], [-0.25, 0], color="black", lw=0.8)
+    # mass
+    ax.add_patch(Rectangle((0.6, 2.4), 2.8, 1.0, facecolor="#dde6f0", edgecolor="black", lw=1.5))
+    ax.text(2.0, 2.9, "m", ha="center", va="center", fontsize=16, style="italic")
+    # spring: zigzag from y = 0 to y = 2.4 at x = 1.2
+    ys = np.linspace(0.35, 2.05, 13)
+    xs = 1.2 + 0.22 * np.array([0, *[(-1) ** i for i in range(11)], 0])
+    ax.plot([1.2, 1.2], [0, 0.35], color="black", lw=1.3)
+    ax.plot(xs, ys, color="black", lw=1.3)
+    ax.plot([1.2, 1.2], [2.05, 2.4], color="black", lw=1.3)
+    ax.text(0.7, 1.2, "k", ha="center", va="center", fontsize=15, style="italic")
+    # damper: cylinder and piston at x = 2.8
+    ax.plot([2.8, 2.8], [0, 0.6], color="black", lw=1.3)
+    ax.plot([2.5, 2.5, 3.1, 3.1], [1.6, 0.6, 0.6, 1.6], color="black", lw=1.3)
+    ax.plot([2.58, 3.02], [1.25, 1.25], color="black", lw=2.5)
+    ax.plot([2.8, 2.8], [1.25, 2.4], color="black", lw=1.3)
+    ax.text(3.45, 1.1, "c", ha="center", va="center", fontsize=15, style="italic")
+    # displacement arrow
+    ax.add_patch(FancyArrowPatch((3.8, 2.9), (3.8, 3.8), arrowstyle="-|>", mutation_scale=14, color="black"))
+    ax.plot([3.55, 4.05], [2.9, 2.9], color="black", lw=0.8, ls=":")
+    ax.text(4.0, 3.45, "x(t)", ha="left", va="center", fontsize=12, style="italic")
+    return fig

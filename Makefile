@@ -19,8 +19,9 @@ $(STAMP): requirements.txt pyproject.toml
 book: $(STAMP)  ## Build the HTML book in _build/html (executes every notebook).
 	$(BIN)/jupyter-book build . -W -n --keep-going
 
-test: $(STAMP) lint  ## The whole suite.
+test: $(STAMP) lint book  ## The whole suite: lint, strict book build, pytest (browser included), nbval.
 	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest --nbval --nbval-current-env -p no:cacheprovider notebooks
 
 lint: $(STAMP)  ## ruff lint and format check.
 	$(BIN)/ruff check .

@@ -29,7 +29,11 @@ bibtex_bibfiles:
 sphinx:
   extra_extensions:
     - sphinx-mathjax-offline   # MathJax served from the build, no CDN
+  local_extensions:
+    book_build: book/_ext      # CSV and package edits re-execute notebooks; no CDN thebe script
   config:
     bibtex_reference_style: author_year
+    html_context:
+      default_mode: light   # without it the theme logs "Got invalid theme mode" as a console error
     nb_mime_priority_overrides: [["html", "text/latex", 0]]   # sympy output as typeset LaTeX, not PNG
     suppress_warnings: []

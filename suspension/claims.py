@@ -267,12 +267,29 @@ def claims_table(items):
 
 
 def formatted(table, digits=5):
-    """The claims table with numbers as text to ``digits`` significant digits, for display."""
+    """The claims table for reading: numbers as text to ``digits`` significant digits, units attached.
 
-    def fmt(x):
-        return "" if not np.isfinite(x) else f"{x:.{digits}g}"
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``claim`` (with where it is in the paper), ``paper``,
+        ``reproduced``, ``difference``, ``tolerance``, ``verdict`` and ``note``.
+    """
 
-    out = table.copy()
-    for column in ("reproduced", "difference", "tolerance"):
-        out[column] = [fmt(x) for x in table[column]]
+    def fmt(x, unit=""):
+        if not np.isfinite(x):
+            return ""
+        return f"{x:.{digits}g} {unit}".strip()
+
+    out = pd.DataFrame(index=table.index)
+    out["claim"] = [f"{c} ({w})" for c, w in zip(table["claim"], table["where"], strict=True)]
+    out["paper"] = [
+        f"{p} {u}".strip() if np.isfinite(v) else p
+        for p, u, v in zip(table["paper"], table["unit"], pd.to_numeric(table["paper"], errors="coerce"), strict=True)
+    ]
+    out["reproduced"] = [fmt(x, u) for x, u in zip(table["reproduced"], table["unit"], strict=True)]
+    out["difference"] = [fmt(x) for x in table["difference"]]
+    out["tolerance"] = [fmt(x) for x in table["tolerance"]]
+    out["verdict"] = table["verdict"]
+    out["note"] = table["note"]
     return out

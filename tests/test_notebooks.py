@@ -1,0 +1,153 @@
+"""The notebooks as a regression suite: committed executed, deterministic, and able to fail.
+
+`make test` also runs ``pytest --nbval --nbval-current-env notebooks``, which re-executes every
+notebook and compares each cell's stored text outputs. The tests here make sure that suite means
+something: that there are outputs to compare, that a re-execution reproduces them exactly
+(figures included, which nbval skips), and that nbval does report a changed number.
+"""
+
+import base64
+import io
+import json
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+
+import matplotlib.image
+import nbformat
+import numpy as np
+import pytest
+from nbclient import NotebookClient
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+VOLATILE = ("execution",)  # cell metadata that nbclient may add; outputs never vary
+
+
+def _read(path):
+    return nbformat.read(path, as_version=4)
+
+
+def _code_cells(nb):
+    return [cell for cell in nb.cells if cell.cell_type == "code"]
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
+def test_committed_executed_without_errors(path):
+    """Every code cell is saved executed, in order, with no error and nothing on stderr."""
+    cells = _code_cells(_read(path))
+    assert cells, f"{path.name} has no code cells"
+    counts = [cell.execution_count for cell in cells]
+    assert counts == list(range(1, len(cells) + 1)), f"{path.name}: execution counts {counts}"
+    for cell in cells:
+        for output in cell.outputs:
+            assert output.output_type != "error", f"{path.name}, cell {cell.id}: error output"
+            assert output.get("name") != "stderr", f"{path.name}, cell {cell.id}: stderr output"
+    assert any(cell.outputs for cell in cells), f"{path.name} is saved without outputs"
+
+
+def test_every_notebook_is_in_the_book():
+    toc = (ROOT / "_toc.yml").read_text()
+    for path in NOTEBOOKS:
+        assert f"notebooks/{path.stem}\n" in toc, f"{path.name} is not in _toc.yml"
+
+
+def _png(data):
+    return matplotlib.image.imread(io.BytesIO(base64.b64decode(data)), format="png")
+
+
+def _comparable(nb):
+    """Outputs of every code cell, images decoded, for an exact comparison."""
+    out = []
+    for cell in _code_cells(nb):
+        for output in cell.outputs:
+            item = {k: v for k, v in output.items() if k not in ("data", "metadata")}
+            data = dict(output.get("data", {}))
+            images = {k: _png(data.pop(k)) for k in list(data) if k.endswith("image/png")}
+            out.append((cell.id, json.dumps(item, sort_keys=True), json.dumps(data, sort_keys=True), images))
+    return out
+
+
+@pytest.fixture(scope="module")
+def executed(tmp_path_factory):
+    """Each notebook executed afresh, in a kernel with a different hash seed."""
+    env_seed = os.environ.get("PYTHONHASHSEED")
+    os.environ["PYTHONHASHSEED"] = "12345"
+    try:
+        results = {}
+        for path in NOTEBOOKS:
+            nb = _read(path)
+            NotebookClient(
+                nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": path.parent}}
+            ).execute()
+            results[path.name] = nb
+        return results
+    finally:
+        if env_seed is None:
+            os.environ.pop("PYTHONHASHSEED")
+        else:
+            os.environ["PYTHONHASHSEED"] = env_seed
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
+def test_reexecution_reproduces_every_output(executed, path):
+    """A second execution gives the same outputs: no timestamps, addresses or unseeded randomness.
+
+    Text outputs must be identical; figures must match pixel for pixel (nbval does not compare them).
+    """
+    stored, fresh = _comparable(_read(path)), _comparable(executed[path.name])
+    assert len(stored) == len(fresh)
+    for (cell, meta, data, images), (_, meta2, data2, images2) in zip(stored, fresh, strict=True):
+        assert meta == meta2, f"{path.name}, cell {cell}"
+        assert data == data2, f"{path.name}, cell {cell}"
+        assert images.keys() == images2.keys()
+        for key in images:
+            assert images[key].shape == images2[key].shape
+            assert np.max(np.abs(images[key] - images2[key])) <= 1 / 255, f"{path.name}, cell {cell}: {key}"
+
+
+def _nbval(path, env=None):
+    return subprocess.run(
+        [sys.executable, "-m", "pytest", "--nbval", "--nbval-current-env", "-p", "no:cacheprovider", "-q", str(path)],
+        capture_output=True,
+        text=True,
+        cwd=path.parent,
+        env={**os.environ, **(env or {})},
+    )
+
+
+def _copy(tmp_path, name):
+    target = tmp_path / "notebooks"
+    target.mkdir(exist_ok=True)
+    shutil.copy(ROOT / "notebooks" / name, target / name)
+    return target / name
+
+
+def test_nbval_passes_on_an_unchanged_copy(tmp_path):
+    result = _nbval(_copy(tmp_path, "claims.ipynb"))
+    assert result.returncode == 0, result.stdout[-2000:]
+
+
+def test_nbval_reports_a_changed_stored_number(tmp_path):
+    """Edit one number in a stored output: nbval must fail on that cell."""
+    path = _copy(tmp_path, "spring_test.ipynb")
+    nb = _read(path)
+    (cell,) = [c for c in _code_cells(nb) if "k_fit = fit.spring_rate" in c.source]
+    (stream,) = [o for o in cell.outputs if o.output_type == "stream"]
+    assert "3065.8 N/m" in stream.text
+    stream.text = stream.text.replace("3065.8 N/m", "3065.9 N/m")
+    nbformat.write(nb, path)
+    result = _nbval(path)
+    assert result.returncode != 0
+    assert "3065.9" in result.stdout and "3065.8" in result.stdout
+
+
+def test_nbval_reports_a_changed_input_value(tmp_path):
+    """Point the spring notebook at a copy of the bench data with one load changed: nbval must fail."""
+    data = tmp_path / "spring_test.csv"
+    data.write_text((ROOT / "data" / "spring_test.csv").read_text().replace("\n150,", "\n152,"))
+    result = _nbval(_copy(tmp_path, "spring_test.ipynb"), env={"SUSPENSION_SPRING_CSV": str(data)})
+    assert result.returncode != 0
+    assert "152.0" in result.stdout  # the data table differs, among others

@@ -1,0 +1,88 @@
+"""The figures plot what they say: their line data against independent computations."""
+
+import pathlib
+
+import numpy as np
+import pytest
+
+from suspension import plots
+from suspension.data import load_damper_test, load_spring_test
+from suspension.fit import damping_coefficients, spring_rate
+
+from .reference import relative_error, response
+from .test_fit import exact_fit
+
+DATA = pathlib.Path(__file__).resolve().parents[1] / "data"
+K, C = 3065.0, 700.0
+
+
+def _lines(ax):
+    return {line.get_label(): line for line in ax.get_lines()}
+
+
+def test_figure_2_plots_the_csv_and_its_least_squares_line():
+    df = load_spring_test(DATA / "spring_test.csv")
+    fig = plots.spring_figure(df, spring_rate(df))
+    main, resid = fig.axes
+    points, line = main.get_lines()[:2]
+    np.testing.assert_array_equal(points.get_xdata(), df.displacement_m.to_numpy() * 1e3)
+    np.testing.assert_array_equal(points.get_ydata(), df.force_N.to_numpy())
+    slope, intercept, *_ = exact_fit(df.displacement_m, df.force_N)
+    np.testing.assert_allclose(line.get_ydata(), slope * line.get_xdata() / 1e3 + intercept, rtol=1e-12)
+    assert "k = 3066 N/m" in line.get_label()
+    residuals = resid.get_lines()[-1].get_ydata()
+    np.testing.assert_allclose(residuals, df.force_N - (slope * df.displacement_m + intercept), atol=1e-9)
+
+
+def test_figure_3_plots_both_strokes_with_their_lines():
+    df = load_damper_test(DATA / "damper_test.csv")
+    fig = plots.damper_figure(df, damping_coefficients(df))
+    lines = _lines(fig.axes[0])
+    for stroke in ("rebound", "compression"):
+        rows = df[df.stroke == stroke]
+        (points,) = [line for label, line in lines.items() if label.startswith(f"{stroke} (")]
+        np.testing.assert_array_equal(points.get_ydata(), rows.force_N.to_numpy())
+        (fitted,) = [line for label, line in lines.items() if label.startswith(f"{stroke}: c =")]
+        slope, intercept, *_ = exact_fit(rows.velocity_m_per_s, rows.force_N)
+        np.testing.assert_allclose(fitted.get_ydata(), slope * fitted.get_xdata() + intercept, rtol=1e-12)
+
+
+def test_figure_4_curves_are_the_exact_responses():
+    t = np.linspace(0, 2, 81)
+    curves = [dict(m=m, c=C, k=K, x0=0.1, v0=0.0, label=f"{m} kg") for m in (30.0, 40.0, 50.0)]
+    reference = dict(m=C * C / (4 * K), c=C, k=K, x0=0.1, v0=0.0)
+    fig = plots.response_figure(t, curves, "test", reference=reference)
+    top, bottom = fig.axes
+    x_ref = response(t, reference["m"], C, K, 0.1, 0.0)
+    for m, line, diff in zip((30.0, 40.0, 50.0), top.get_lines(), bottom.get_lines(), strict=False):
+        ref = response(t, m, C, K, 0.1, 0.0)
+        assert relative_error(line.get_ydata() / 1e3, ref) < 1e-12
+        np.testing.assert_allclose(diff.get_ydata() / 1e3, ref - x_ref, atol=1e-14)
+
+
+def test_figure_5_envelope_bounds_the_response_and_touches_it():
+    t = np.linspace(0, 12, 4001)
+    fig = plots.envelope_figure(t, 640.0, C, K, 0.1, 0.0, label="640 kg", title="test")
+    lines = _lines(fig.axes[0])
+    x = lines["640 kg"].get_ydata()
+    (env,) = [line for label, line in lines.items() if label.startswith("envelope")]
+    upper = env.get_ydata()
+    a = C / (2 * 640.0)
+    wd = np.sqrt(K / 640.0 - a * a)
+    amplitude = np.hypot(0.1, a * 0.1 / wd) * 1e3  # R = sqrt(x0^2 + ((v0 + a x0)/wd)^2), in mm
+    np.testing.assert_allclose(upper, amplitude * np.exp(-a * t), rtol=1e-14)
+    assert np.all(np.abs(x) <= upper * (1 + 1e-12))
+    assert np.max(np.abs(x) / upper) > 0.9999  # touches once per half period
+
+
+def test_figure_1_draws():
+    fig = plots.schematic_figure()
+    labels = {text.get_text() for text in fig.axes[0].texts}
+    assert labels == {"m", "k", "c", "x(t)"}
+
+
+def test_envelope_rejects_non_oscillating_motion():
+    from suspension.model import decay_envelope
+
+    with pytest.raises(ValueError, match=r"underdamped motion only, got zeta=1\.15"):
+        decay_envelope(1.0, 30.0, C, K)

@@ -1,0 +1,140 @@
+r"""Decay measures of the free response, and the static sag.
+
+For an underdamped system released from rest (:math:`\dot x(0) = 0`):
+
+* damped period :math:`T_d = 2\pi/\omega_d`;
+* logarithmic decrement :math:`\delta = \ln\frac{x(t)}{x(t + T_d)} = 2\pi\zeta/\sqrt{1-\zeta^2}`;
+* overshoot, the first excursion past equilibrium as a fraction of :math:`x_0`,
+  :math:`e^{-\zeta\pi/\sqrt{1-\zeta^2}}` (none when :math:`\zeta \ge 1`);
+* settling time, the last time :math:`|x(t)|` equals a band (2 % of :math:`|x_0|`), found
+  on the exact response, not from the envelope estimate :math:`4/\zeta\omega_n`.
+"""
+
+import numpy as np
+from scipy.optimize import brentq
+
+from . import model
+from ._validate import check_finite, check_positive
+
+__all__ = ["G", "damped_period", "log_decrement", "overshoot", "settling_time", "static_sag"]
+
+#: Standard gravity (m/s^2).
+G = 9.80665
+
+
+def _underdamped(m, c, k, what):
+    zeta = float(model.damping_ratio(m, c, k))
+    if not zeta < 1:
+        raise ValueError(f"the {what} is defined for underdamped motion only, got zeta={zeta!r}")
+    return zeta
+
+
+def damped_period(m, c, k):
+    """Damped period :math:`T_d = 2\\pi/\\omega_d` (s) of an underdamped system.
+
+    Examples
+    --------
+    >>> round(float(damped_period(640.0, 700.0, 3065.0)), 4)
+    2.9652
+    """
+    _underdamped(m, c, k, "damped period")
+    return 2 * np.pi / float(model.damped_frequency(m, c, k))
+
+
+def log_decrement(m, c, k):
+    """Logarithmic decrement :math:`2\\pi\\zeta/\\sqrt{1-\\zeta^2}` of an underdamped system.
+
+    Examples
+    --------
+    >>> round(float(log_decrement(640.0, 700.0, 3065.0)), 4)
+    1.6216
+    """
+    zeta = _underdamped(m, c, k, "logarithmic decrement")
+    return 2 * np.pi * zeta / np.sqrt(1 - zeta * zeta)
+
+
+def overshoot(m, c, k):
+    """First overshoot past equilibrium, as a fraction of x0, after a release from rest.
+
+    Zero for a critically damped or overdamped system.
+
+    Examples
+    --------
+    >>> round(float(overshoot(640.0, 700.0, 3065.0)), 4)
+    0.4445
+    >>> float(overshoot(30.0, 700.0, 3065.0))
+    0.0
+    """
+    zeta = float(model.damping_ratio(m, c, k))
+    if zeta >= 1:
+        return 0.0
+    return float(np.exp(-zeta * np.pi / np.sqrt(1 - zeta * zeta)))
+
+
+def settling_time(m, c, k, x0=0.1, v0=0.0, band=0.02):
+    """Last time at which :math:`|x(t)| = \\text{band}\\,|x_0|`, on the exact free response (s).
+
+    Parameters
+    ----------
+    m, c, k : float
+        Mass (kg), damping coefficient (N s/m) and stiffness (N/m).
+    x0, v0 : float, optional
+        Initial displacement (m, non-zero) and velocity (m/s).
+    band : float, optional
+        Half-width of the band as a fraction of :math:`|x_0|`, in (0, 1).
+
+    Returns
+    -------
+    float
+        The settling time; 0 if the response never leaves the band.
+
+    Raises
+    ------
+    ValueError
+        If ``x0`` is zero or ``band`` is not in (0, 1).
+
+    Examples
+    --------
+    >>> round(settling_time(640.0, 700.0, 3065.0), 3)
+    6.451
+    """
+    x0 = float(check_finite(x0, "initial displacement", "x0", "m"))
+    if x0 == 0:
+        raise ValueError("settling time needs a non-zero initial displacement, got x0=0.0 m")
+    if not 0 < band < 1:
+        raise ValueError(f"band must be in (0, 1), got band={band!r}")
+    m, c, k = (float(v) for v in (check_positive(m, "mass", "m", "kg"), c, check_positive(k, "stiffness", "k", "N/m")))
+    level = band * abs(x0)
+    # |x(t)| <= e^{-s t} (|x0| + (|v0| + a |x0|) t) in every regime (|cos| <= 1, |sin(wt)/w| <= t,
+    # and likewise for cosh and sinh), with s the slow decay rate: past the time where this bound
+    # falls below the level, and past its maximum, the response cannot leave the band again.
+    a = c / (2 * m)
+    slow = -float(model.characteristic_roots(m, c, k)[1].real)
+    growth = abs(v0) + a * abs(x0)
+    peak = max(0.0, 1 / slow - abs(x0) / growth) if growth > 0 else 0.0
+    horizon = max(peak, 2.0 / float(model.natural_frequency(m, k)))
+    while np.exp(-slow * horizon) * (abs(x0) + growth * horizon) >= level:
+        horizon *= 1.5
+    t = np.linspace(0.0, horizon, 200001)
+    x = np.abs(model.free_response(t, m, c, k, x0, v0))
+    outside = np.nonzero(x > level)[0]
+    if outside.size == 0:
+        return 0.0
+    i = outside[-1]
+
+    def g(s):
+        return abs(float(model.free_response(s, m, c, k, x0, v0))) - level
+
+    return float(brentq(g, t[i], t[i + 1], xtol=1e-14, rtol=1e-14))
+
+
+def static_sag(m, k):
+    """Static deflection :math:`m g / k` (m) of the spring under the weight of ``m``.
+
+    Examples
+    --------
+    >>> round(float(static_sag(640.0, 3065.0)), 3)
+    2.048
+    """
+    m, k = check_positive(m, "mass", "m", "kg"), check_positive(k, "stiffness", "k", "N/m")
+    return m * G / k

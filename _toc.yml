@@ -15,6 +15,14 @@ parts:
           - file: notebooks/damper_test
           - file: notebooks/free_response
       - file: book/conclusion
+  - caption: Beyond the paper
+    chapters:
+      - file: book/beyond
+        sections:
+          - file: notebooks/asymmetric_damper
+          - file: notebooks/plausibility
+          - file: notebooks/forced_response
+          - file: notebooks/ride_comfort
   - caption: Reproduction report
     chapters:
       - file: notebooks/claims

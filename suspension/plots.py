@@ -11,7 +11,18 @@ from matplotlib.figure import Figure
 
 from . import model
 
-__all__ = ["STYLE", "damper_figure", "envelope_figure", "response_figure", "schematic_figure", "spring_figure"]
+__all__ = [
+    "STYLE",
+    "bilinear_figure",
+    "damper_figure",
+    "envelope_figure",
+    "response_figure",
+    "ride_figure",
+    "sag_frequency_figure",
+    "schematic_figure",
+    "spring_figure",
+    "transmissibility_figure",
+]
 
 #: rcParams used by every figure: fixed size and fonts so that the output is stable.
 STYLE = {
@@ -238,4 +249,140 @@ def schematic_figure():
     ax.add_patch(FancyArrowPatch((3.8, 2.9), (3.8, 3.8), arrowstyle="-|>", mutation_scale=14, color="black"))
     ax.plot([3.55, 4.05], [2.9, 2.9], color="black", lw=0.8, ls=":")
     ax.text(4.0, 3.45, "x(t)", ha="left", va="center", fontsize=12, style="italic")
+    return fig
+
+
+def bilinear_figure(t, cases):
+    """The bilinear damper against the paper's single coefficient, one panel per mass.
+
+    Parameters
+    ----------
+    t : ndarray
+        Times (s).
+    cases : sequence of dict
+        Each with ``title`` and the curves ``linear`` and ``bilinear``, arrays of x(t) in m.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    with mpl.rc_context(STYLE):
+        fig = Figure(layout="constrained", figsize=(7.0, 2.4 * len(cases)))
+        axes = fig.subplots(len(cases), 1, sharex=True, squeeze=False)[:, 0]
+    for ax, case in zip(axes, cases, strict=True):
+        ax.plot(t, case["linear"] * 1e3, "-", color="tab:blue", label="one coefficient (the paper's model)")
+        ax.plot(t, case["bilinear"] * 1e3, "--", color="tab:red", label="rebound and compression coefficients")
+        ax.axhline(0, color="grey", lw=0.8)
+        ax.set_title(case["title"], fontsize=10)
+        ax.set_ylabel("x (mm)")
+    axes[0].legend(fontsize=8)
+    axes[-1].set_xlabel("time t (s)")
+    return fig
+
+
+def sag_frequency_figure(masses, sag, tested, fn, marks):
+    """Static sag and natural frequency against the mass, with the tested range and the 0.5 Hz band.
+
+    Parameters
+    ----------
+    masses : ndarray
+        Masses (kg) of the curves.
+    sag, fn : ndarray
+        Static sag (m) and natural frequency (Hz) at those masses.
+    tested : float
+        Largest deflection of the spring test (m).
+    marks : sequence of (str, float, float, float)
+        Labelled points: name, mass (kg), sag (m), natural frequency (Hz).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    with mpl.rc_context(STYLE):
+        fig = Figure(layout="constrained", figsize=(7.0, 5.4))
+        top, bottom = fig.subplots(2, 1, sharex=True)
+    top.loglog(masses, sag * 1e3, color="black")
+    top.axhspan(0, tested * 1e3, color="tab:green", alpha=0.15, label="deflection range of the spring test")
+    bottom.semilogx(masses, fn, color="black")
+    bottom.axhspan(0, 0.5, color="tab:red", alpha=0.15, label="below 0.5 Hz: motion sickness")
+    bottom.axhspan(1.0, 1.5, color="tab:green", alpha=0.15, label="1-1.5 Hz: usual ride target")
+    for i, (name, m, s, f) in enumerate(marks):
+        top.plot(m, s * 1e3, "o", color="tab:blue")
+        offset = (6, -12) if i % 2 == 0 else (-10, 8)  # alternate, so that neighbours do not overlap
+        top.annotate(name, (m, s * 1e3), textcoords="offset points", xytext=offset, fontsize=8)
+        bottom.plot(m, f, "o", color="tab:blue")
+    top.set_ylabel("static sag m g / k (mm)")
+    top.set_ylim(sag.min() * 1e3 / 2, sag.max() * 1e3 * 2)
+    top.legend(loc="upper left", fontsize=8)
+    bottom.set_ylabel("natural frequency (Hz)")
+    bottom.set_xlabel("mass m (kg)")
+    bottom.set_ylim(0, max(2.0, float(fn.max()) * 1.05))
+    bottom.legend(loc="upper right", fontsize=8)
+    return fig
+
+
+def transmissibility_figure(f, curves, r, zeta_curves):
+    """Transmissibility against frequency for given masses, and against r for given damping ratios.
+
+    Parameters
+    ----------
+    f : ndarray
+        Frequencies (Hz).
+    curves : sequence of (str, ndarray, float, float)
+        Label, T(f), resonance frequency (Hz) and peak T.
+    r : ndarray
+        Frequency ratios.
+    zeta_curves : sequence of (float, ndarray)
+        Damping ratio and T(r).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    with mpl.rc_context(STYLE):
+        fig = Figure(layout="constrained", figsize=(7.0, 6.0))
+        top, bottom = fig.subplots(2, 1)
+    for label, tf, fp, tp in curves:
+        (line,) = top.loglog(f, tf, label=label)
+        top.plot(fp, tp, "o", color=line.get_color())
+    top.axhline(1, color="grey", lw=0.8)
+    top.set_xlabel("road excitation frequency f (Hz)")
+    top.set_ylabel("transmissibility |X/Y|")
+    top.legend(fontsize=8)
+    for zeta, tr in zeta_curves:
+        bottom.semilogy(r, tr, label=rf"$\zeta$ = {zeta:g}")
+    bottom.axvline(np.sqrt(2), color="grey", lw=0.8, ls=":")
+    bottom.set_xlabel(r"frequency ratio r = $\omega/\omega_n$")
+    bottom.set_ylabel("transmissibility |X/Y|")
+    bottom.legend(fontsize=8)
+    return fig
+
+
+def ride_figure(ride, title):
+    """A ride over a random road: road elevation, and body acceleration unweighted and weighted.
+
+    Parameters
+    ----------
+    ride : dict
+        From :func:`suspension.comfort.simulate_ride`.
+    title : str
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    with mpl.rc_context(STYLE):
+        fig = Figure(layout="constrained", figsize=(7.0, 4.8))
+        top, bottom = fig.subplots(2, 1, sharex=True)
+    t = ride["t"]
+    top.plot(t, ride["road"] * 1e3, color="grey", lw=0.8, label="road elevation")
+    top.plot(t, ride["x"] * 1e3, color="tab:blue", lw=1, label="body displacement")
+    top.set_ylabel("mm")
+    top.set_title(title, fontsize=10)
+    top.legend(fontsize=8)
+    bottom.plot(t, ride["acc"], color="grey", lw=0.6, label=f"body acceleration (r.m.s. {ride['rms']:.3f} m/s²)")
+    bottom.plot(t, ride["acc_w"], color="tab:red", lw=0.6, label=f"W_k weighted (r.m.s. {ride['rms_w']:.3f} m/s²)")
+    bottom.set_ylabel("m/s²")
+    bottom.set_xlabel("time t (s)")
+    bottom.legend(fontsize=8)
     return fig

@@ -86,3 +86,31 @@ def test_envelope_rejects_non_oscillating_motion():
 
     with pytest.raises(ValueError, match=r"underdamped motion only, got zeta=1\.15"):
         decay_envelope(1.0, 30.0, C, K)
+
+
+def test_figures_beyond_the_paper_plot_their_inputs():
+    from scipy import signal
+
+    from suspension import comfort, forced, measures
+
+    t = np.linspace(0, 1, 11)
+    fig = plots.bilinear_figure(t, [dict(title="a", linear=t * 0.1, bilinear=t * 0.2)])
+    lin, bil = fig.axes[0].get_lines()[:2]
+    np.testing.assert_allclose(lin.get_ydata(), t * 100, rtol=1e-15)
+    np.testing.assert_allclose(bil.get_ydata(), t * 200, rtol=1e-15)
+
+    masses = np.geomspace(10, 1000, 20)
+    fig = plots.sag_frequency_figure(
+        masses, measures.static_sag(masses, K), 300 / K, np.sqrt(K / masses) / (2 * np.pi), [("x", 50.0, 0.16, 1.2)]
+    )
+    np.testing.assert_allclose(fig.axes[0].get_lines()[0].get_ydata(), masses * 9.80665 / K * 1e3, rtol=1e-14)
+
+    f = np.geomspace(0.1, 10, 50)
+    _, h = signal.freqresp(signal.lti([C, K], [50.0, C, K]), w=2 * np.pi * f)
+    curve = ("50 kg", forced.transmissibility(f, 50.0, C, K), *forced.resonance(50.0, C, K))
+    fig = plots.transmissibility_figure(f, [curve], np.linspace(0, 3, 5), [(0.25, np.ones(5))])
+    np.testing.assert_allclose(fig.axes[0].get_lines()[0].get_ydata(), np.abs(h), rtol=1e-12)
+
+    ride = comfort.simulate_ride(50.0, C, K, "A", duration=5.0)
+    fig = plots.ride_figure(ride, "test")
+    np.testing.assert_array_equal(fig.axes[1].get_lines()[1].get_ydata(), ride["acc_w"])

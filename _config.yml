@@ -36,4 +36,4 @@ sphinx:
     html_context:
       default_mode: light   # without it the theme logs "Got invalid theme mode" as a console error
     nb_mime_priority_overrides: [["html", "text/latex", 0]]   # sympy output as typeset LaTeX, not PNG
-    suppress_warnings: []
+    suppress_warnings: []   # none: every warning fails the build (-W)

@@ -25,7 +25,8 @@ from scipy.integrate import solve_ivp
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
 
-from suspension.model import free_response
+from suspension.model import free_response, free_velocity
+from tests.cases import hard_cases
 from tests.reference import relative_error, response
 
 K, C, X0 = 3065.0, 700.0, 0.1
@@ -103,6 +104,14 @@ def main():
     print(f"{'method':42s} {'time (s)':>10s} {'x floor':>9s} {'worst rel. error':>17s}")
     for name, sec, e in rows:
         print(f"{name:42s} {sec:10.3f} {sec / t_floor:9.2f} {e:17.2e}")
+
+    # Accuracy on the hard cases of the tests, x and x', against the 60-digit reference.
+    worst = (0.0, "")
+    for label, m, c, k, x0, v0, t in hard_cases():
+        for f, velocity in ((free_response, False), (free_velocity, True)):
+            err = relative_error(f(t, m, c, k, x0, v0), response(t, m, c, k, x0, v0, velocity=velocity))
+            worst = max(worst, (err, f"{label}, {'velocity' if velocity else 'displacement'}"))
+    print(f"hard cases of tests/cases.py: worst relative error {worst[0]:.2e} ({worst[1]})")
 
 
 if __name__ == "__main__":

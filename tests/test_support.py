@@ -42,3 +42,35 @@ def test_bench_csv_follows_the_environment(monkeypatch, tmp_path):
 def test_bench_csv_rejects_other_names():
     with pytest.raises(ValueError, match="which must be 'spring' or 'damper', got 'tyre'"):
         paper.bench_csv("tyre")
+
+
+def test_book_extension_registers_the_data_and_the_package(monkeypatch, tmp_path):
+    """Every page depends on these files, so that editing one re-executes the notebooks."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("book_build", ROOT / "book" / "_ext" / "book_build.py")
+    book_build = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(book_build)
+    monkeypatch.delenv("SUSPENSION_SPRING_CSV", raising=False)
+    monkeypatch.setenv("SUSPENSION_DAMPER_CSV", str(tmp_path / "mine.csv"))
+    inputs = book_build.inputs()
+    assert ROOT / "data" / "spring_test.csv" in inputs
+    assert (tmp_path / "mine.csv").resolve() in inputs
+    assert ROOT / "suspension" / "model.py" in inputs
+
+
+def test_book_extension_drops_the_cdn_thebe_script():
+    import importlib.util
+
+    from sphinx.builders.html._assets import _JavaScript
+
+    spec = importlib.util.spec_from_file_location("book_build", ROOT / "book" / "_ext" / "book_build.py")
+    book_build = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(book_build)
+    thebe = _JavaScript("", body='const THEBE_JS_URL = "https://unpkg.com/thebe"')
+    keep = _JavaScript("_static/a.js")
+    context = {
+        "script_files": [thebe, keep, thebe, _JavaScript("_static/a.js"), _JavaScript("_static/sphinx-thebe.js")]
+    }
+    book_build._clean_scripts(None, "page", "page.html", context, None)
+    assert [s.filename for s in context["script_files"]] == ["_static/a.js"]

@@ -34,11 +34,11 @@ def _clean_scripts(app, pagename, templatename, context, doctree):
         return
     seen, kept = set(), []
     for script in scripts:
+        filename = str(getattr(script, "filename", script))  # Sphinx 7 wraps scripts in _JavaScript
         attributes = getattr(script, "attributes", {})
-        body = attributes.get("body", "")
-        if "THEBE_JS_URL" in body or str(script).endswith("sphinx-thebe.js"):
+        if "THEBE_JS_URL" in attributes.get("body", "") or filename.endswith("sphinx-thebe.js"):
             continue
-        key = (str(script), tuple(sorted(attributes.items())))
+        key = (filename, tuple(sorted(attributes.items())))
         if key not in seen:
             seen.add(key)
             kept.append(script)

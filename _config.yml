@@ -32,7 +32,8 @@ sphinx:
   local_extensions:
     book_build: book/_ext      # CSV and package edits re-execute notebooks; no CDN thebe script
   config:
-    bibtex_reference_style: author_year
+    bibtex_reference_style: author_year   # citations in the text: "Rusianto (2023)"
+    bibtex_default_style: plain           # the list: numbered, sorted by author
     html_context:
       default_mode: light   # without it the theme logs "Got invalid theme mode" as a console error
     nb_mime_priority_overrides: [["html", "text/latex", 0]]   # sympy output as typeset LaTeX, not PNG

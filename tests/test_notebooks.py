@@ -34,18 +34,43 @@ def _code_cells(nb):
     return [cell for cell in nb.cells if cell.cell_type == "code"]
 
 
+def execution_problems(nb, name):
+    """What makes a saved notebook unfit for nbval: unexecuted cells, errors, stderr, no outputs."""
+    cells = _code_cells(nb)
+    if not cells:
+        return [f"{name} has no code cells"]
+    problems = []
+    counts = [cell.execution_count for cell in cells]
+    if counts != list(range(1, len(cells) + 1)):
+        problems.append(f"{name}: execution counts {counts}, not 1 to {len(cells)} in order")
+    for cell in cells:
+        for output in cell.outputs:
+            if output.output_type == "error":
+                problems.append(f"{name}, cell {cell.id}: error output")
+            if output.get("name") == "stderr":
+                problems.append(f"{name}, cell {cell.id}: stderr output")
+    if not any(cell.outputs for cell in cells):
+        problems.append(f"{name} is saved without outputs")
+    return problems
+
+
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
 def test_committed_executed_without_errors(path):
     """Every code cell is saved executed, in order, with no error and nothing on stderr."""
-    cells = _code_cells(_read(path))
-    assert cells, f"{path.name} has no code cells"
-    counts = [cell.execution_count for cell in cells]
-    assert counts == list(range(1, len(cells) + 1)), f"{path.name}: execution counts {counts}"
-    for cell in cells:
-        for output in cell.outputs:
-            assert output.output_type != "error", f"{path.name}, cell {cell.id}: error output"
-            assert output.get("name") != "stderr", f"{path.name}, cell {cell.id}: stderr output"
-    assert any(cell.outputs for cell in cells), f"{path.name} is saved without outputs"
+    assert execution_problems(_read(path), path.name) == []
+
+
+def test_the_check_catches_unexecuted_and_failed_notebooks():
+    nb = _read(ROOT / "notebooks" / "claims.ipynb")
+    stripped = nbformat.from_dict(json.loads(json.dumps(nb)))
+    for cell in _code_cells(stripped):
+        cell.execution_count, cell.outputs = None, []
+    assert "claims is saved without outputs" in execution_problems(stripped, "claims")
+    failed = nbformat.from_dict(json.loads(json.dumps(nb)))
+    _code_cells(failed)[-1].outputs.append(
+        nbformat.v4.new_output("error", ename="ValueError", evalue="bad", traceback=[])
+    )
+    assert any("error output" in p for p in execution_problems(failed, "claims"))
 
 
 def test_every_notebook_is_in_the_book():

@@ -37,6 +37,21 @@ _DECIMAL_COMMA = re.compile(r"[+-]?\d+,\d+")
 _NOT_FINITE = re.compile(r"[+-]?(nan|inf|infinity)", re.IGNORECASE)
 
 
+# The sign convention (compression negative): what each stroke allows in each column, and why.
+_SIGN_RULES = {
+    ("rebound", "velocity_m_per_s"): (
+        lambda v: v > 0,
+        "rebound (extension) velocities are positive, compression negative",
+    ),
+    ("compression", "velocity_m_per_s"): (
+        lambda v: v < 0,
+        "compression velocities are negative, rebound (extension) positive",
+    ),
+    ("rebound", "force_N"): (lambda f: f >= 0, "rebound forces are positive, compression forces negative"),
+    ("compression", "force_N"): (lambda f: f <= 0, "compression forces are negative, rebound forces positive"),
+}
+
+
 class DataError(ValueError):
     """A bench-data file is missing, malformed or physically inconsistent."""
 
@@ -212,27 +227,11 @@ def load_damper_test(path):
             raise DataError(
                 f"{path}, row {row}, column stroke: {stroke!r} is not a stroke (use 'rebound' or 'compression'){hint}"
             )
-        v, f = float(frame.at[row, "velocity_m_per_s"]), float(frame.at[row, "force_N"])
-        if stroke == "rebound" and not v > 0:
-            raise DataError(
-                f"{path}, row {row}, column velocity_m_per_s: {v!r} m/s on a rebound row; rebound "
-                "(extension) velocities are positive, compression negative"
-            )
-        if stroke == "compression" and not v < 0:
-            raise DataError(
-                f"{path}, row {row}, column velocity_m_per_s: {v!r} m/s on a compression row; compression "
-                "velocities are negative, rebound (extension) positive"
-            )
-        if stroke == "rebound" and f < 0:
-            raise DataError(
-                f"{path}, row {row}, column force_N: {f!r} N on a rebound row; rebound forces are positive, "
-                "compression forces negative"
-            )
-        if stroke == "compression" and f > 0:
-            raise DataError(
-                f"{path}, row {row}, column force_N: {f!r} N on a compression row; compression forces are "
-                "negative, rebound forces positive"
-            )
+        for column, unit in (("velocity_m_per_s", "m/s"), ("force_N", "N")):
+            value = float(frame.at[row, column])
+            allowed, rule = _SIGN_RULES[stroke, column]
+            if not allowed(value):
+                raise DataError(f"{path}, row {row}, column {column}: {value!r} {unit} on a {stroke} row; {rule}")
     for stroke in STROKES:
         _too_few(path, int((frame.stroke == stroke).sum()), f" on the {stroke} stroke")
     return frame

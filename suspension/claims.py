@@ -23,11 +23,9 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from . import model, paper
+from . import measures, model, paper
 
 __all__ = ["Claim", "claims", "claims_table", "formatted", "printed_tolerance"]
-
-G = 9.80665  # m/s^2, standard gravity
 
 
 def printed_tolerance(text):
@@ -181,7 +179,8 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C):
             "",
         )
     )
-    sag = paper.FIG5_MASS * G / k
+    sag = float(measures.static_sag(paper.FIG5_MASS, k))
+    tested = paper.SPRING_TEST_MAX_LOAD / k
     fn = float(model.natural_frequency(paper.FIG5_MASS, k)) / (2 * np.pi)
     out.append(
         Claim(
@@ -192,7 +191,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C):
             sag,
             "m",
             "erratum",
-            f"not measured; sag {sag / (300 / k):.0f} times the tested deflection range; natural frequency "
+            f"not measured; sag {sag / tested:.0f} times the tested deflection range; natural frequency "
             f"{fn:.3f} Hz, in the band below 0.5 Hz associated with motion sickness",
         )
     )

@@ -91,7 +91,7 @@ def bilinear_response(t, m, c_rebound, c_compression, k, x0=0.1, v0=0.0, rtol=1e
 
     x, v = np.empty_like(t), np.empty_like(t)
     state, start, switches = np.array([x0, v0]), 0.0, []
-    done = t < start  # nothing before 0
+    done = np.zeros(t.shape, bool)
     end = float(t[-1])
     while True:
         # direction of the coming motion: the sign of v, or of the acceleration when at rest

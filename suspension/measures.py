@@ -103,7 +103,7 @@ def settling_time(m, c, k, x0=0.1, v0=0.0, band=0.02):
         raise ValueError("settling time needs a non-zero initial displacement, got x0=0.0 m")
     if not 0 < band < 1:
         raise ValueError(f"band must be in (0, 1), got band={band!r}")
-    m, c, k = (float(v) for v in (check_positive(m, "mass", "m", "kg"), c, check_positive(k, "stiffness", "k", "N/m")))
+    m, c, k = (float(v) for v in model._params(m, c, k))
     level = band * abs(x0)
     # |x(t)| <= e^{-s t} (|x0| + (|v0| + a |x0|) t) in every regime (|cos| <= 1, |sin(wt)/w| <= t,
     # and likewise for cosh and sinh), with s the slow decay rate: past the time where this bound

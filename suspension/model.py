@@ -58,6 +58,14 @@ def _params(m, c, k):
     return _mass(m), _damping(c), _stiffness(k)
 
 
+def _state_and_time(t, x0, v0):
+    return (
+        check_nonnegative(t, "time", "t", "s"),
+        check_finite(x0, "initial displacement", "x0", "m"),
+        check_finite(v0, "initial velocity", "v0", "m/s"),
+    )
+
+
 def natural_frequency(m, k):
     r"""Undamped natural frequency :math:`\omega_n = \sqrt{k/m}`.
 
@@ -392,9 +400,7 @@ def _evaluate(t, a, wn2, root, p0, q, branch):
 
 def _response(t, m, c, k, x0, v0, velocity):
     m, c, k = _params(m, c, k)
-    x0 = check_finite(x0, "initial displacement", "x0", "m")
-    v0 = check_finite(v0, "initial velocity", "v0", "m/s")
-    t = check_nonnegative(t, "time", "t", "s")
+    t, x0, v0 = _state_and_time(t, x0, v0)
     m, c, k, x0, v0 = np.broadcast_arrays(m, c, k, x0, v0)
     shape = np.broadcast_shapes(m.shape, t.shape)
     if t.size == 0 or m.size == 0:
@@ -566,9 +572,7 @@ def decay_envelope(t, m, c, k, x0=0.1, v0=0.0):
     0.103277
     """
     m, c, k = _params(m, c, k)
-    x0 = check_finite(x0, "initial displacement", "x0", "m")
-    v0 = check_finite(v0, "initial velocity", "v0", "m/s")
-    t = check_nonnegative(t, "time", "t", "s")
+    t, x0, v0 = _state_and_time(t, x0, v0)
     a, _, d = _decay_and_discriminant(m, c, k)
     if np.any(d >= 0):
         zeta = damping_ratio(m, c, k)

@@ -15,6 +15,7 @@ __all__ = [
     "FIG5_ZETA",
     "K",
     "SPRING_CSV",
+    "SPRING_TEST_MAX_LOAD",
     "V0",
     "X0",
     "bench_csv",
@@ -24,6 +25,8 @@ __all__ = [
 K = 3065.0
 #: Damping coefficient reported from the rebound stroke, Figure 3 (N s/m).
 C = 700.0
+#: Largest load of the spring test (N): "the load apply from 0 to 300 N".
+SPRING_TEST_MAX_LOAD = 300.0
 #: Initial displacement (m) and velocity (m/s), the paper's "boundary conditions".
 X0 = 0.1
 V0 = 0.0

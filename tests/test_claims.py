@@ -66,12 +66,29 @@ def test_reproduced_value_and_verdict(table, key):
     assert row.verdict == verdict
 
 
-@pytest.mark.parametrize("key", sorted(k for k, (_, v) in EXPECTED.items() if v == "reproduced"))
+NUMERIC_REPRODUCED = [
+    "decay_640",
+    "im_50",
+    "l1_30",
+    "l2_30",
+    "m_critical",
+    "re_50",
+    "wd_50_solution",
+    "wd_640",
+    "zeta_640",
+]
+
+
+def test_numeric_reproduced_claims_are_all_listed(table):
+    numeric = table[(table.verdict == "reproduced") & np.isfinite(table.tolerance)]
+    assert sorted(numeric.index) == NUMERIC_REPRODUCED
+
+
+@pytest.mark.parametrize("key", NUMERIC_REPRODUCED)
 def test_reproduced_claims_are_within_printed_precision(table, key):
     """Fails when a reproduced value drifts beyond half a unit of the paper's last digit."""
     row = table.loc[key]
-    if np.isfinite(row.tolerance):
-        assert abs(row.reproduced - float(row.paper)) <= row.tolerance
+    assert abs(row.reproduced - float(row.paper)) <= row.tolerance
 
 
 def test_fitted_slopes_bracket_the_paper(table):

@@ -23,7 +23,6 @@ from nbclient import NotebookClient
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
-VOLATILE = ("execution",)  # cell metadata that nbclient may add; outputs never vary
 
 
 def _read(path):

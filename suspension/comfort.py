@@ -37,7 +37,8 @@ __all__ = [
 ]
 
 #: Geometric mean G_d(n0) of the ISO 8608 road classes (m^3), n0 = 0.1 cycles/m.
-ROAD_CLASSES = {"A": 16e-6, "B": 64e-6, "C": 256e-6, "D": 1024e-6}
+#: Class A is 16e-6 m^3 and each class after it four times the one before, to H.
+ROAD_CLASSES = {name: 16e-6 * 4.0**i for i, name in enumerate("ABCDEFGH")}
 N0 = 0.1
 N_BAND = (0.011, 2.83)  # cycles/m, the range of ISO 8608's classification
 

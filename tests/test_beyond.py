@@ -232,8 +232,16 @@ def test_comfort_reactions_and_errors():
     assert comfort.comfort_reactions(0.9) == ["fairly uncomfortable", "uncomfortable"]
     assert comfort.comfort_reactions(3.0) == ["extremely uncomfortable"]
     with pytest.raises(ValueError, match="road_class must be one of"):
-        comfort.road_psd(0.1, "E")
+        comfort.road_psd(0.1, "I")
     with pytest.raises(ValueError, match="speed must be positive"):
         comfort.weighted_rms(50.0, C, K, "A", speed=0.0)
     with pytest.raises(ValueError, match="fs must be at least 1000 Hz"):
         comfort.wk_filter(200.0)
+
+
+def test_road_classes_are_those_of_iso_8608():
+    """G_d(n0) of ISO 8608's classes A to H, as tabulated in the standard (10^-6 m^3)."""
+    table = {"A": 16, "B": 64, "C": 256, "D": 1024, "E": 4096, "F": 16384, "G": 65536, "H": 262144}
+    assert comfort.ROAD_CLASSES.keys() == table.keys()
+    for name, value in table.items():
+        assert comfort.ROAD_CLASSES[name] == pytest.approx(value * 1e-6, rel=1e-15)

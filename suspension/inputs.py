@@ -1,0 +1,397 @@
+"""The inputs of the book, resolved in one place: the environment over the configuration.
+
+Every notebook takes its inputs from :func:`current`: the two bench files, the masses of
+Figure 4, the damping ratio of Figure 5, the initial conditions and the scenario of the
+chapters beyond the paper. Each has a configured value (the paper's, from
+:mod:`suspension.paper`, or the scenario's, from :mod:`suspension.scenario`) and an
+environment variable that overrides it:
+
+- ``SUSPENSION_SPRING_CSV``: the spring load test (Figure 2), configured ``data/spring_test.csv``;
+- ``SUSPENSION_DAMPER_CSV``: the absorber test (Figure 3), configured ``data/damper_test.csv``;
+- ``SUSPENSION_MASSES``: the masses of Figure 4 in kg, comma-separated, configured ``30,40,50``;
+- ``SUSPENSION_ZETA``: the damping ratio of Figure 5, configured ``0.25``;
+- ``SUSPENSION_X0``, ``SUSPENSION_V0``: the initial displacement (m) and velocity (m/s),
+  configured ``0.1`` and ``0``;
+- the scenario (:mod:`suspension.scenario`): ``SUSPENSION_MACHINE_MASS`` and
+  ``SUSPENSION_RIDER_MASS`` (kg), ``SUSPENSION_REAR_SHARE`` (the share of the weight on the rear
+  wheel), ``SUSPENSION_UNSPRUNG_MASS`` (kg), ``SUSPENSION_REAR_SHOCKS``,
+  ``SUSPENSION_SPEED_KMH``, ``SUSPENSION_ROADS`` (ISO 8608 classes, such as ``A,B,C``) and
+  ``SUSPENSION_SEED`` (the seed of the random roads).
+
+A relative path is taken from the project folder (the folder of the ``Makefile``, where
+``make`` runs), in the book build and in every kernel alike, whatever the working directory.
+An empty variable, a missing file or a bad value raises :class:`InputError` naming the
+variable and the value.
+
+When the environment variable ``SUSPENSION_INPUT_LOG`` names a file, every input a kernel
+uses is appended to it, one JSON record a line: each setting read (``{"setting": name,
+"value": ...}``) and each bench file loaded, with the SHA-256 of the bytes read (``{"file":
+path, "sha256": ...}``). The book's Sphinx extension (``book/_ext/book_build.py``) sets it
+for each notebook it executes, and re-executes a notebook when one of its records no
+longer holds (:func:`changed`).
+"""
+
+import dataclasses
+import hashlib
+import json
+import math
+import os
+import pathlib
+
+from . import comfort, paper, scenario
+
+__all__ = [
+    "LOG_VARIABLE",
+    "ROOT",
+    "SETTINGS",
+    "InputError",
+    "Inputs",
+    "Setting",
+    "Source",
+    "bench_files",
+    "changed",
+    "current",
+    "describe",
+    "record_file",
+    "resolve",
+    "sha256",
+    "warn",
+]
+
+#: The project folder: relative paths of inputs are taken from here.
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+#: The environment variable naming the file that records the inputs a kernel uses.
+LOG_VARIABLE = "SUSPENSION_INPUT_LOG"
+#: The descriptor whose checksums identify the committed (reconstructed) bench files.
+DATAPACKAGE = ROOT / "data" / "datapackage.json"
+
+#: The ISO 8608 road classes, as :mod:`suspension.comfort` knows them.
+ROAD_CLASSES = tuple(comfort.ROAD_CLASSES)
+
+
+class InputError(ValueError):
+    """An input of the book (an environment variable or its configured value) is unusable."""
+
+
+def _path(text, variable):
+    path = pathlib.Path(text).expanduser()
+    path = (ROOT / path if not path.is_absolute() else path).resolve()
+    if not path.is_file():
+        what = "is a directory, not a file" if path.is_dir() else "no such file"
+        raise InputError(f"{variable}={text}: {what} ({path}; a relative path is taken from {ROOT})")
+    return path
+
+
+def _number(text, variable, low=None, high=None, low_open=True, integer=False):
+    try:
+        value = int(text) if integer else float(text)
+    except (TypeError, ValueError):
+        kind = "a whole number" if integer else "a number"
+        raise InputError(f"{variable}={text!r}: not {kind}") from None
+    if not math.isfinite(value):
+        raise InputError(f"{variable}={text!r}: not a finite number")
+    if low is not None and (value <= low if low_open else value < low):
+        raise InputError(f"{variable}={text!r}: must be {'>' if low_open else '>='} {low:g}")
+    if high is not None and value > high:
+        raise InputError(f"{variable}={text!r}: must be <= {high:g}")
+    return value
+
+
+def _masses(text, variable):
+    items = [item.strip() for item in str(text).split(",")]
+    if not all(items):
+        raise InputError(f"{variable}={text!r}: give masses in kg separated by commas, such as '30,40,50'")
+    return tuple(_number(item, f"{variable} (item {i + 1})", low=0) for i, item in enumerate(items))
+
+
+def _roads(text, variable):
+    items = [item.strip().upper() for item in str(text).split(",")]
+    bad = [item for item in items if item not in ROAD_CLASSES]
+    if bad or not items:
+        raise InputError(f"{variable}={text!r}: road classes are ISO 8608 letters A to H, such as 'A,B,C'")
+    return tuple(items)
+
+
+@dataclasses.dataclass(frozen=True)
+class Setting:
+    """One input: its name, its environment variable, its configured value and its parser."""
+
+    name: str
+    variable: str
+    configured: object
+    parse: object
+    doc: str
+
+    def resolve(self, environ=None):
+        """The value in force: the environment variable if it is set, else the configured value."""
+        environ = os.environ if environ is None else environ
+        text = environ.get(self.variable)
+        if text is None:
+            text, variable = self.configured, f"{self.variable} (not set; configured value)"
+        elif not text.strip():
+            raise InputError(
+                f"{self.variable} is set but empty: unset it to use the configured value "
+                f"{self.configured!r}, or give {self.doc}"
+            )
+        else:
+            variable = self.variable
+        return self.parse(text if isinstance(text, str) else _text(text), variable)
+
+
+def _text(value):
+    return ",".join(f"{v:g}" if isinstance(v, float) else str(v) for v in value) if isinstance(value, tuple) else value
+
+
+def _between(low, high, **kw):
+    return lambda text, variable: _number(text, variable, low=low, high=high, **kw)
+
+
+#: Every input, in the order of the table above.
+SETTINGS = (
+    Setting("spring_csv", "SUSPENSION_SPRING_CSV", "data/spring_test.csv", _path, "a path to a spring test CSV"),
+    Setting("damper_csv", "SUSPENSION_DAMPER_CSV", "data/damper_test.csv", _path, "a path to a damper test CSV"),
+    Setting("masses", "SUSPENSION_MASSES", paper.FIG4_MASSES, _masses, "masses in kg, such as '30,40,50'"),
+    Setting("zeta", "SUSPENSION_ZETA", paper.FIG5_ZETA, _between(0, None), "a damping ratio, such as 0.25"),
+    Setting("x0", "SUSPENSION_X0", paper.X0, _between(None, None), "an initial displacement in m"),
+    Setting("v0", "SUSPENSION_V0", paper.V0, _between(None, None), "an initial velocity in m/s"),
+    Setting("machine_mass", "SUSPENSION_MACHINE_MASS", scenario.MACHINE_MASS, _between(0, None), "a mass in kg"),
+    Setting("rider_mass", "SUSPENSION_RIDER_MASS", scenario.RIDER_MASS, _between(0, None, low_open=False), "kg"),
+    Setting("rear_share", "SUSPENSION_REAR_SHARE", scenario.REAR_SHARE, _between(0, 1), "a share in (0, 1]"),
+    Setting(
+        "unsprung_mass",
+        "SUSPENSION_UNSPRUNG_MASS",
+        scenario.REAR_UNSPRUNG_MASS,
+        _between(0, None, low_open=False),
+        "a mass in kg",
+    ),
+    Setting(
+        "rear_shocks",
+        "SUSPENSION_REAR_SHOCKS",
+        scenario.REAR_SHOCKS,
+        lambda text, variable: int(_number(text, variable, low=0, integer=True)),
+        "a whole number of shocks, such as 2",
+    ),
+    Setting("speed_kmh", "SUSPENSION_SPEED_KMH", scenario.SPEED_KMH, _between(0, None), "a speed in km/h"),
+    Setting("roads", "SUSPENSION_ROADS", scenario.ROAD_CLASSES, _roads, "ISO 8608 classes, such as 'A,B,C'"),
+    Setting(
+        "seed",
+        "SUSPENSION_SEED",
+        scenario.SEED,
+        lambda text, variable: int(_number(text, variable, low=0, low_open=False, integer=True)),
+        "a whole number",
+    ),
+)
+_BY_NAME = {setting.name: setting for setting in SETTINGS}
+
+
+def _jsonable(value):
+    if isinstance(value, pathlib.Path):
+        return str(value)
+    if isinstance(value, tuple):
+        return [_jsonable(v) for v in value]
+    return value
+
+
+def _log(record):
+    target = os.environ.get(LOG_VARIABLE)
+    if target:
+        with open(target, "a", encoding="utf-8") as log:
+            log.write(json.dumps(record, sort_keys=True) + "\n")
+
+
+def record_file(path, digest):
+    """Record that a bench file was read, with the SHA-256 of its bytes (see the module notes)."""
+    _log({"file": str(pathlib.Path(path).resolve()), "sha256": digest})
+
+
+def warn(message):
+    """Record a warning about the data, for the build log; the notebook shows it in the book too.
+
+    Returns
+    -------
+    str
+        ``message``, so that a notebook can show what it records.
+    """
+    _log({"warning": str(message)})
+    return str(message)
+
+
+def sha256(path):
+    """The SHA-256 of a file's bytes, as hex."""
+    return hashlib.sha256(pathlib.Path(path).read_bytes()).hexdigest()
+
+
+class Inputs:
+    """The inputs in force, read as attributes (``inputs.current().spring_csv``).
+
+    Each attribute read is recorded (see the module notes), so that the book knows which
+    notebook uses which input. ``mass_per_shock`` and ``speed`` are derived from the scenario.
+    """
+
+    def __init__(self, values):
+        self._values = dict(values)
+
+    def __getattr__(self, name):
+        try:
+            value = self.__dict__["_values"][name]
+        except KeyError:
+            raise AttributeError(f"no input named {name!r}; the inputs are {', '.join(_BY_NAME)}") from None
+        _log({"setting": name, "value": _jsonable(value)})
+        return value
+
+    def __repr__(self):
+        return "Inputs(" + ", ".join(f"{k}={v!r}" for k, v in self._values.items()) + ")"
+
+    @property
+    def speed(self):
+        """The riding speed in m/s."""
+        return self.speed_kmh / 3.6
+
+    @property
+    def mass_per_shock(self):
+        """Sprung mass carried by one rear shock (kg): the rear weight less the unsprung mass, shared."""
+        total = (self.machine_mass + self.rider_mass) * self.rear_share - self.unsprung_mass
+        if not total > 0:
+            raise InputError(
+                f"the scenario leaves no sprung mass on the rear shocks: ({self.machine_mass:g} + "
+                f"{self.rider_mass:g}) kg x {self.rear_share:g} - {self.unsprung_mass:g} kg = {total:g} kg"
+            )
+        return total / self.rear_shocks
+
+
+def resolve(name, environ=None):
+    """The value in force of one input (see the table of the module notes)."""
+    return _BY_NAME[name].resolve(environ)
+
+
+def current(environ=None):
+    """Every input in force, the environment over the configuration.
+
+    Raises
+    ------
+    InputError
+        If a variable is set but empty, names no file, or holds a bad value.
+
+    Examples
+    --------
+    >>> inputs = current({})
+    >>> inputs.spring_csv.relative_to(ROOT).as_posix(), inputs.masses, inputs.mass_per_shock
+    ('data/spring_test.csv', (30.0, 40.0, 50.0), 43.5)
+    >>> current({"SUSPENSION_ZETA": "-1"})
+    Traceback (most recent call last):
+    ...
+    suspension.inputs.InputError: SUSPENSION_ZETA='-1': must be > 0
+    """
+    return Inputs({setting.name: setting.resolve(environ) for setting in SETTINGS})
+
+
+def changed(records, environ=None):
+    """The records of an input log that no longer hold: a setting with another value, a file edited.
+
+    Parameters
+    ----------
+    records : iterable of dict
+        Records as written to the log (see the module notes).
+
+    Returns
+    -------
+    list of str
+        One reason per record that no longer holds; empty if every input is as recorded.
+    """
+    reasons = []
+    for record in records:
+        if "setting" in record:
+            try:
+                now = _jsonable(resolve(record["setting"], environ))
+            except InputError as err:
+                now = f"unusable ({err})"
+            if now != record["value"]:
+                reasons.append(f"{_BY_NAME[record['setting']].variable}: {record['value']!r} -> {now!r}")
+        elif "file" in record:
+            path = pathlib.Path(record["file"])
+            now = sha256(path) if path.is_file() else None
+            if now != record["sha256"]:
+                reasons.append(f"{path}: {'edited' if now else 'removed'}")
+    return reasons
+
+
+@dataclasses.dataclass(frozen=True)
+class Source:
+    """Where a bench file comes from: the committed reconstruction, or other data.
+
+    Attributes
+    ----------
+    path : pathlib.Path
+    sha256 : str
+    reconstruction : bool
+        True when the file's SHA-256 is that of a file of ``data/datapackage.json``.
+    name : str
+        How the book names the file: its path relative to the project folder when inside it,
+        else its full path.
+    """
+
+    path: pathlib.Path
+    sha256: str
+    reconstruction: bool
+    name: str
+
+    @property
+    def label(self):
+        """A phrase naming the file for captions and legends (Markdown)."""
+        if self.reconstruction:
+            return f"`{self.name}`, a reconstruction, not the paper's measurements"
+        return f"`{self.name}`"
+
+
+def describe(path):
+    """Describe a bench file: its name, its checksum and whether it is the committed reconstruction.
+
+    The decision is by checksum: a file is the reconstruction when its SHA-256 equals the hash
+    that ``data/datapackage.json`` records for one of its resources, wherever the file lies.
+
+    Examples
+    --------
+    >>> describe(ROOT / "data" / "spring_test.csv").reconstruction
+    True
+    """
+    path = pathlib.Path(path).resolve()
+    digest = sha256(path)
+    hashes = {r.get("hash", "") for r in json.loads(DATAPACKAGE.read_text())["resources"]}
+    try:
+        name = path.relative_to(ROOT).as_posix()
+    except ValueError:
+        name = str(path)
+    return Source(path, digest, f"sha256:{digest}" in hashes, name)
+
+
+def bench_files(spring, damper):
+    """How the book names the two bench files of a result: a phrase and a sentence (Markdown).
+
+    Parameters
+    ----------
+    spring, damper : Source
+        From :func:`describe`.
+
+    Returns
+    -------
+    phrase, sentence : str
+        The phrase names the files, for captions; the sentence says where the data come from,
+        and calls them a reconstruction only when both files are the committed ones.
+
+    Examples
+    --------
+    >>> phrase, _ = bench_files(describe(ROOT / "data/spring_test.csv"), describe(ROOT / "data/damper_test.csv"))
+    >>> phrase
+    "`data/spring_test.csv` and `data/damper_test.csv`, a reconstruction, not the paper's measurements"
+    """
+    if spring.reconstruction and damper.reconstruction:
+        files = f"`{spring.name}` and `{damper.name}`"
+        return (
+            f"{files}, a reconstruction, not the paper's measurements",
+            f"The bench files, {files}, are a **reconstruction**, not the paper's measurements "
+            "(see {doc}`../book/data`).",
+        )
+    return (
+        f"spring test {spring.label}; absorber test {damper.label}",
+        f"The spring test is read from {spring.label}; the absorber test from {damper.label}.",
+    )

@@ -1,0 +1,184 @@
+"""The inputs of the book: one place, the environment over the configuration, tracked by content."""
+
+import json
+import os
+import pathlib
+import shutil
+
+import pytest
+
+from suspension import inputs, paper, scenario
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+SPRING = ROOT / "data" / "spring_test.csv"
+DAMPER = ROOT / "data" / "damper_test.csv"
+
+
+def test_configured_values_are_the_papers_and_the_scenarios():
+    now = inputs.current({})
+    assert now.spring_csv == SPRING and now.damper_csv == DAMPER
+    assert now.masses == paper.FIG4_MASSES and now.zeta == paper.FIG5_ZETA
+    assert (now.x0, now.v0) == (paper.X0, paper.V0)
+    assert now.speed_kmh == scenario.SPEED_KMH and now.roads == scenario.ROAD_CLASSES
+    assert now.rear_shocks == scenario.REAR_SHOCKS and now.seed == scenario.SEED
+    # (100 + 70) kg x 0.6 - 15 kg, over two shocks
+    assert now.mass_per_shock == pytest.approx(43.5, rel=1e-15)
+    assert now.speed == pytest.approx(50 / 3.6, rel=1e-15)
+
+
+def test_the_environment_overrides_every_setting(tmp_path):
+    spring = tmp_path / "mine.csv"
+    spring.write_text("force_N,displacement_m\n")
+    environ = {
+        "SUSPENSION_SPRING_CSV": str(spring),
+        "SUSPENSION_MASSES": "35, 45",
+        "SUSPENSION_ZETA": "0.3",
+        "SUSPENSION_X0": "0.05",
+        "SUSPENSION_V0": "-0.2",
+        "SUSPENSION_MACHINE_MASS": "150",
+        "SUSPENSION_RIDER_MASS": "0",
+        "SUSPENSION_REAR_SHARE": "1",
+        "SUSPENSION_UNSPRUNG_MASS": "20",
+        "SUSPENSION_REAR_SHOCKS": "1",
+        "SUSPENSION_SPEED_KMH": "72",
+        "SUSPENSION_ROADS": "d,E",
+        "SUSPENSION_SEED": "7",
+    }
+    now = inputs.current(environ)
+    assert now.spring_csv == spring.resolve() and now.damper_csv == DAMPER
+    assert now.masses == (35.0, 45.0) and now.zeta == 0.3 and (now.x0, now.v0) == (0.05, -0.2)
+    assert now.mass_per_shock == 130.0 and now.speed == 20.0
+    assert now.roads == ("D", "E") and now.seed == 7 and now.rear_shocks == 1
+    assert {s.variable for s in inputs.SETTINGS} == set(environ) | {"SUSPENSION_DAMPER_CSV"}
+
+
+def test_a_relative_path_is_taken_from_the_project_folder_wherever_python_runs(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "data").mkdir()
+    (tmp_path / "data" / "spring_test.csv").write_text("not the project's\n")
+    assert inputs.resolve("spring_csv", {"SUSPENSION_SPRING_CSV": "data/spring_test.csv"}) == SPRING
+    assert inputs.resolve("spring_csv", {"SUSPENSION_SPRING_CSV": "./data/../data/spring_test.csv"}) == SPRING
+
+
+@pytest.mark.parametrize(
+    ("variable", "value", "message"),
+    [
+        ("SUSPENSION_SPRING_CSV", "", "SUSPENSION_SPRING_CSV is set but empty"),
+        ("SUSPENSION_DAMPER_CSV", "  ", "SUSPENSION_DAMPER_CSV is set but empty"),
+        ("SUSPENSION_SPRING_CSV", "no/such.csv", "SUSPENSION_SPRING_CSV=no/such.csv: no such file"),
+        ("SUSPENSION_DAMPER_CSV", "data", "SUSPENSION_DAMPER_CSV=data: is a directory"),
+        ("SUSPENSION_MASSES", "30,,50", "SUSPENSION_MASSES='30,,50': give masses in kg"),
+        ("SUSPENSION_MASSES", "30,-4", r"SUSPENSION_MASSES \(item 2\)='-4': must be > 0"),
+        ("SUSPENSION_ZETA", "0", "SUSPENSION_ZETA='0': must be > 0"),
+        ("SUSPENSION_X0", "abc", "SUSPENSION_X0='abc': not a number"),
+        ("SUSPENSION_V0", "nan", "SUSPENSION_V0='nan': not a finite number"),
+        ("SUSPENSION_REAR_SHARE", "1.5", "SUSPENSION_REAR_SHARE='1.5': must be <= 1"),
+        ("SUSPENSION_REAR_SHOCKS", "1.5", "SUSPENSION_REAR_SHOCKS='1.5': not a whole number"),
+        ("SUSPENSION_ROADS", "A,Z", "SUSPENSION_ROADS='A,Z': road classes are ISO 8608 letters"),
+        ("SUSPENSION_SEED", "-1", "SUSPENSION_SEED='-1': must be >= 0"),
+    ],
+)
+def test_a_bad_input_names_its_variable_and_value(variable, value, message):
+    with pytest.raises(inputs.InputError, match=message):
+        inputs.current({variable: value})
+
+
+def test_a_scenario_without_sprung_mass_is_refused():
+    now = inputs.current({"SUSPENSION_MACHINE_MASS": "10", "SUSPENSION_RIDER_MASS": "0"})
+    with pytest.raises(inputs.InputError, match=r"no sprung mass on the rear shocks: \(10 \+ 0\) kg x 0.6 - 15 kg"):
+        _ = now.mass_per_shock
+
+
+def _log(tmp_path, monkeypatch):
+    log = tmp_path / "inputs.jsonl"
+    monkeypatch.setenv(inputs.LOG_VARIABLE, str(log))
+    return log
+
+
+def _records(log):
+    return [json.loads(line) for line in log.read_text().splitlines()]
+
+
+def test_only_the_inputs_read_are_recorded(tmp_path, monkeypatch):
+    log = _log(tmp_path, monkeypatch)
+    now = inputs.current({})
+    assert not log.exists()  # resolving records nothing
+    _ = now.spring_csv, now.masses
+    assert _records(log) == [
+        {"setting": "spring_csv", "value": str(SPRING)},
+        {"setting": "masses", "value": [30.0, 40.0, 50.0]},
+    ]
+
+
+def test_a_loaded_file_is_recorded_with_its_checksum(tmp_path, monkeypatch):
+    from suspension.data import load_spring_test
+
+    log = _log(tmp_path, monkeypatch)
+    load_spring_test(SPRING)
+    assert _records(log) == [{"file": str(SPRING), "sha256": inputs.sha256(SPRING)}]
+
+
+def test_without_the_log_variable_nothing_is_written(tmp_path, monkeypatch):
+    monkeypatch.delenv(inputs.LOG_VARIABLE, raising=False)
+    monkeypatch.chdir(tmp_path)
+    _ = inputs.current({}).spring_csv
+    inputs.record_file(SPRING, "0" * 64)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_changed_reports_a_switch_an_edit_a_removal_and_nothing_else(tmp_path):
+    mine = tmp_path / "mine.csv"
+    shutil.copy(SPRING, mine)
+    records = [
+        {"setting": "spring_csv", "value": str(SPRING)},
+        {"setting": "masses", "value": [30.0, 40.0, 50.0]},
+        {"file": str(mine), "sha256": inputs.sha256(mine)},
+    ]
+    assert inputs.changed(records, {}) == []
+    switched = inputs.changed(records, {"SUSPENSION_SPRING_CSV": str(mine)})
+    assert switched == [f"SUSPENSION_SPRING_CSV: {str(SPRING)!r} -> {str(mine.resolve())!r}"]
+    assert inputs.changed(records, {"SUSPENSION_MASSES": "30,40"}) == [
+        "SUSPENSION_MASSES: [30.0, 40.0, 50.0] -> [30.0, 40.0]"
+    ]
+    mine.write_text(mine.read_text().replace("\n150,", "\n151,"))
+    assert inputs.changed(records, {}) == [f"{mine}: edited"]
+    mine.unlink()
+    assert inputs.changed(records, {}) == [f"{mine}: removed"]
+    unusable = inputs.changed(records[:1], {"SUSPENSION_SPRING_CSV": ""})
+    assert len(unusable) == 1 and "unusable" in unusable[0]
+
+
+def test_a_warning_is_recorded_and_returned(tmp_path, monkeypatch):
+    log = _log(tmp_path, monkeypatch)
+    assert inputs.warn("k = 20 N/m") == "k = 20 N/m"
+    assert _records(log) == [{"warning": "k = 20 N/m"}]
+
+
+def test_the_committed_files_are_known_by_their_checksum_wherever_they_lie(tmp_path):
+    copy = tmp_path / "renamed.csv"
+    shutil.copy(DAMPER, copy)
+    committed, moved = inputs.describe(DAMPER), inputs.describe(copy)
+    assert committed.reconstruction and committed.name == "data/damper_test.csv"
+    assert "a reconstruction" in committed.label
+    assert moved.reconstruction and moved.name == str(copy.resolve())
+    copy.write_bytes(copy.read_bytes() + b"\n")  # a blank line at the end: the same data, another file
+    edited = inputs.describe(copy)
+    assert not edited.reconstruction
+    assert edited.label == f"`{copy.resolve()}`"
+    assert edited.sha256 != committed.sha256 == inputs.sha256(DAMPER)
+
+
+def test_the_notebooks_take_their_inputs_from_one_place():
+    """No notebook reads a path or an input constant of its own: every one goes through inputs.current()."""
+    for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        source = "\n".join("".join(c["source"]) for c in json.loads(path.read_text())["cells"])
+        for stale in ("paper.SPRING_CSV", "paper.DAMPER_CSV", "scenario.", "data/spring_test", "data/damper_test"):
+            assert stale not in source, f"{path.name} uses {stale}"
+        if "load_spring_test(" in source or "load_damper_test(" in source:
+            assert "inputs.current()" in source, path.name
+
+
+def test_the_environment_is_not_changed_by_resolving():
+    before = dict(os.environ)
+    inputs.current()
+    assert dict(os.environ) == before

@@ -5,25 +5,75 @@ Two schemas, described in ``data/datapackage.json``:
 * spring test: ``force_N`` (N, >= 0), ``displacement_m`` (m, >= 0);
 * damper test: ``stroke`` (``rebound`` or ``compression``), ``velocity_m_per_s``
   (m/s) and ``force_N`` (N). Compression is negative: a compression row has
-  velocity < 0 and force <= 0, a rebound row velocity > 0 and force >= 0.
+  velocity < 0 and force <= 0, a rebound row velocity > 0 and force >= 0. The
+  rebound stroke is required (the paper's c is its slope); the compression
+  stroke may be left out.
 
 Files are comma-separated UTF-8 with a header row and ``.`` as the decimal
-separator. A byte-order mark, CRLF line ends, blanks around cells and trailing
-blank lines are accepted; extra columns are kept but not checked. Anything else
-raises :class:`DataError`, naming the file and, where there is one, the row
-and column of the bad value. Rows are counted as a spreadsheet does: the
-header is row 1, the first data row is row 2.
+separator. A byte-order mark, CRLF (or CR) line ends, blanks around cells,
+quoted cells and trailing blank lines are accepted; extra columns are kept (as
+text) but not checked. Anything else raises :class:`DataError`, naming the file
+and, where there is one, the row and column of the bad value: a blank row
+inside the data, a row whose cell count is not the header's, a cell that is
+not a finite number (``nan``, ``inf``, or a number such as ``1e400`` that
+overflows), or a decimal comma. A decimal comma shows as a quoted cell
+(``"0,049"``), as a row with more cells than the header, or, when an unchecked
+column follows the number's, as an integer followed by digits with a leading
+zero (``150,0,049`` under ``force_N,displacement_m,note``; see
+``_check_split_numbers``). Rows are counted as a spreadsheet does: the header
+is row 1, the first data row is row 2. Of several bad cells, the first (in the
+order of the columns, then of the rows) is named.
+
+Units. A number column is named ``<quantity>_<unit>``; the units accepted are
+those of :data:`UNITS`:
+
+* force: ``N``, ``kN``, ``daN``, ``kgf``, ``lbf``;
+* displacement: ``m``, ``cm``, ``mm``, ``in``;
+* velocity: ``m_per_s``, ``cm_per_s``, ``mm_per_s``, ``in_per_s``, where
+  ``/`` may be written for ``_per_`` (``velocity_mm/s``).
+
+Units are case-sensitive (``mm``, not ``MM``). A column in another unit than
+the SI one is converted (its values multiplied by the factor of :data:`UNITS`)
+and renamed to the SI name, so the loaders always return ``force_N`` and
+``displacement_m`` (spring) or ``stroke``, ``velocity_m_per_s`` and
+``force_N`` (damper). ``frame.attrs`` records the read:
+
+* ``"path"``: the file, as given;
+* ``"sha256"``: the SHA-256 of the bytes read, as hex;
+* ``"conversions"``: one ``(original column, SI column, factor)`` tuple per
+  column not already named in SI, in the order of the file (empty if none).
+
+After a successful load the file and its SHA-256 are passed to
+:func:`suspension.inputs.record_file`. :func:`plausibility` flags numbers that
+look like a unit mistake (millimetres under a metre header, for instance).
 """
 
 import csv
+import dataclasses
 import difflib
+import hashlib
+import io
 import pathlib
 import re
+import warnings
 
 import numpy as np
 import pandas as pd
 
-__all__ = ["MIN_ROWS", "STROKES", "DataError", "load_damper_test", "load_spring_test"]
+from . import inputs
+
+__all__ = [
+    "MIN_ROWS",
+    "STROKES",
+    "UNITS",
+    "SPRING_RATE_RANGE",
+    "MAX_DEFLECTION",
+    "MAX_PISTON_SPEED",
+    "DataError",
+    "load_damper_test",
+    "load_spring_test",
+    "plausibility",
+]
 
 #: The fewest data rows (per stroke, for the damper) that a line fit with a
 #: standard error needs: two parameters and at least one residual degree of freedom.
@@ -32,9 +82,37 @@ MIN_ROWS = 3
 #: The allowed values of the ``stroke`` column.
 STROKES = ("rebound", "compression")
 
-_NUMBER = re.compile(r"[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?")
+#: The units of each quantity, with the factor that converts a value to SI; the SI unit comes first.
+#: The factors are the definitions: kgf with standard gravity (9.80665 m/s^2), lbf as 0.45359237 kg under
+#: standard gravity, the inch as 0.0254 m.
+UNITS = {
+    "force": {"N": 1.0, "kN": 1e3, "daN": 10.0, "kgf": 9.80665, "lbf": 4.4482216152605},
+    "displacement": {"m": 1.0, "cm": 1e-2, "mm": 1e-3, "in": 0.0254},
+    "velocity": {"m_per_s": 1.0, "cm_per_s": 1e-2, "mm_per_s": 1e-3, "in_per_s": 0.0254},
+}
+
+# Plausible ranges, beyond which a number most likely carries a unit mistake (see plausibility()).
+#: Spring rates of vehicle suspension springs (N/m), from a soft seat spring to a stiff truck spring.
+SPRING_RATE_RANGE = (1e3, 1e6)
+#: The longest plausible spring deflection (m): no vehicle suspension travels this far.
+MAX_DEFLECTION = 0.5
+#: The highest plausible piston speed (m/s): dampers are tested up to a few m/s.
+MAX_PISTON_SPEED = 10.0
+
+_NUMBER = re.compile(r"[+-]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][+-]?[0-9]+)?")  # ASCII digits only
 _DECIMAL_COMMA = re.compile(r"[+-]?\d+,\d+")
 _NOT_FINITE = re.compile(r"[+-]?(nan|inf|infinity)", re.IGNORECASE)
+# A character that no number of _NUMBER has. A cell free of them that float() parses matches _NUMBER: float()
+# accepts more (blanks, '_' between digits, 'inf', 'nan', non-ASCII digits), but only with other characters.
+_NOT_A_NUMBER_CHAR = re.compile(r"[^0-9eE.+-]")
+
+# Bytes that a blank row may start with: ASCII blanks and the separator (a row of blanks and commas is blank);
+# a row may also start with a non-ASCII blank, whose first byte is 0x80 or above.
+_BLANK_START = b" \t\x0b\x0c\x1c\x1d\x1e\x1f,"
+# The ASCII blanks that str.strip() removes from a cell; an ASCII file without them needs no stripping.
+_ASCII_BLANKS = " \t\x0b\x0c\x1c\x1d\x1e\x1f"
+# A cell added to each row of a file with quotes, to count its cells (see _cells_by_quoted_scan).
+_SENTINEL = "\x01end"
 
 
 # The sign convention (compression negative): what each stroke allows in each column, and why.
@@ -56,8 +134,103 @@ class DataError(ValueError):
     """A bench-data file is missing, malformed or physically inconsistent."""
 
 
-def _read_rows(path):
-    """Return (header, rows) of a CSV file, each row a (row number, cells) pair."""
+# --- reading the cells --------------------------------------------------------------------------
+
+
+def _count_message(path, row, n, header):
+    hint = " (a decimal comma splits a number into two cells: write '.' for decimals)" if n > len(header) else ""
+    return f"{path}, row {row}: {n} cells, but the header has {len(header)}{hint}"
+
+
+def _stripped(cells, body):
+    """The cells without the blanks around them (only a file with blanks, or non-ASCII text, has some)."""
+    if body.isascii() and not any(blank in body for blank in _ASCII_BLANKS):
+        return cells
+    return cells.apply(lambda column: column.str.strip())
+
+
+def _cells_by_scan(path, header, body):
+    """The cells of the data rows of a file without quotes, where every comma separates two cells.
+
+    numpy finds the commas and line ends in the bytes, which gives each row's cell count; pandas then splits
+    the rows into cells of text.
+    """
+    buf = np.frombuffer(body.encode("utf-8"), dtype=np.uint8)
+    ends = np.flatnonzero(buf == ord("\n"))
+    starts, stops = np.concatenate([[0], ends + 1]), np.concatenate([ends, [len(buf)]])
+    commas = np.flatnonzero(buf == ord(","))
+    counts = np.searchsorted(commas, stops) - np.searchsorted(commas, starts) + 1
+    wrong = np.flatnonzero(counts != len(header))
+    last = wrong[0] if len(wrong) else len(counts) - 1  # the rows to check for blanks: up to the first bad count
+    # A blank row is empty or starts with a blank or a comma; the few candidates are checked one by one.
+    first = buf[np.minimum(starts, len(buf) - 1)]
+    maybe_blank = (starts == stops) | np.isin(first, list(_BLANK_START)) | (first >= 0x80)
+    for i in np.flatnonzero(maybe_blank[: last + 1]):
+        line = buf[starts[i] : stops[i]].tobytes().decode("utf-8")
+        if not any(cell.strip() for cell in line.split(",")):
+            raise DataError(f"{path}, row {i + 2}: blank row inside the data")
+    if len(wrong):
+        raise DataError(_count_message(path, int(wrong[0]) + 2, int(counts[wrong[0]]), header))
+    cells = pd.read_csv(
+        io.StringIO(body),
+        header=None,
+        names=range(len(header)),
+        dtype=str,
+        na_filter=False,
+        skip_blank_lines=False,
+        quoting=csv.QUOTE_NONE,
+        engine="c",
+    )
+    return _stripped(cells, body)
+
+
+def _cells_by_quoted_scan(path, header, body):
+    """The cells of the data rows of a file with quotes, split by pandas; None if a row's count may be wrong.
+
+    pandas pads a short row with empty cells, so a sentinel cell is first added at the end of each line: when
+    every row has the header's count, it lands in the column after the last, and there are as many rows as
+    lines (a line end inside quotes merges two lines). Otherwise the csv module is left to find the bad row.
+    """
+    if _SENTINEL in body:
+        return None
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", pd.errors.ParserWarning)  # warns if the first row has too many cells
+            cells = pd.read_csv(
+                io.StringIO(body.replace("\n", f",{_SENTINEL}\n") + f",{_SENTINEL}"),
+                header=None,
+                names=range(len(header) + 1),
+                index_col=False,
+                dtype=str,
+                na_filter=False,
+                skip_blank_lines=False,
+                engine="c",
+            )
+    except (pd.errors.ParserError, pd.errors.ParserWarning):  # a row with too many cells
+        return None
+    if len(cells) != body.count("\n") + 1 or not (cells.pop(len(header)) == _SENTINEL).all():
+        return None
+    cells = _stripped(cells, body)
+    blank = np.flatnonzero((cells == "").all(axis=1))
+    if len(blank):
+        raise DataError(f"{path}, row {blank[0] + 2}: blank row inside the data")
+    return cells
+
+
+def _cells_by_csv(path, header, body):
+    """The cells of the data rows, parsed one row at a time by :mod:`csv` (slow, but exact, for any file)."""
+    rows = []
+    for number, cells in enumerate(csv.reader(body.split("\n")), start=2):
+        if not any(cell.strip() for cell in cells):
+            raise DataError(f"{path}, row {number}: blank row inside the data")
+        if len(cells) != len(header):
+            raise DataError(_count_message(path, number, len(cells), header))
+        rows.append([cell.strip() for cell in cells])
+    return pd.DataFrame(rows, dtype=str)
+
+
+def _read_cells(path):
+    """Return (header, cells, sha256) of a CSV file; cells is a frame of stripped text indexed by row number."""
     path = pathlib.Path(path)
     try:
         raw = path.read_bytes()
@@ -69,51 +242,108 @@ def _read_rows(path):
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as err:
         raise DataError(f"{path}: not UTF-8 text (byte {err.start}: {raw[err.start : err.start + 1]!r})") from None
-    lines = text.splitlines()
-    while lines and not lines[-1].strip():
-        lines.pop()
-    if not lines:
+    text = text.rstrip()  # trailing blank lines
+    if not text:
         raise DataError(f"{path}: file is empty")
-    parsed = list(csv.reader(lines))
-    header = [name.strip() for name in parsed[0]]
-    if ";" in lines[0] and "," not in lines[0]:
+    if "\r" in text:
+        text = text.replace("\r\n", "\n").replace("\r", "\n")
+    first, _, body = text.partition("\n")
+    if ";" in first and "," not in first:
         raise DataError(
-            f"{path}, row 1: the header {lines[0]!r} is separated by ';'; the files are comma-separated, "
+            f"{path}, row 1: the header {first!r} is separated by ';'; the files are comma-separated, "
             "with '.' as the decimal separator"
         )
-    rows = []
-    for number, cells in enumerate(parsed[1:], start=2):
-        if not any(cell.strip() for cell in cells):
-            raise DataError(f"{path}, row {number}: blank row inside the data")
-        if len(cells) != len(header):
-            hint = (
-                " (a decimal comma splits a number into two cells: write '.' for decimals)"
-                if len(cells) > len(header)
-                else ""
-            )
-            raise DataError(f"{path}, row {number}: {len(cells)} cells, but the header has {len(header)}{hint}")
-        rows.append((number, [cell.strip() for cell in cells]))
-    if not rows:
+    parsed = list(csv.reader([first, ""]))  # a quote left open in the header swallows the next line
+    if len(parsed) == 1:
+        raise DataError(f"{path}, row 1: the header {first!r} opens a '\"' that it does not close")
+    header = [name.strip() for name in parsed[0]]
+    if not body:
         raise DataError(f"{path}: has a header but no data rows")
-    return header, rows
+    if '"' not in body:
+        cells = _cells_by_scan(path, header, body)
+    else:
+        cells = _cells_by_quoted_scan(path, header, body)
+        if cells is None:
+            cells = _cells_by_csv(path, header, body)
+    cells.index = pd.Index(np.arange(2, len(cells) + 2), name="row")
+    return header, cells, hashlib.sha256(raw).hexdigest()
 
 
-def _require_columns(path, header, required):
+# --- the columns --------------------------------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class _Column:
+    """A number column of the file: where it is, its name and unit in the file, and its SI name."""
+
+    position: int
+    name: str
+    unit: str
+    factor: float
+    si: str
+
+
+def _find_columns(path, header, quantities, text=()):
+    """Find the column of each quantity (and each text column) in the header.
+
+    Returns ``{quantity: _Column}``; raises if a column is duplicated, missing, of an unknown unit, or if two
+    columns hold the same quantity.
+    """
     duplicated = sorted({name for name in header if header.count(name) > 1})
     if duplicated:
         raise DataError(f"{path}, row 1: column {duplicated[0]!r} appears more than once")
-    for name in required:
+    found = {}
+    for position, name in enumerate(header):
+        quantity, _, unit = name.partition("_")
+        if quantity not in quantities:
+            continue
+        units = UNITS[quantity]
+        si = f"{quantity}_{next(iter(units))}"
+        unit = unit.replace("/", "_per_")
+        if unit not in units:
+            what = f"{unit!r} is not a unit of {quantity}" if unit else "no unit"
+            same = [u for u in units if u.lower() == unit.lower()]
+            if same:
+                what += f" (units are case-sensitive: {same[0]!r}?)"
+            accepted = ", ".join(units) + (" ('/' may be written for '_per_')" if quantity == "velocity" else "")
+            raise DataError(f"{path}, row 1, column {name}: {what}; the accepted units are {accepted}, as in {si!r}")
+        if quantity in found:
+            raise DataError(
+                f"{path}, row 1: columns {found[quantity].name!r} and {name!r} both hold the {quantity}; keep one"
+            )
+        found[quantity] = _Column(position, name, unit, units[unit], si)
+    found_names = ", ".join(repr(h) for h in header)
+    for name in text:
         if name not in header:
             close = difflib.get_close_matches(name, header, n=1, cutoff=0.6)
             hint = f"; is {close[0]!r} meant to be {name!r}?" if close else ""
-            found = ", ".join(repr(h) for h in header)
-            raise DataError(f"{path}, row 1: missing column {name!r} (found {found}){hint}")
+            raise DataError(f"{path}, row 1: missing column {name!r} (found {found_names}){hint}")
+    for quantity in quantities:
+        if quantity not in found:
+            # The hint compares each other header with every accepted name of the quantity, in all its units:
+            # 'displacment_mm' is meant to be 'displacement_mm', not 'displacement_m' (millimetres under a metre
+            # header is the very mistake to avoid).
+            si = f"{quantity}_{next(iter(UNITS[quantity]))}"
+            accepted = [f"{quantity}_{unit}" for unit in UNITS[quantity]]
+            others = [name for name in header if name not in text]
+            pairs = [(difflib.SequenceMatcher(None, name, a).ratio(), name, a) for name in others for a in accepted]
+            ratio, name, meant = max(pairs, default=(0, "", ""))
+            hint = f"; is {name!r} meant to be {meant!r}?" if ratio >= 0.6 else ""
+            raise DataError(f"{path}, row 1: missing column {si!r} (found {found_names}){hint}")
+    return found
+
+
+# --- the numbers --------------------------------------------------------------------------------
 
 
 def _number(path, row, column, cell):
-    if _NUMBER.fullmatch(cell):
-        return float(cell)
+    """The number in one cell, or a DataError saying what is wrong with it."""
     where = f"{path}, row {row}, column {column}"
+    if _NUMBER.fullmatch(cell):
+        value = float(cell)
+        if not np.isfinite(value):
+            raise DataError(f"{where}: {cell!r} overflows: it is beyond the largest number, about 1.8e308")
+        return value
     if cell == "":
         raise DataError(f"{where}: empty cell, a number is required")
     if _DECIMAL_COMMA.fullmatch(cell):
@@ -123,18 +353,100 @@ def _number(path, row, column, cell):
     raise DataError(f"{where}: {cell!r} is not a number")
 
 
-def _frame(path, header, rows, numeric):
-    index = {name: header.index(name) for name in header}
-    columns = {}
-    for name in header:
-        cells = [(number, cells[index[name]]) for number, cells in rows]
-        if name in numeric:
-            columns[name] = np.array([_number(path, r, name, cell) for r, cell in cells])
-        else:
-            columns[name] = [cell for _, cell in cells]
-    frame = pd.DataFrame(columns)
-    frame.index = pd.Index([number for number, _ in rows], name="row")
-    return frame
+def _numbers(path, column, cells):
+    """The numbers of a column of cells, as :func:`float` reads them; raises at the first bad cell."""
+    texts = cells.to_numpy(dtype=object)
+    values = None
+    if _NOT_A_NUMBER_CHAR.search("".join(texts)) is None:
+        try:
+            values = texts.astype(float)
+        except ValueError:  # a cell such as '1e' or '.'
+            values = None
+    if values is not None and np.all(np.isfinite(values)):
+        return values
+    # A bad cell: find the first, without a loop, and word its message with _number.
+    numbers = cells.str.fullmatch(_NUMBER.pattern).to_numpy(dtype=bool)
+    values = np.full(len(texts), np.nan)
+    values[numbers] = texts[numbers].astype(float)
+    # There is one: the fast path fails only on a cell outside _NUMBER or on one that overflows to inf.
+    first = np.flatnonzero(~np.isfinite(values))[0]
+    return _number(path, cells.index[first], column, texts[first])  # raises
+
+
+# A decimal comma in an unquoted cell splits the number in two: '0,049' becomes a cell '0' and a cell '049'. The
+# cell count then exceeds the header's, unless the header has an unchecked column right after the number: the
+# fraction lands, unread, in that column, and the number loses its decimals. We flag a row whose number is an
+# integer (digits, with an optional sign) and whose next cell, in an unchecked column, is digits starting with a
+# zero ('049', '00836'): an integer column is not written with leading zeros, but the decimals of a number often
+# start with one. A run number ('1', '2', '3') is not flagged. The price: a zero-padded label ('007') after an
+# integer-valued column is flagged (write it without the zeros, or move the column), and a split whose decimals do
+# not start with a zero ('150,5') looks like an integer column and is not flagged.
+_INTEGER = r"[+-]?[0-9]+"
+_DECIMALS = r"0[0-9]+"
+
+
+def _check_split_numbers(path, header, cells, columns, checked):
+    """Raise at the first row that looks like a number split by a decimal comma (see the rule above)."""
+    found = []
+    for column in columns.values():
+        after = column.position + 1
+        if after == len(header) or header[after] in checked:
+            continue
+        decimals = cells[after].str.fullmatch(_DECIMALS).to_numpy(dtype=bool)
+        if decimals.any():
+            split = decimals & cells[column.position].str.fullmatch(_INTEGER).to_numpy(dtype=bool)
+            if split.any():
+                found.append((int(np.argmax(split)), column, header[after]))
+    if found:
+        i, column, after = min(found, key=lambda item: (item[0], item[1].position))
+        number, decimals = cells.iat[i, column.position], cells.iat[i, column.position + 1]
+        raise DataError(
+            f"{path}, row {cells.index[i]}, column {column.name}: {number!r} followed by {decimals!r} in column "
+            f"{after} looks like the number {number},{decimals} split by a decimal comma; write {number}.{decimals}"
+        )
+
+
+def _unit_text(unit):
+    return unit.replace("_per_", "/")
+
+
+def _load(path, quantities, text=()):
+    """Read the file, check its header and numbers, and build the frame in SI (see the module notes).
+
+    Returns the frame and, for each quantity, its _Column and the numbers as written (in the file's unit).
+    """
+    header, cells, digest = _read_cells(path)
+    columns = _find_columns(path, header, quantities, text)
+    checked = set(text) | {column.name for column in columns.values()}
+    written = {}
+    for column in sorted(columns.values(), key=lambda c: c.position):
+        written[column.si] = _numbers(path, column.name, cells[column.position])
+    _check_split_numbers(path, header, cells, columns, checked)
+    data = {}
+    by_position = {column.position: column for column in columns.values()}
+    for position, name in enumerate(header):
+        column = by_position.get(position)
+        if column is None:
+            data[name] = cells[position].to_numpy(dtype=object)
+            continue
+        with np.errstate(over="ignore"):  # checked below, with the cell named
+            values = written[column.si] * column.factor
+        if not np.all(np.isfinite(values)):
+            i = int(np.argmax(~np.isfinite(values)))
+            raise DataError(
+                f"{path}, row {cells.index[i]}, column {column.name}: {cells.iat[i, position]!r} "
+                f"{_unit_text(column.unit)} overflows when converted to {_unit_text(column.si.partition('_')[2])}"
+            )
+        data[column.si] = values
+    frame = pd.DataFrame(data, index=cells.index)
+    frame.attrs["path"] = str(path)
+    frame.attrs["sha256"] = digest
+    frame.attrs["conversions"] = [
+        (column.name, column.si, column.factor)
+        for column in sorted(columns.values(), key=lambda c: c.position)
+        if column.name != column.si
+    ]
+    return frame, columns, written, digest
 
 
 def _too_few(path, n, what=""):
@@ -148,41 +460,46 @@ def load_spring_test(path):
     Parameters
     ----------
     path : str or path-like
-        A CSV file with columns ``force_N`` and ``displacement_m``.
+        A CSV file with a force column and a displacement column, such as
+        ``force_N`` and ``displacement_m``, in any unit of :data:`UNITS`.
 
     Returns
     -------
     pandas.DataFrame
-        The columns of the file (numbers as float), indexed by the row number
-        in the file (the header is row 1).
+        The columns of the file, with ``force_N`` and ``displacement_m`` in SI
+        (numbers as float), indexed by the row number in the file (the header
+        is row 1). ``attrs`` holds ``path``, ``sha256`` and ``conversions``
+        (see the module notes).
 
     Raises
     ------
     DataError
-        If the file is missing or empty, a column is missing, a cell is not a
-        finite number, a value is negative, or there are fewer than
-        :data:`MIN_ROWS` rows.
+        If the file is missing, empty or not UTF-8; a row is blank or its cell
+        count differs from the header's; a column is missing, duplicated or in
+        an unknown unit; a cell is not a finite number, overflows, or looks like
+        a number split by a decimal comma; a value is negative; or there are
+        fewer than :data:`MIN_ROWS` rows.
 
     Examples
     --------
     >>> import pathlib
     >>> df = load_spring_test(pathlib.Path(__file__).parents[1] / "data" / "spring_test.csv")
-    >>> list(df.columns), float(df.force_N.max())
-    (['force_N', 'displacement_m'], 300.0)
+    >>> list(df.columns), float(df.force_N.max()), df.attrs["conversions"]
+    (['force_N', 'displacement_m'], 300.0, [])
     """
-    required = ("force_N", "displacement_m")
-    header, rows = _read_rows(path)
-    _require_columns(path, header, required)
-    frame = _frame(path, header, rows, numeric=required)
-    for name, unit in (("force_N", "N"), ("displacement_m", "m")):
-        negative = frame.index[frame[name] < 0]
+    frame, columns, written, digest = _load(path, ("force", "displacement"))
+    for quantity in ("force", "displacement"):
+        column = columns[quantity]
+        negative = np.flatnonzero(frame[column.si].to_numpy() < 0)
         if len(negative):
-            row = negative[0]
+            i = negative[0]
             raise DataError(
-                f"{path}, row {row}, column {name}: {float(frame.at[row, name])!r} {unit} is negative; the spring is "
-                "loaded from 0 and its deflection counted from the unloaded length"
+                f"{path}, row {frame.index[i]}, column {column.name}: {float(written[column.si][i])!r} "
+                f"{_unit_text(column.unit)} is negative; the spring is loaded from 0 and its deflection counted "
+                "from the unloaded length"
             )
     _too_few(path, len(frame))
+    inputs.record_file(path, digest)
     return frame
 
 
@@ -192,46 +509,159 @@ def load_damper_test(path):
     Parameters
     ----------
     path : str or path-like
-        A CSV file with columns ``stroke`` (``rebound`` or ``compression``),
-        ``velocity_m_per_s`` and ``force_N``. Compression is negative.
+        A CSV file with columns ``stroke`` (``rebound`` or ``compression``), a
+        velocity column and a force column, such as ``velocity_m_per_s`` and
+        ``force_N``, in any unit of :data:`UNITS`. Compression is negative. The
+        compression rows may be left out (a rebound-only test).
 
     Returns
     -------
     pandas.DataFrame
-        The columns of the file (numbers as float), indexed by the row number
-        in the file (the header is row 1).
+        The columns of the file, with ``velocity_m_per_s`` and ``force_N`` in
+        SI (numbers as float), indexed by the row number in the file (the
+        header is row 1). ``attrs`` holds ``path``, ``sha256`` and
+        ``conversions`` (see the module notes).
 
     Raises
     ------
     DataError
-        If the file is missing or empty, a column is missing, a cell is not a
-        finite number, a stroke label is unknown, the sign of a velocity or
-        force contradicts its stroke, or a stroke has fewer than
-        :data:`MIN_ROWS` rows.
+        If the file is missing, empty or not UTF-8; a row is blank or its cell
+        count differs from the header's; a column is missing, duplicated or in
+        an unknown unit; a cell is not a finite number, overflows, or looks like
+        a number split by a decimal comma; a stroke label is unknown; the sign
+        of a velocity or force contradicts its stroke; the rebound stroke has
+        fewer than :data:`MIN_ROWS` rows; or the compression stroke has some
+        rows, but fewer than :data:`MIN_ROWS`.
 
     Examples
     --------
     >>> import pathlib
     >>> df = load_damper_test(pathlib.Path(__file__).parents[1] / "data" / "damper_test.csv")
-    >>> sorted(df.stroke.unique())
-    ['compression', 'rebound']
+    >>> sorted(df.stroke.unique()), list(df.columns)
+    (['compression', 'rebound'], ['stroke', 'velocity_m_per_s', 'force_N'])
     """
-    required = ("stroke", "velocity_m_per_s", "force_N")
-    header, rows = _read_rows(path)
-    _require_columns(path, header, required)
-    frame = _frame(path, header, rows, numeric=("velocity_m_per_s", "force_N"))
-    for row, stroke in frame.stroke.items():
-        if stroke not in STROKES:
-            close = difflib.get_close_matches(stroke.lower(), STROKES, n=1, cutoff=0.5)
+    frame, columns, written, digest = _load(path, ("velocity", "force"), text=("stroke",))
+    stroke = frame["stroke"].to_numpy(dtype=object)
+    known = np.isin(stroke, STROKES)
+    # Each row is checked in turn, as a reader would: its stroke, then its velocity, then its force.
+    bad = ~known
+    for name in ("rebound", "compression"):
+        on = stroke == name
+        for si in ("velocity_m_per_s", "force_N"):
+            allowed, _ = _SIGN_RULES[name, si]
+            bad |= on & ~allowed(frame[si].to_numpy())
+    if bad.any():
+        i = int(np.argmax(bad))
+        row, label = frame.index[i], stroke[i]
+        if not known[i]:
+            close = difflib.get_close_matches(label.lower(), STROKES, n=1, cutoff=0.5)
             hint = f"; did you mean {close[0]!r}?" if close else ""
             raise DataError(
-                f"{path}, row {row}, column stroke: {stroke!r} is not a stroke (use 'rebound' or 'compression'){hint}"
+                f"{path}, row {row}, column stroke: {label!r} is not a stroke (use 'rebound' or 'compression'){hint}"
             )
-        for column, unit in (("velocity_m_per_s", "m/s"), ("force_N", "N")):
-            value = float(frame.at[row, column])
-            allowed, rule = _SIGN_RULES[stroke, column]
-            if not allowed(value):
-                raise DataError(f"{path}, row {row}, column {column}: {value!r} {unit} on a {stroke} row; {rule}")
-    for stroke in STROKES:
-        _too_few(path, int((frame.stroke == stroke).sum()), f" on the {stroke} stroke")
+        for quantity in ("velocity", "force"):
+            column = columns[quantity]
+            allowed, rule = _SIGN_RULES[label, column.si]
+            if not allowed(frame[column.si].iat[i]):
+                value = float(written[column.si][i])
+                raise DataError(
+                    f"{path}, row {row}, column {column.name}: {value!r} {_unit_text(column.unit)} on a {label} row; "
+                    f"{rule}"
+                )
+    n_rebound, n_compression = int((stroke == "rebound").sum()), int((stroke == "compression").sum())
+    if n_rebound == 0:
+        raise DataError(
+            f"{path}: no rebound rows; the paper's damping coefficient c is the slope of the rebound stroke"
+        )
+    _too_few(path, n_rebound, " on the rebound stroke")
+    if n_compression:
+        _too_few(path, n_compression, " on the compression stroke")
+    inputs.record_file(path, digest)
     return frame
+
+
+# --- plausibility -------------------------------------------------------------------------------
+
+
+def _name_in_file(frame, si):
+    """The header under which the file gave the SI column ``si``."""
+    conversions = frame.attrs.get("conversions", ()) if frame is not None else ()
+    return next((original for original, to, _ in conversions if to == si), si)
+
+
+def _source(frame, what):
+    return frame.attrs.get("path", what) if frame is not None else what
+
+
+def plausibility(spring=None, damper=None, k=None):
+    """Warn about bench data whose numbers look like a unit mistake.
+
+    Millimetres under a metre header load without error (the numbers are
+    valid) but give a spring rate a thousand times too small. This flags a
+    spring rate outside :data:`SPRING_RATE_RANGE`, a spring deflection over
+    :data:`MAX_DEFLECTION` and a piston speed over :data:`MAX_PISTON_SPEED`.
+
+    Parameters
+    ----------
+    spring : pandas.DataFrame, optional
+        A spring test, as returned by :func:`load_spring_test`.
+    damper : pandas.DataFrame, optional
+        A damper test, as returned by :func:`load_damper_test`.
+    k : float, optional
+        The spring rate fitted to ``spring``, in N/m.
+
+    Returns
+    -------
+    list of str
+        One warning per implausible finding, naming the file (``attrs["path"]``)
+        and the likely unit mistake; empty if nothing is implausible.
+
+    Examples
+    --------
+    >>> plausibility(k=3065.0)
+    []
+    >>> print(*plausibility(k=20.1)[0].split(": "), sep="\\n")
+    the spring test
+    k = 20.1 N/m is below 1000 N/m, softer than any vehicle suspension spring
+    are the deflections in mm under the header 'displacement_m'? Use 'displacement_mm'
+    """
+    found = []
+    spring_name, damper_name = _source(spring, "the spring test"), _source(damper, "the damper test")
+    force, displacement = _name_in_file(spring, "force_N"), _name_in_file(spring, "displacement_m")
+    velocity = _name_in_file(damper, "velocity_m_per_s")
+    in_mm = f"are the deflections in mm under the header {displacement!r}? Use 'displacement_mm'"
+    units = f"check the units of {force!r} and {displacement!r}"
+    low, high = SPRING_RATE_RANGE
+    if k is not None and k < low:
+        likely = in_mm if displacement == "displacement_m" else units
+        found.append(
+            f"{spring_name}: k = {k:.3g} N/m is below {low:g} N/m, softer than any vehicle suspension spring: {likely}"
+        )
+    if k is not None and k > high:
+        in_m = f"are the deflections in m under the header {displacement!r}? Use 'displacement_m'"
+        likely = in_m if displacement in ("displacement_mm", "displacement_cm") else units
+        found.append(
+            f"{spring_name}: k = {k:.3g} N/m is above {high:g} N/m, stiffer than any vehicle suspension spring: "
+            f"{likely}"
+        )
+    if spring is not None and spring["displacement_m"].max() > MAX_DEFLECTION:
+        row = spring["displacement_m"].idxmax()
+        value = spring.at[row, "displacement_m"]
+        likely = in_mm if displacement == "displacement_m" else f"check the unit of {displacement!r}"
+        found.append(
+            f"{spring_name}, row {row}, column {displacement}: a deflection of {value:.3g} m is over "
+            f"{MAX_DEFLECTION:g} m, more than any vehicle suspension travels: {likely}"
+        )
+    if damper is not None and damper["velocity_m_per_s"].abs().max() > MAX_PISTON_SPEED:
+        row = damper["velocity_m_per_s"].abs().idxmax()
+        value = abs(damper.at[row, "velocity_m_per_s"])
+        likely = (
+            f"are the velocities in mm/s under the header {velocity!r}? Use 'velocity_mm_per_s'"
+            if velocity == "velocity_m_per_s"
+            else f"check the unit of {velocity!r}"
+        )
+        found.append(
+            f"{damper_name}, row {row}, column {velocity}: a piston speed of {value:.3g} m/s is over "
+            f"{MAX_PISTON_SPEED:g} m/s, beyond any damper test: {likely}"
+        )
+    return found

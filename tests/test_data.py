@@ -2,16 +2,20 @@
 
 import hashlib
 import json
+import os
 import pathlib
+import re
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pandas as pd
 import pytest
 from frictionless import validate
 
-from suspension.data import DataError, load_damper_test, load_spring_test
+from suspension import inputs
+from suspension.data import UNITS, DataError, load_damper_test, load_spring_test, plausibility
 
 DATA = pathlib.Path(__file__).resolve().parents[1] / "data"
 SPRING = DATA / "spring_test.csv"
@@ -105,8 +109,8 @@ SPRING_BAD = [
     ),
     (
         "force_n,displacement_m\n0,0\n",
-        "bench.csv, row 1: missing column 'force_N' (found 'force_n', 'displacement_m'); "
-        "is 'force_n' meant to be 'force_N'?",
+        "bench.csv, row 1, column force_n: 'n' is not a unit of force (units are case-sensitive: 'N'?); "
+        "the accepted units are N, kN, daN, kgf, lbf, as in 'force_N'",
     ),
     ("force_N,deflection\n0,0\n", "bench.csv, row 1: missing column 'displacement_m' (found 'force_N', 'deflection')"),
     ("force_N,displacement_m\n0,0\n100,abc\n", "bench.csv, row 3, column displacement_m: 'abc' is not a number"),
@@ -133,9 +137,76 @@ SPRING_BAD = [
     ),
     ("force_N,displacement_m\n0,0\n100\n", "bench.csv, row 3: 1 cells, but the header has 2"),
     ("force_N,displacement_m\n0,0\n\n100,0.03\n", "bench.csv, row 3: blank row inside the data"),
+    ("force_N,displacement_m\n0,0\n100\n200,0.06\n\n300,0.09\n", "bench.csv, row 3: 1 cells, but the header has 2"),
     ("force_N,displacement_m\n0,0\n-100,0.03\n", "bench.csv, row 3, column force_N: -100.0 N is negative"),
     ("force_N,displacement_m\n0,0\n100,1_000\n", "bench.csv, row 3, column displacement_m: '1_000' is not a number"),
+    ("force_N,displacement_m\n0,0\n100,\u0661\n", "bench.csv, row 3, column displacement_m: '\u0661' is not a number"),
+    ("force_N,displacement_m\n0,0\n100,0x1F\n", "bench.csv, row 3, column displacement_m: '0x1F' is not a number"),
+    ("force_N,displacement_m\n0,0\n100,1e\n", "bench.csv, row 3, column displacement_m: '1e' is not a number"),
     ("force_N,force_N,displacement_m\n0,0,0\n", "bench.csv, row 1: column 'force_N' appears more than once"),
+    # overflow: the cell is a number, but beyond the largest float
+    (
+        "force_N,displacement_m\n0,0\n100,1e400\n200,0.06\n",
+        "bench.csv, row 3, column displacement_m: '1e400' overflows: it is beyond the largest number",
+    ),
+    (
+        "force_kN,displacement_m\n0,0\n1e306,0.03\n0.2,0.06\n",
+        "bench.csv, row 3, column force_kN: '1e306' kN overflows when converted to N",
+    ),
+    # a decimal comma whose fraction lands in an unchecked column: one row, then every row
+    (
+        "force_N,displacement_m,note\n0,0,start\n100,0,0327\n200,0.0652,\n300,0.0979,\n",
+        "bench.csv, row 3, column displacement_m: '0' followed by '0327' in column note looks like the number "
+        "0,0327 split by a decimal comma; write 0.0327",
+    ),
+    (
+        "force_N,displacement_m,note\n0,0,000\n100,0,0327\n200,0,0652\n",
+        "bench.csv, row 2, column displacement_m: '0' followed by '000' in column note looks like the number 0,000",
+    ),
+    # files with quotes (split by pandas; the csv module finds the row when a cell count is wrong)
+    (
+        'force_N,displacement_m\n0,"0"\n100,"0,03",1\n',
+        "bench.csv, row 3: 3 cells, but the header has 2 (a decimal comma splits a number into two cells",
+    ),
+    ('force_N,displacement_m\n"0",0\n\n100,0.03\n', "bench.csv, row 3: blank row inside the data"),
+    ('force_N,displacement_m\n"0",0\n"",""\n100,0.03\n', "bench.csv, row 3: blank row inside the data"),
+    ('force_N,displacement_m\n"0","0",1\n100,0.03\n', "bench.csv, row 2: 3 cells, but the header has 2 (a decimal"),
+    ('force_N,displacement_m\n"0","0"\n"100"\n', "bench.csv, row 3: 1 cells, but the header has 2"),
+    ("force_N,displacement_m\n0,0\n\xa0\n100,0.03\n", "bench.csv, row 3: blank row inside the data"),
+    ("force_N,displacement_m\n0,0\n , \n100,0.03\n", "bench.csv, row 3: blank row inside the data"),
+    (
+        'force_N,"displacement_m\n0,0\n',
+        "bench.csv, row 1: the header 'force_N,\"displacement_m' opens a '\"' that it does not close",
+    ),
+    # units
+    (
+        "force_N,displacement_ft\n0,0\n",
+        "bench.csv, row 1, column displacement_ft: 'ft' is not a unit of displacement; the accepted units are "
+        "m, cm, mm, in, as in 'displacement_m'",
+    ),
+    (
+        "force_N,displacement_inch\n0,0\n",
+        "bench.csv, row 1, column displacement_inch: 'inch' is not a unit of displacement; the accepted units are "
+        "m, cm, mm, in",
+    ),
+    (
+        "force_N,displacement\n0,0\n",
+        "bench.csv, row 1, column displacement: no unit; the accepted units are m, cm, mm, in, as in 'displacement_m'",
+    ),
+    (
+        "force_N,force_kN,displacement_m\n0,0,0\n",
+        "bench.csv, row 1: columns 'force_N' and 'force_kN' both hold the force; keep one",
+    ),
+    (
+        "force_N,displacment_mm\n0,0\n",
+        "bench.csv, row 1: missing column 'displacement_m' (found 'force_N', 'displacment_mm'); "
+        "is 'displacment_mm' meant to be 'displacement_mm'?",
+    ),
+    (
+        "fo_N,displacement_m\n0,0\n",
+        "bench.csv, row 1: missing column 'force_N' (found 'fo_N', 'displacement_m'); is 'fo_N' meant to be 'force_N'?",
+    ),
+    ("force_kN,displacement_mm\n0,0\n-0.1,30\n", "bench.csv, row 3, column force_kN: -0.1 kN is negative"),
 ]
 
 
@@ -170,11 +241,42 @@ DAMPER_BAD = [
     (DAMPER_OK.replace("stroke,", "direction,"), "row 1: missing column 'stroke'"),
     (
         DAMPER_OK.replace("velocity_m_per_s", "velocity_m_s"),
-        "row 1: missing column 'velocity_m_per_s' (found "
-        "'stroke', 'velocity_m_s', 'force_N'); is 'velocity_m_s' meant to be 'velocity_m_per_s'?",
+        "row 1, column velocity_m_s: 'm_s' is not a unit of velocity; the accepted units are m_per_s, cm_per_s, "
+        "mm_per_s, in_per_s ('/' may be written for '_per_'), as in 'velocity_m_per_s'",
     ),
     (DAMPER_OK.replace("-149", "-1,49"), "row 3: 4 cells, but the header has 3 (a decimal comma"),
     (DAMPER_OK.replace("0.6,436", "0.6,"), "row 7, column force_N: empty cell"),
+    (DAMPER_OK.replace("rebound,0.4,294", "rebound,0.4"), "row 6: 2 cells, but the header has 3"),
+    (
+        "stroke,velocity_m_per_s,force_N\ncompression,-0.2,-82\ncompression,-0.4,-149\ncompression,-0.6,-220\n",
+        "no rebound rows; the paper's damping coefficient c is the slope of the rebound stroke",
+    ),
+    (DAMPER_OK.replace("rebound,0.6,436\n", ""), "2 data rows on the rebound stroke; a line fit"),
+    (DAMPER_OK.replace("0.6,436", "0.6,1e400"), "row 7, column force_N: '1e400' overflows"),
+    (DAMPER_OK.replace("-0.6,-220", "-0.6,-1E+999"), "row 4, column force_N: '-1E+999' overflows"),
+    (
+        "stroke,velocity_m_per_s,note,force_N\n"
+        "compression,-0.2,,-82\ncompression,-0,099,-42\ncompression,-0.6,,-220\n"
+        "rebound,0.2,,153\nrebound,0.4,,294\nrebound,0.6,,436\n",
+        "row 3, column velocity_m_per_s: '-0' followed by '099' in column note looks like the number -0,099 split "
+        "by a decimal comma; write -0.099",
+    ),
+    (
+        "stroke,velocity_m_per_s,force_N,run\n"
+        "compression,-0.2,-82,1\ncompression,-0.4,-149,2\ncompression,-0.6,-220,3\n"
+        "rebound,0.2,153,4\nrebound,0.4,294,05\nrebound,0.6,436,6\n",
+        "row 6, column force_N: '294' followed by '05' in column run looks like the number 294,05 split",
+    ),
+    (
+        "stroke,velocity_mm_per_s,force_N\n"
+        "compression,-200,-82\ncompression,-400,-149\ncompression,-600,-220\n"
+        "rebound,200,153\nrebound,-400,294\nrebound,600,436\n",
+        "row 6, column velocity_mm_per_s: -400.0 mm/s on a rebound row",
+    ),
+    (
+        "stroke,velocity_m_per_s,force_N,velocity_mm/s\nrebound,0.2,153,200\n",
+        "row 1: columns 'velocity_m_per_s' and 'velocity_mm/s' both hold the velocity; keep one",
+    ),
 ]
 
 
@@ -190,6 +292,32 @@ def test_damper_loader_rejects_bad_input(tmp_path, text, message):
 def test_missing_file(tmp_path, loader):
     with pytest.raises(DataError, match=r"nothere\.csv: file not found"):
         loader(tmp_path / "nothere.csv")
+
+
+@pytest.mark.parametrize("loader", [load_spring_test, load_damper_test])
+def test_directory(tmp_path, loader):
+    with pytest.raises(DataError, match=f"^{re.escape(str(tmp_path))}: is a directory, not a CSV file$"):
+        loader(tmp_path)
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("force_N,displacement_m\n0,0\n100\n", "row 3: 1 cells, but the header has 2"),
+        (
+            "force_N,displacement_m\n0,0\n100,0,0327\n",
+            "row 3: 3 cells, but the header has 2 (a decimal comma splits a number into two cells: "
+            "write '.' for decimals)",
+        ),
+    ],
+    ids=["fewer", "more"],
+)
+def test_cell_count_message(tmp_path, text, message):
+    """Both counts and the row; the decimal-comma hint only when there are more cells than headers."""
+    path = _write(tmp_path, text)
+    with pytest.raises(DataError) as err:
+        load_spring_test(path)
+    assert str(err.value) == f"{path}, {message}"
 
 
 def test_not_utf8(tmp_path):
@@ -216,8 +344,12 @@ def test_data_error_is_a_value_error():
         lambda b: b + b"\n\n  \n",  # trailing blank lines
         lambda b: b.replace(b",", b", "),  # blanks after the separators
         lambda b: b.rstrip(b"\n"),  # no final newline
+        lambda b: b.replace(b"\n", b"\r"),  # CR line ends (classic Mac OS)
+        lambda b: b.replace(b",", b"\t , \t"),  # blanks and tabs on both sides of the separators
+        lambda b: re.sub(rb"([^,\n]+)", rb'"\1"', b),  # every cell quoted (read by the csv module)
+        lambda b: b.replace(b"\n", b"\xc2\xa0\n"),  # a no-break space (U+00A0) ending each row
     ],
-    ids=["bom", "crlf", "trailing-blank-lines", "blanks", "no-final-newline"],
+    ids=["bom", "crlf", "trailing-blank-lines", "blanks", "no-final-newline", "cr", "tabs", "quoted", "nbsp"],
 )
 def test_harmless_variants_load_to_the_same_numbers(tmp_path, loader, text, variant):
     plain = loader(_write(tmp_path, text, "plain.csv"))
@@ -229,3 +361,244 @@ def test_rows_are_numbered_as_in_the_file():
     df = load_spring_test(SPRING)
     assert df.index[0] == 2 and df.index.name == "row"
     assert np.all(np.diff(df.index) == 1)
+
+
+def test_rows_of_a_converted_or_quoted_file_are_numbered_as_in_the_file(tmp_path):
+    df = load_spring_test(_write(tmp_path, 'force_kN,displacement_mm\n"0","0"\n0.1,32.7\n0.2,65.2\n0.3,97.9\n'))
+    assert list(df.index) == [2, 3, 4, 5] and df.index.name == "row"
+
+
+def test_first_bad_cell_of_a_long_file_is_named(tmp_path):
+    """Of many bad cells, the message names the first (in the order of the rows), with its text."""
+    rows = ["100,0.0327"] * 100_000
+    rows[50_000], rows[80_000] = "100,abc", "100,1e400"
+    path = _write(tmp_path, "force_N,displacement_m\n" + "\n".join(rows) + "\n")
+    with pytest.raises(DataError) as err:
+        load_spring_test(path)
+    assert str(err.value) == f"{path}, row 50002, column displacement_m: 'abc' is not a number"
+    rows[50_000] = "100,0.0327"
+    path = _write(tmp_path, "force_N,displacement_m\n" + "\n".join(rows) + "\n")
+    with pytest.raises(DataError, match="row 80002, column displacement_m: '1e400' overflows"):
+        load_spring_test(path)
+
+
+def test_unit_hint_keeps_the_unit(tmp_path):
+    """A misspelt header in mm is meant to be displacement_mm: the hint must never drop the unit to metres."""
+    path = _write(tmp_path, "force_N,displacment_mm\n0,0\n")
+    with pytest.raises(DataError) as err:
+        load_spring_test(path)
+    assert "meant to be 'displacement_mm'?" in str(err.value)
+    assert "meant to be 'displacement_m'?" not in str(err.value)
+
+
+# --- units --------------------------------------------------------------------------------------
+
+# Each accepted header, what is written under it, and the same values written by hand in SI with the factor.
+SPRING_UNITS = [
+    ("force_N", ["0", "100", "200", "300"], "force_N", [0, 100, 200, 300], None),
+    ("force_kN", ["0", "0.1", "0.2", "0.3"], "force_N", [0, 100, 200, 300], 1000.0),
+    ("force_daN", ["0", "10", "20.5", "30"], "force_N", [0, 100, 205, 300], 10.0),
+    ("force_kgf", ["0", "1", "10", "20"], "force_N", [0, 9.80665, 98.0665, 196.133], 9.80665),
+    ("force_lbf", ["0", "1", "2", "10"], "force_N", [0, 4.4482216152605, 8.896443230521, 44.482216152605], None),
+    ("displacement_m", ["0", "0.0327", "0.0652", "0.0979"], "displacement_m", [0, 0.0327, 0.0652, 0.0979], None),
+    ("displacement_cm", ["0", "3.27", "6.52", "9.79"], "displacement_m", [0, 0.0327, 0.0652, 0.0979], 0.01),
+    ("displacement_mm", ["0", "32.7", "65.2", "97.9"], "displacement_m", [0, 0.0327, 0.0652, 0.0979], 0.001),
+    ("displacement_in", ["0", "1", "2", "3.5"], "displacement_m", [0, 0.0254, 0.0508, 0.0889], 0.0254),
+]
+DAMPER_UNITS = [
+    ("velocity_m_per_s", ["-0.2", "-0.4", "-0.6", "0.2", "0.4", "0.6"], [-0.2, -0.4, -0.6, 0.2, 0.4, 0.6], None),
+    ("velocity_m/s", ["-0.2", "-0.4", "-0.6", "0.2", "0.4", "0.6"], [-0.2, -0.4, -0.6, 0.2, 0.4, 0.6], 1.0),
+    ("velocity_cm_per_s", ["-20", "-40", "-60", "20", "40", "60"], [-0.2, -0.4, -0.6, 0.2, 0.4, 0.6], 0.01),
+    ("velocity_mm_per_s", ["-200", "-400", "-600", "200", "400", "600"], [-0.2, -0.4, -0.6, 0.2, 0.4, 0.6], 0.001),
+    ("velocity_mm/s", ["-200", "-400", "-600", "200", "400", "600"], [-0.2, -0.4, -0.6, 0.2, 0.4, 0.6], 0.001),
+    ("velocity_in_per_s", ["-5", "-10", "-20", "5", "10", "20"], [-0.127, -0.254, -0.508, 0.127, 0.254, 0.508], 0.0254),
+]
+LBF = 0.45359237 * 9.80665  # the pound-force: the avoirdupois pound under standard gravity
+
+
+def _factor(header, factor):
+    return LBF if header == "force_lbf" else factor
+
+
+@pytest.mark.parametrize(
+    ("header", "written", "si", "values", "factor"), SPRING_UNITS, ids=[c[0] for c in SPRING_UNITS]
+)
+def test_spring_units_convert_to_si(tmp_path, header, written, si, values, factor):
+    other = "displacement_m" if si == "force_N" else "force_N"
+    text = f"{header},{other}\n" + "".join(f"{w},{i}\n" for i, w in enumerate(written))
+    df = load_spring_test(_write(tmp_path, text))
+    assert list(df.columns) == [si, other]
+    # float(cell) * factor: within three roundings (each under 1.2e-16) of the value written in SI
+    np.testing.assert_allclose(df[si].to_numpy(), values, rtol=1e-15, atol=0)
+    factor = _factor(header, factor)
+    assert df.attrs["conversions"] == ([] if factor is None else [(header, si, factor)])
+
+
+@pytest.mark.parametrize(("header", "written", "values", "factor"), DAMPER_UNITS, ids=[c[0] for c in DAMPER_UNITS])
+def test_damper_units_convert_to_si(tmp_path, header, written, values, factor):
+    strokes = ["compression"] * 3 + ["rebound"] * 3
+    forces = ["-0.082", "-0.149", "-0.220", "0.153", "0.294", "0.436"]
+    text = f"stroke,{header},force_kN\n" + "".join(
+        f"{s},{w},{f}\n" for s, w, f in zip(strokes, written, forces, strict=True)
+    )
+    df = load_damper_test(_write(tmp_path, text))
+    assert list(df.columns) == ["stroke", "velocity_m_per_s", "force_N"]
+    np.testing.assert_allclose(df["velocity_m_per_s"].to_numpy(), values, rtol=1e-15, atol=0)
+    np.testing.assert_allclose(df["force_N"].to_numpy(), [-82, -149, -220, 153, 294, 436], rtol=1e-15, atol=0)
+    expected = [] if factor is None else [(header, "velocity_m_per_s", factor)]
+    assert df.attrs["conversions"] == [*expected, ("force_kN", "force_N", 1000.0)]
+
+
+def test_every_unit_is_tested():
+    """A unit added to the table needs a case above, with its values written by hand in SI."""
+    tested = {c[0] for c in SPRING_UNITS} | {c[0] for c in DAMPER_UNITS}
+    assert {f"{quantity}_{unit}" for quantity, units in UNITS.items() for unit in units} <= tested
+
+
+def test_attrs_of_the_committed_files():
+    for loader, path in ((load_spring_test, SPRING), (load_damper_test, DAMPER)):
+        df = loader(path)
+        assert df.attrs["path"] == str(path)
+        assert df.attrs["sha256"] == hashlib.sha256(path.read_bytes()).hexdigest()
+        assert df.attrs["conversions"] == []
+
+
+def test_sha256_is_of_the_bytes_read(tmp_path):
+    raw = b"\xef\xbb\xbf" + SPRING_OK.replace("\n", "\r\n").encode() + b"\r\n\r\n"
+    df = load_spring_test(_write(tmp_path, "", raw=raw))
+    assert df.attrs["sha256"] == hashlib.sha256(raw).hexdigest()
+
+
+# --- the record of the read ---------------------------------------------------------------------
+
+
+def test_a_load_is_recorded(tmp_path, monkeypatch):
+    log = tmp_path / "inputs.jsonl"
+    monkeypatch.setenv(inputs.LOG_VARIABLE, str(log))
+    load_spring_test(SPRING)
+    load_damper_test(DAMPER)
+    with pytest.raises(DataError):
+        load_spring_test(_write(tmp_path, "force_N,displacement_m\n0,abc\n"))
+    records = [json.loads(line) for line in log.read_text().splitlines()]
+    assert records == [
+        {"file": str(SPRING.resolve()), "sha256": inputs.sha256(SPRING)},
+        {"file": str(DAMPER.resolve()), "sha256": inputs.sha256(DAMPER)},
+    ]
+
+
+def test_no_record_without_the_variable(tmp_path, monkeypatch):
+    monkeypatch.delenv(inputs.LOG_VARIABLE, raising=False)
+    monkeypatch.chdir(tmp_path)
+    load_spring_test(SPRING)
+    assert os.listdir(tmp_path) == []
+
+
+# --- the damper's strokes, the extra columns ----------------------------------------------------
+
+
+def test_a_rebound_only_damper_file_loads(tmp_path):
+    text = "stroke,velocity_m_per_s,force_N\nrebound,0.2,153\nrebound,0.4,294\nrebound,0.6,436\n"
+    df = load_damper_test(_write(tmp_path, text))
+    assert list(df.stroke) == ["rebound"] * 3 and not (df.stroke == "compression").any()
+    assert list(df.index) == [2, 3, 4]
+
+
+@pytest.mark.parametrize(
+    ("loader", "text"),
+    [
+        (load_spring_test, "force_N,displacement_m,run\n0,0,1\n100,0.0327,2\n200,0.0652,3\n300,0.0979,10\n"),
+        (load_spring_test, "force_N,displacement_m,run\n0,0,0\n100,0,1\n200,0,2\n300,0,3\n"),
+        (load_spring_test, "force_N,displacement_m,note\n0,0,start\n100,0.0327,\n200,0.0652,0.03\n300,0.1,x\n"),
+        (
+            load_damper_test,
+            "stroke,velocity_m_per_s,force_N,run\n"
+            "compression,-0.2,-82,1\ncompression,-0.4,-149,2\ncompression,-0.6,-220,3\n"
+            "rebound,0.2,153,4\nrebound,0.4,294,5\nrebound,0.6,436,10\n",
+        ),
+    ],
+    ids=["run-numbers", "run-numbers-after-integers", "notes", "damper-run-numbers"],
+)
+def test_an_integer_extra_column_is_not_a_decimal_comma(tmp_path, loader, text):
+    """A run number after an integer cell is not the fraction of a split number: only a leading zero is."""
+    df = loader(_write(tmp_path, text))
+    extra = df.columns[-1]
+    assert extra in ("run", "note")
+    assert list(df[extra]) == [line.rsplit(",", 1)[1] for line in text.strip().split("\n")[1:]]
+
+
+# --- plausibility -------------------------------------------------------------------------------
+
+
+def test_plausibility_flags_millimetres_under_a_metre_header(tmp_path):
+    path = _write(tmp_path, "force_N,displacement_m\n0,0\n100,32.7\n200,65.2\n300,97.9\n")
+    spring = load_spring_test(path)
+    k = np.polyfit(spring.displacement_m, spring.force_N, 1)[0]
+    rate, deflection = plausibility(spring=spring, k=k)
+    assert rate.startswith(f"{path}: k = 3.07 N/m is below 1000 N/m")
+    assert rate.endswith("are the deflections in mm under the header 'displacement_m'? Use 'displacement_mm'")
+    assert deflection.startswith(f"{path}, row 5, column displacement_m: a deflection of 97.9 m is over 0.5 m")
+    assert deflection.endswith("Use 'displacement_mm'")
+
+
+def test_plausibility_flags_metres_under_a_millimetre_header(tmp_path):
+    path = _write(tmp_path, "force_N,displacement_mm\n0,0\n100,0.0327\n200,0.0652\n300,0.0979\n")
+    spring = load_spring_test(path)
+    k = np.polyfit(spring.displacement_m, spring.force_N, 1)[0]
+    (rate,) = plausibility(spring=spring, k=k)
+    assert rate.startswith(f"{path}: k = 3.07e+06 N/m is above 1e+06 N/m")
+    assert rate.endswith("are the deflections in m under the header 'displacement_mm'? Use 'displacement_m'")
+
+
+def test_plausibility_flags_millimetres_per_second_under_a_metre_header(tmp_path):
+    text = DAMPER_OK.replace("0.2,", "200,").replace("0.4,", "400,").replace("0.6,", "600,")
+    path = _write(tmp_path, text)
+    (speed,) = plausibility(damper=load_damper_test(path))
+    assert speed.startswith(f"{path}, row 4, column velocity_m_per_s: a piston speed of 600 m/s is over 10 m/s")
+    assert speed.endswith("Use 'velocity_mm_per_s'")
+
+
+def test_plausibility_passes_the_committed_files():
+    spring, damper = load_spring_test(SPRING), load_damper_test(DAMPER)
+    k = np.polyfit(spring.displacement_m, spring.force_N, 1)[0]
+    assert plausibility(spring=spring, damper=damper, k=k) == []
+    assert plausibility() == []
+
+
+@pytest.mark.parametrize(("k", "flagged"), [(999.0, True), (1e3, False), (1e6, False), (1.01e6, True)])
+def test_plausibility_limits(k, flagged):
+    assert bool(plausibility(k=k)) == flagged
+
+
+# --- speed --------------------------------------------------------------------------------------
+
+ROWS = 10**6
+
+
+def _best_of_2(fn):
+    best = np.inf
+    for _ in range(2):
+        start = time.perf_counter()
+        out = fn()
+        best = min(best, time.perf_counter() - start)
+    return best, out
+
+
+# 1000 distinct valid rows, repeated to a million.
+SPRING_BLOCK = "force_N,displacement_m\n", "".join(f"{f / 10:.1f},{f / 30650:.6f}\n" for f in range(1000))
+DAMPER_BLOCK = (
+    "stroke,velocity_m_per_s,force_N\n",
+    "".join(
+        f"compression,-{v / 1000:.3f},-{0.7 * v:.1f}\nrebound,{v / 1000:.3f},{0.7 * v:.1f}\n" for v in range(1, 501)
+    ),
+)
+
+
+@pytest.mark.parametrize(
+    ("loader", "block"), [(load_spring_test, SPRING_BLOCK), (load_damper_test, DAMPER_BLOCK)], ids=["spring", "damper"]
+)
+def test_a_loader_reads_a_million_rows_in_under_2_s(tmp_path, loader, block):
+    header, rows = block
+    path = _write(tmp_path, header + rows * (ROWS // 1000))
+    seconds, df = _best_of_2(lambda: loader(path))
+    assert len(df) == ROWS and df.index[-1] == ROWS + 1
+    assert seconds < 2, f"{loader.__name__} took {seconds:.2f} s for {ROWS} rows"

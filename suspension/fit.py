@@ -15,7 +15,10 @@ from scipy import stats
 
 from .data import MIN_ROWS, STROKES
 
-__all__ = ["LineFit", "damping_coefficients", "line_fit", "spring_rate"]
+__all__ = ["ALPHA", "Curvature", "LineFit", "curvature", "damping_coefficients", "line_fit", "spring_rate"]
+
+#: Significance level of the curvature test: a p-value below it is called significant.
+ALPHA = 0.05
 
 
 @dataclass(frozen=True)
@@ -146,10 +149,88 @@ def damping_coefficients(damper_test, level=0.95):
     dict of str to LineFit
         ``{'rebound': ..., 'compression': ...}``; each ``slope`` is a damping
         coefficient in N s/m, each ``intercept`` the force extrapolated to zero
-        velocity (friction) in N. The paper's c is the rebound slope.
+        velocity (friction) in N. The paper's c is the rebound slope. A stroke
+        without rows (a rebound-only test) has no entry.
     """
     out = {}
     for stroke in STROKES:
         rows = damper_test[damper_test["stroke"] == stroke]
-        out[stroke] = line_fit(rows["velocity_m_per_s"], rows["force_N"], level)
+        if len(rows):
+            out[stroke] = line_fit(rows["velocity_m_per_s"], rows["force_N"], level)
     return out
+
+
+@dataclass(frozen=True)
+class Curvature:
+    """The t-test of the quadratic term of ``y = b0 + b1 x + q x^2``: is a line enough?
+
+    Attributes
+    ----------
+    q, q_se : float
+        The least-squares quadratic coefficient and its standard error.
+    t : float
+        ``q / q_se``.
+    p_value : float
+        Two-sided, from Student's t with ``n - 3`` degrees of freedom.
+    dof : int
+        ``n - 3``.
+    """
+
+    q: float
+    q_se: float
+    t: float
+    p_value: float
+    dof: int
+
+    @property
+    def significant(self):
+        """True when ``p_value < ALPHA``: the data bend away from a straight line."""
+        return self.p_value < ALPHA
+
+
+def curvature(x, y):
+    """Test the residuals of a line for a trend: the t-test of a quadratic term.
+
+    Fits ``y = b0 + b1 x + q x^2`` by ordinary least squares and tests ``q = 0``. A line
+    that leaves a bow in its residuals (a progressive spring, a digressive damper) gives a
+    significant ``q``; scatter about a straight line does not.
+
+    Parameters
+    ----------
+    x, y : array_like
+        The data, 1-D, of equal length, at least 4 points with at least 3 distinct ``x``.
+
+    Returns
+    -------
+    Curvature
+
+    Raises
+    ------
+    ValueError
+        If the arrays differ in length, have fewer than 4 points or fewer than 3 distinct
+        ``x``, or contain a non-finite value.
+
+    Examples
+    --------
+    >>> x = [0.0, 1.0, 2.0, 3.0, 4.0]
+    >>> round(curvature(x, [0.0, 1.1, 4.0, 8.9, 16.0]).p_value, 6) < 0.05
+    True
+    """
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    if x.ndim != 1 or x.shape != y.shape:
+        raise ValueError(f"x and y must be 1-D arrays of equal length, got shapes {x.shape} and {y.shape}")
+    if x.size < 4 or np.unique(x).size < 3:
+        raise ValueError(f"a test of a quadratic term needs 4 points at 3 distinct x, got {x.size} points")
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
+        raise ValueError("x and y must be finite")
+    scale = float(np.max(np.abs(x)))  # fit in x / scale, so that the columns are of one size
+    u = x / scale
+    design = np.column_stack([np.ones_like(u), u, u**2])
+    coef, *_ = np.linalg.lstsq(design, y, rcond=None)
+    dof = x.size - 3
+    residual = y - design @ coef
+    sigma2 = float(residual @ residual) / dof
+    cov = sigma2 * np.linalg.inv(design.T @ design)
+    q, q_se = float(coef[2]) / scale**2, float(np.sqrt(cov[2, 2])) / scale**2
+    t = q / q_se if q_se > 0 else (0.0 if q == 0 else float(np.copysign(np.inf, q)))
+    return Curvature(q=q, q_se=q_se, t=t, p_value=float(2 * stats.t.sf(abs(t), dof)), dof=dof)

@@ -7,10 +7,11 @@ precision than any number the book prints.
 """
 
 import numbers
+import re
 
 import numpy as np
 
-__all__ = ["glue", "stable"]
+__all__ = ["Prose", "count", "glue", "glue_prose", "stable"]
 
 DIGITS = 12
 
@@ -42,3 +43,106 @@ def glue(name, value, digits=DIGITS):
     from myst_nb import glue as _glue
 
     _glue(name, stable(value, digits), display=False)
+
+
+class Prose(str):
+    """A sentence computed from the data, glued as Markdown for ``{glue:md}`` on its own page.
+
+    Its plain-text form, which ``{glue:text}`` pastes on other pages, drops the Markdown marks
+    (backticks and asterisks).
+
+    Examples
+    --------
+    >>> Prose("the file `mine.csv` is **yours**")
+    the file mine.csv is yours
+    """
+
+    def _repr_markdown_(self):
+        return str(self)
+
+    def __repr__(self):
+        return re.sub(r"[`*]", "", str(self))
+
+
+def glue_prose(name, text):
+    """Glue a computed sentence (Markdown) under ``name``, without displaying it."""
+    from myst_nb import glue as _glue
+
+    _glue(name, Prose(text), display=False)
+
+
+def count(n, singular, plural=None):
+    """``n`` and the noun that agrees with it.
+
+    Examples
+    --------
+    >>> count(1, "claim"), count(3, "claim"), count(0, "mass", "masses")
+    ('1 claim', '3 claims', '0 masses')
+    """
+    return f"{n} {singular if n == 1 else plural or singular + 's'}"
+
+
+def p_value(p):
+    """A p-value as the book prints it, two significant digits.
+
+    Examples
+    --------
+    >>> p_value(0.8383), p_value(1.234e-7)
+    ('p = 0.84', 'p = 1.2e-07')
+    """
+    return f"p = {p:.2g}"
+
+
+def interval_sentence(fit, printed, unit, what):
+    """Whether a fitted slope's confidence interval contains the paper's printed value, in words.
+
+    Parameters
+    ----------
+    fit : suspension.fit.LineFit
+    printed : float
+        The paper's value.
+    unit : str
+    what : str
+        The paper's name of the value, such as ``"k"``.
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace
+    >>> interval_sentence(SimpleNamespace(slope_ci=(3059.3, 3072.3), level=0.95), 3065, "N/m", "k")
+    "The paper's k = 3065 N/m lies inside the 95 % confidence interval."
+    >>> interval_sentence(SimpleNamespace(slope_ci=(19800.0, 20400.0), level=0.95), 3065, "N/m", "k")
+    "The paper's k = 3065 N/m lies outside the 95 % confidence interval: these data do not give the paper's value."
+    """
+    lo, hi = fit.slope_ci
+    level = f"{100 * fit.level:g} %"
+    if lo <= printed <= hi:
+        return f"The paper's {what} = {printed:g} {unit} lies inside the {level} confidence interval."
+    return (
+        f"The paper's {what} = {printed:g} {unit} lies outside the {level} confidence interval: "
+        "these data do not give the paper's value."
+    )
+
+
+def curvature_sentence(test, bends_up, bends_down, alpha):
+    """The curvature test of a line fit (:func:`suspension.fit.curvature`), in words.
+
+    Parameters
+    ----------
+    test : suspension.fit.Curvature
+    bends_up, bends_down : str
+        What a significant positive or negative quadratic term means for these data, such as
+        ``"progressive: it stiffens as it is loaded"``.
+    alpha : float
+        The significance level.
+    """
+    name = "the t-test of a quadratic term fitted beside the line"
+    if not test.significant:
+        return (
+            f"The residuals show no trend by {name} ({p_value(test.p_value)}, not below {alpha:g}): "
+            "a straight line describes these data."
+        )
+    shape = bends_up if test.q > 0 else bends_down
+    return (
+        f"The residuals bow: by {name} the bend is significant ({p_value(test.p_value)} < {alpha:g}). "
+        f"Over the tested range the data are {shape}, and the slope of a line is an average over it."
+    )

@@ -100,3 +100,65 @@ def test_line_fit_rejects(x, y, message):
 def test_level_is_checked():
     with pytest.raises(ValueError, match="level must be in"):
         line_fit([0, 1, 2], [0, 1, 3], level=95)
+
+
+def _exact_quadratic_t(x, y):
+    """t statistic of the quadratic term, from the normal equations in exact rational arithmetic."""
+    import sympy as sp
+
+    xs, ys = [sp.Rational(str(v)) for v in x], [sp.Rational(str(v)) for v in y]
+    design = sp.Matrix([[1, v, v**2] for v in xs])
+    gram_inv = (design.T * design).inv()
+    coef = gram_inv * design.T * sp.Matrix(ys)
+    residual = sp.Matrix(ys) - design * coef
+    sigma2 = (residual.T * residual)[0] / (len(xs) - 3)
+    return float(coef[2]), float(coef[2] / sp.sqrt(sigma2 * gram_inv[2, 2]))
+
+
+@pytest.mark.parametrize(
+    ("x", "y"),
+    [
+        ([0.0, 0.01, 0.02, 0.03, 0.04, 0.05], [0.0, 31.0, 59.0, 92.0, 118.0, 151.0]),
+        ([0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7], [72.0, 139.0, 221.0, 301.0, 398.0, 502.0, 620.0]),
+        ([-0.4, -0.3, -0.2, -0.1], [-150.0, -116.0, -80.0, -41.0]),
+    ],
+)
+def test_curvature_matches_exact_normal_equations(x, y):
+    from scipy import stats
+
+    from suspension.fit import curvature
+
+    q, t = _exact_quadratic_t(x, y)
+    test = curvature(x, y)
+    assert test.q == pytest.approx(q, rel=1e-9)
+    assert test.t == pytest.approx(t, rel=1e-9)
+    assert test.dof == len(x) - 3
+    assert test.p_value == pytest.approx(2 * stats.t.sf(abs(t), len(x) - 3), rel=1e-9)
+
+
+def test_curvature_tells_a_progressive_spring_from_scatter():
+    from suspension.fit import curvature
+
+    rng = np.random.default_rng(7)
+    x = np.linspace(0.0, 0.1, 13)
+    noise = rng.normal(0.0, 0.5, x.size)
+    linear = curvature(x, 3000.0 * x + noise)
+    progressive = curvature(x, 3000.0 * x + 2e5 * x**2 + noise)
+    assert not linear.significant
+    assert progressive.significant and progressive.q == pytest.approx(2e5, rel=0.05)
+
+
+@pytest.mark.parametrize(
+    ("x", "y", "message"),
+    [
+        ([0.0, 1.0, 2.0], [0.0, 1.0, 2.0], "4 points at 3 distinct x"),
+        ([0.0, 0.0, 1.0, 1.0], [0.0, 1.0, 2.0, 3.0], "4 points at 3 distinct x"),
+        ([0.0, 1.0, 2.0, np.inf], [0.0, 1.0, 2.0, 3.0], "finite"),
+        ([0.0, 1.0, 2.0, 3.0], [0.0, 1.0, 2.0], "equal length"),
+    ],
+)
+def test_curvature_rejects_what_it_cannot_test(x, y, message):
+    from suspension.fit import curvature
+
+    with pytest.raises(ValueError, match=message):
+        curvature(x, y)

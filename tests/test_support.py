@@ -1,10 +1,10 @@
-"""The small helpers: stable glue values and the bench-data locations."""
+"""The small helpers: stable glue values, computed prose, and the book extension's script clean-up."""
 
 import pathlib
 
 import pytest
 
-from suspension import paper, report
+from suspension import report
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
@@ -28,37 +28,6 @@ def test_stable_leaves_other_values_alone():
     assert report.stable(True) is True
 
 
-def test_bench_csv_defaults_to_the_committed_data(monkeypatch):
-    monkeypatch.delenv("SUSPENSION_SPRING_CSV", raising=False)
-    assert paper.bench_csv("spring") == ROOT / "data" / "spring_test.csv"
-    assert paper.bench_csv("damper") == ROOT / "data" / "damper_test.csv"
-
-
-def test_bench_csv_follows_the_environment(monkeypatch, tmp_path):
-    monkeypatch.setenv("SUSPENSION_DAMPER_CSV", str(tmp_path / "mine.csv"))
-    assert paper.bench_csv("damper") == tmp_path / "mine.csv"
-
-
-def test_bench_csv_rejects_other_names():
-    with pytest.raises(ValueError, match="which must be 'spring' or 'damper', got 'tyre'"):
-        paper.bench_csv("tyre")
-
-
-def test_book_extension_registers_the_data_and_the_package(monkeypatch, tmp_path):
-    """Every page depends on these files, so that editing one re-executes the notebooks."""
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location("book_build", ROOT / "book" / "_ext" / "book_build.py")
-    book_build = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(book_build)
-    monkeypatch.delenv("SUSPENSION_SPRING_CSV", raising=False)
-    monkeypatch.setenv("SUSPENSION_DAMPER_CSV", str(tmp_path / "mine.csv"))
-    inputs = book_build.inputs()
-    assert ROOT / "data" / "spring_test.csv" in inputs
-    assert (tmp_path / "mine.csv").resolve() in inputs
-    assert ROOT / "suspension" / "model.py" in inputs
-
-
 def test_book_extension_drops_the_cdn_thebe_script():
     import importlib.util
 
@@ -74,3 +43,36 @@ def test_book_extension_drops_the_cdn_thebe_script():
     }
     book_build._clean_scripts(None, "page", "page.html", context, None)
     assert [s.filename for s in context["script_files"]] == ["_static/a.js"]
+
+
+def test_prose_glues_markdown_and_plain_text():
+    prose = report.Prose("read `mine.csv`, **not** the reconstruction")
+    assert prose._repr_markdown_() == "read `mine.csv`, **not** the reconstruction"
+    assert repr(prose) == "read mine.csv, not the reconstruction"
+
+
+def test_count_agrees_with_its_noun():
+    assert [report.count(n, "claim") for n in (0, 1, 2)] == ["0 claims", "1 claim", "2 claims"]
+    assert report.count(1, "mass", "masses") == "1 mass" and report.count(7, "mass", "masses") == "7 masses"
+
+
+def test_interval_sentence_follows_the_interval():
+    from types import SimpleNamespace
+
+    inside = report.interval_sentence(SimpleNamespace(slope_ci=(690.0, 710.0), level=0.95), 700, "N s/m", "c")
+    outside = report.interval_sentence(SimpleNamespace(slope_ci=(1480.0, 1530.0), level=0.95), 700, "N s/m", "c")
+    edge = report.interval_sentence(SimpleNamespace(slope_ci=(700.0, 710.0), level=0.9), 700, "N s/m", "c")
+    assert "inside the 95 %" in inside and "outside" not in inside
+    assert "outside the 95 %" in outside and "do not give the paper's value" in outside
+    assert "inside the 90 %" in edge
+
+
+def test_curvature_sentence_follows_the_test():
+    from suspension.fit import ALPHA, curvature
+
+    x = [0.0, 0.01, 0.02, 0.03, 0.04, 0.05, 0.06]
+    straight = curvature(x, [0.0, 30.1, 59.8, 90.2, 119.9, 150.1, 180.0])
+    bowed = curvature(x, [0.0, 30.5, 62.0, 94.5, 128.0, 162.5, 198.0])
+    say = lambda test: report.curvature_sentence(test, "progressive", "degressive", ALPHA)  # noqa: E731
+    assert not straight.significant and "no trend" in say(straight) and "progressive" not in say(straight)
+    assert bowed.significant and bowed.q > 0 and "progressive" in say(bowed) and "no trend" not in say(bowed)

@@ -5,6 +5,15 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
 NOTEBOOKS := $(wildcard notebooks/*.ipynb)
+# The book is built into $(OUT)/_build (OUT=. by default; the tests build elsewhere).
+OUT        ?= .
+BUILD      := $(OUT)/_build
+# A marker that lives while a build runs: if a build was killed, the next one starts afresh.
+UNFINISHED := $(BUILD)/.unfinished
+
+# This project's package first, whatever the environment has installed: a copied project
+# (its .venv included) builds from its own code and data.
+export PYTHONPATH := $(CURDIR)$(if $(PYTHONPATH),:$(PYTHONPATH))
 
 .PHONY: book test lint bench notebooks clean
 
@@ -16,8 +25,12 @@ $(STAMP): requirements.txt pyproject.toml
 	$(BIN)/python -m pip install --quiet -r requirements.txt
 	touch $@
 
-book: $(STAMP)  ## Build the HTML book in _build/html (executes every notebook).
-	$(BIN)/jupyter-book build . -W -n --keep-going
+book: $(STAMP)  ## Build the HTML book in _build/html (executes the notebooks whose inputs changed).
+	@if [ -e $(UNFINISHED) ]; then echo "the last build did not finish: building from scratch"; \
+	    rm -rf $(BUILD)/html $(BUILD)/.doctrees $(BUILD)/jupyter_execute; fi
+	@mkdir -p $(BUILD) && touch $(UNFINISHED)
+	$(BIN)/jupyter-book build . --path-output $(OUT) -W -n --keep-going
+	@rm -f $(UNFINISHED)
 
 test: $(STAMP) lint book  ## The whole suite: lint, strict book build, pytest (browser included), nbval.
 	$(BIN)/python -m pytest
@@ -27,11 +40,12 @@ lint: $(STAMP)  ## ruff lint and format check.
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 
-bench: $(STAMP)  ## Time free_response against the floor, solve_ivp and python-control.
+bench: $(STAMP)  ## Time free_response against the floor, solve_ivp and python-control; the loaders on 10^6 rows.
 	$(BIN)/python benchmarks/bench_free_response.py
+	$(BIN)/python benchmarks/bench_loaders.py
 
 notebooks: $(STAMP)  ## Re-execute every notebook in place, after a change meant to change outputs.
-	$(BIN)/jupyter nbconvert --to notebook --execute --inplace --ExecutePreprocessor.record_timing=False $(NOTEBOOKS)
+	$(BIN)/python book/_ext/execute.py $(NOTEBOOKS)
 
 clean:
 	rm -rf _build

@@ -5,7 +5,7 @@ copyright: "2026"
 only_build_toc_files: true   # README.md, data/README.md and notes never become pages
 
 execute:
-  execute_notebooks: force   # every build runs every notebook: the book shows what the code gives now
+  execute_notebooks: force   # a notebook that is read is executed; book/_ext re-reads those whose inputs changed
   timeout: 300               # seconds per notebook; the slowest takes a few seconds
   allow_errors: false
   raise_on_error: true       # a failing cell fails the build
@@ -30,11 +30,12 @@ sphinx:
   extra_extensions:
     - sphinx-mathjax-offline   # MathJax served from the build, no CDN
   local_extensions:
-    book_build: book/_ext      # CSV and package edits re-execute notebooks; no CDN thebe script
+    book_build: book/_ext      # re-execute what changed inputs feed; this project's code; no CDN thebe
   config:
     bibtex_reference_style: author_year   # citations in the text: "Rusianto (2023)"
     bibtex_default_style: plain           # the list: numbered, sorted by author
     html_context:
       default_mode: light   # without it the theme logs "Got invalid theme mode" as a console error
     nb_mime_priority_overrides: [["html", "text/latex", 0]]   # sympy output as typeset LaTeX, not PNG
+    nb_merge_streams: true   # a printed line split by the kernel is shown whole, as nbval compares it
     suppress_warnings: []   # none: every warning fails the build (-W)

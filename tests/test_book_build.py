@@ -10,8 +10,8 @@ JB = pathlib.Path(sys.executable).with_name("jupyter-book")
 
 
 def _book_flags():
-    recipe = re.search(r"jupyter-book build \. (.+)", (ROOT / "Makefile").read_text())
-    assert recipe, "the Makefile's book target no longer calls jupyter-book build ."
+    recipe = re.search(r"jupyter-book build \. --path-output \S+ (.+)", (ROOT / "Makefile").read_text())
+    assert recipe, "the Makefile's book target no longer calls jupyter-book build . --path-output"
     return recipe.group(1).split()
 
 

@@ -7,6 +7,7 @@ something: that there are outputs to compare, that a re-execution reproduces the
 """
 
 import base64
+import importlib.util
 import io
 import json
 import os
@@ -19,10 +20,12 @@ import matplotlib.image
 import nbformat
 import numpy as np
 import pytest
-from nbclient import NotebookClient
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+_spec = importlib.util.spec_from_file_location("execute", ROOT / "book" / "_ext" / "execute.py")
+execute = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(execute)  # the executor of `make notebooks`: streams merged as the book merges them
 
 
 def _read(path):
@@ -94,20 +97,46 @@ def _comparable(nb):
     return out
 
 
+def _split_outputs():
+    return [
+        nbformat.v4.new_output("stream", name="stdout", text="k = 3065.8 N/m"),
+        nbformat.v4.new_output("stream", name="stdout", text="\n"),
+        nbformat.v4.new_output("stream", name="stdout", text="c = 697.8 N s/m\nR^2 = 0.99\n"),
+        nbformat.v4.new_output("execute_result", data={"text/plain": "1"}, execution_count=1, metadata={}),
+    ]
+
+
+def test_the_build_and_nbval_merge_a_split_line_alike():
+    """A line whose newline came in another message reads the same in the book and in nbval."""
+    from myst_nb.core.utils import coalesce_streams as build_merge
+    from nbval.plugin import coalesce_streams as nbval_merge
+
+    expected = ["k = 3065.8 N/m\nc = 697.8 N s/m\nR^2 = 0.99\n", None]
+    assert [o.get("text") for o in build_merge(_split_outputs())] == expected
+    assert [o.get("text") for o in nbval_merge(_split_outputs())] == expected
+    assert "nb_merge_streams: true" in (ROOT / "_config.yml").read_text()
+
+
+def test_the_executor_stores_a_line_sent_in_two_messages_as_one_output(tmp_path):
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [
+        nbformat.v4.new_code_cell(
+            "import sys, time\nsys.stdout.write('k = 3065'); sys.stdout.flush(); time.sleep(0.3)\nprint('.8 N/m')"
+        )
+    ]
+    path = tmp_path / "split.ipynb"
+    nbformat.write(nb, path)
+    (cell,) = execute.execute(path).cells
+    assert [(o.output_type, o.text) for o in cell.outputs] == [("stream", "k = 3065.8 N/m\n")]
+
+
 @pytest.fixture(scope="module")
 def executed(tmp_path_factory):
     """Each notebook executed afresh, in a kernel with a different hash seed."""
     env_seed = os.environ.get("PYTHONHASHSEED")
     os.environ["PYTHONHASHSEED"] = "12345"
     try:
-        results = {}
-        for path in NOTEBOOKS:
-            nb = _read(path)
-            NotebookClient(
-                nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": path.parent}}
-            ).execute()
-            results[path.name] = nb
-        return results
+        return {path.name: execute.execute(path) for path in NOTEBOOKS}
     finally:
         if env_seed is None:
             os.environ.pop("PYTHONHASHSEED")

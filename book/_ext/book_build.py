@@ -1,31 +1,129 @@
-"""Sphinx extension for this book: rebuild what the data and the code feed, and stay offline.
+"""Sphinx extension for this book: re-execute what the inputs feed, build from this project, stay offline.
 
-1. Every page depends on the bench CSVs it reads (``suspension.paper.bench_csv``, so an
-   environment override counts) and on the ``suspension`` package. Notebooks are executed when
-   they are read, so an edit of a CSV or of the package makes the next ``make book`` re-read and
-   re-execute every notebook and rewrite every page that pastes their results; a rebuild with
-   nothing changed re-executes nothing.
-2. Jupyter Book 1 always loads sphinx-thebe, which writes an inline script naming a CDN copy of
+1. **Inputs tracked by content.** While a notebook executes, its kernel records every input it
+   uses in a log (``suspension.inputs``: each setting read, such as the path of a bench file,
+   and each file loaded, with the SHA-256 of its bytes). The records are kept with the build
+   environment. At the next build a notebook is re-executed when one of its records no longer
+   holds: an environment variable now names another file or value, or a file it read was
+   edited, including a switch back to an earlier file. Pages that paste results of a
+   re-executed notebook (``{glue:text}`` with ``notebook.ipynb::key``) are rewritten with it.
+   Every notebook also depends on the ``suspension`` package, so an edit of the package
+   re-executes them all. Inputs are checked before anything is read: an empty variable or a
+   missing file stops the build with a message naming the variable.
+2. **This project's code.** The build stops if the ``suspension`` it imports is not the one in
+   the folder being built (a copied project whose environment still points at the original).
+3. **Data warnings.** A notebook's warnings about its data (``suspension.inputs.warn``) are
+   printed in the build log as they are shown in the book.
+4. Jupyter Book 1 always loads sphinx-thebe, which writes an inline script naming a CDN copy of
    thebe into every page (twice, which raises "Identifier 'THEBE_JS_URL' has already been
    declared" in the browser). This book has no live-code buttons, so those scripts are dropped,
    and any other script registered twice is kept once.
 """
 
+import json
+import os
 import pathlib
+import posixpath
+import re
+import tempfile
 
-from suspension import paper
+from sphinx.errors import ConfigError
+from sphinx.util import logging
+from sphinx.util.console import bold, red
 
-PACKAGE = pathlib.Path(paper.__file__).resolve().parent
+from suspension import inputs
+
+LOGGER = logging.getLogger(__name__)
+PACKAGE = pathlib.Path(inputs.__file__).resolve().parent
+# A page pastes results of a notebook: {glue:text}`../notebooks/x.ipynb::key` or :doc: ../notebooks/x.ipynb
+GLUE_SOURCE = re.compile(r"([\w./-]+)\.ipynb::|:doc:\s*([\w./-]+)\.ipynb")
 
 
-def inputs():
-    """The files whose change must re-execute the notebooks."""
-    return sorted({paper.bench_csv("spring").resolve(), paper.bench_csv("damper").resolve(), *PACKAGE.glob("*.py")})
+def package_files():
+    """The files of the ``suspension`` package: every notebook depends on them."""
+    return sorted(PACKAGE.glob("*.py"))
 
 
-def _note_inputs(app, docname, source):
-    for path in inputs():
-        app.env.note_dependency(str(path))
+def glue_sources(docname, text):
+    """The notebooks (as docnames) whose results the page ``docname`` pastes."""
+    folder = posixpath.dirname(docname)
+    return {posixpath.normpath(posixpath.join(folder, a or b)) for a, b in GLUE_SOURCE.findall(text)}
+
+
+def _check(app):
+    root = pathlib.Path(app.srcdir).resolve()
+    if inputs.ROOT != root:
+        raise ConfigError(
+            f"the suspension package is imported from {inputs.ROOT}, not from the project being built "
+            f"({root}): its code and data would be the other folder's. Run make book, which puts this "
+            f"project first on PYTHONPATH, or reinstall: rm -rf .venv && make book"
+        )
+    try:
+        inputs.current()
+    except inputs.InputError as err:
+        raise ConfigError(f"input of the book: {err}") from None
+    app.suspension_logs = tempfile.mkdtemp(prefix="suspension-inputs-")
+    for attribute in ("suspension_inputs", "suspension_glue"):
+        if not hasattr(app.env, attribute):
+            setattr(app.env, attribute, {})
+
+
+def _log_path(app, docname):
+    return pathlib.Path(app.suspension_logs) / (docname.replace("/", "__") + ".jsonl")
+
+
+def _source_read(app, docname, source):
+    env = app.env
+    env.suspension_glue[docname] = glue_sources(docname, source[0])
+    os.environ.pop(inputs.LOG_VARIABLE, None)
+    if pathlib.Path(env.doc2path(docname)).suffix == ".ipynb":
+        for path in package_files():
+            env.note_dependency(str(path))
+        log = _log_path(app, docname)
+        log.write_text("")
+        os.environ[inputs.LOG_VARIABLE] = str(log)  # the kernel, started after this, inherits it
+
+
+def _doctree_read(app, doctree):
+    env, docname = app.env, app.env.docname
+    log = _log_path(app, docname)
+    os.environ.pop(inputs.LOG_VARIABLE, None)
+    if not log.exists():
+        env.suspension_inputs.pop(docname, None)
+        return
+    records, seen = [], set()
+    for line in log.read_text().splitlines():
+        key = line.strip()
+        if key and key not in seen:
+            seen.add(key)
+            records.append(json.loads(key))
+    log.unlink()
+    for record in records:
+        if "warning" in record:
+            LOGGER.info(bold(red(f"data warning ({docname}): {record['warning']}")))
+    env.suspension_inputs[docname] = [r for r in records if "warning" not in r]
+
+
+def _outdated(app, env, added, changed, removed):
+    stale = set()
+    for docname, records in env.suspension_inputs.items():
+        if docname in removed or docname in added or docname in changed:
+            continue
+        reasons = inputs.changed(records)
+        if reasons:
+            LOGGER.info(bold(f"re-executing {docname}: ") + "; ".join(reasons))
+            stale.add(docname)
+    reread = stale | set(added) | set(changed)
+    for docname, sources in env.suspension_glue.items():
+        if docname not in removed and docname not in reread and sources & reread:
+            LOGGER.info(bold(f"rewriting {docname}: ") + "it pastes results of " + ", ".join(sorted(sources & reread)))
+            stale.add(docname)
+    return sorted(stale)
+
+
+def _purge(app, env, docname):
+    for attribute in ("suspension_inputs", "suspension_glue"):
+        getattr(env, attribute, {}).pop(docname, None)
 
 
 def _clean_scripts(app, pagename, templatename, context, doctree):
@@ -46,6 +144,10 @@ def _clean_scripts(app, pagename, templatename, context, doctree):
 
 
 def setup(app):
-    app.connect("source-read", _note_inputs)
+    app.connect("builder-inited", _check)
+    app.connect("env-get-outdated", _outdated)
+    app.connect("env-purge-doc", _purge)
+    app.connect("source-read", _source_read)
+    app.connect("doctree-read", _doctree_read)
     app.connect("html-page-context", _clean_scripts, priority=900)
-    return {"parallel_read_safe": True, "parallel_write_safe": True}
+    return {"parallel_read_safe": False, "parallel_write_safe": True}

@@ -11,8 +11,8 @@ printed precision (half a unit in the last printed digit) and a verdict:
 ``erratum``
     the statement itself is wrong, whatever the rounding (see the errata chapter);
 ``within 95 % CI``
-    a slope fitted to the bench data, which are a reconstruction: the paper's
-    value lies inside the fitted 95 % confidence interval;
+    a slope fitted to the bench data (the committed reconstruction, or the user's
+    files): the paper's value lies inside the fitted 95 % confidence interval;
 ``cited``
     a value quoted from the literature, not a result of the paper; the
     reproduced column shows what it implies for this suspension.
@@ -77,15 +77,15 @@ def _rounding(key, where, statement, printed, reproduced, unit, note=""):
     return Claim(key, where, statement, printed, float(reproduced), unit, verdict, note)
 
 
-def _fitted(key, where, statement, printed, fit, unit):
+def _fitted(key, where, statement, printed, fit, unit, data):
     lo, hi = fit.slope_ci
     inside = lo <= float(printed) <= hi
     verdict = "within 95 % CI" if inside else "differs"
-    note = f"fit to the reconstructed data: 95 % CI {lo:.1f} to {hi:.1f} {unit}"
+    note = f"fit to {data}: 95 % CI {lo:.1f} to {hi:.1f} {unit}"
     return Claim(key, where, statement, printed, fit.slope, unit, verdict, note)
 
 
-def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C):
+def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed data"):
     """The list of checked claims.
 
     Parameters
@@ -96,6 +96,8 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C):
     k, c : float
         The paper's spring rate and damping coefficient, from which it derives
         every other number (default: as printed, 3065 N/m and 700 N s/m).
+    data : str
+        How the notes name the bench data of the fits.
 
     Returns
     -------
@@ -103,9 +105,11 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C):
     """
     out = []
     if k_fit is not None:
-        out.append(_fitted("k", "Sec. 3, Fig. 2", "spring rate k from the spring load test", "3065", k_fit, "N/m"))
+        out.append(
+            _fitted("k", "Sec. 3, Fig. 2", "spring rate k from the spring load test", "3065", k_fit, "N/m", data)
+        )
     if c_fit is not None:
-        out.append(_fitted("c", "Sec. 3, Fig. 3", "damping coefficient c, rebound stroke", "700", c_fit, "N s/m"))
+        out.append(_fitted("c", "Sec. 3, Fig. 3", "damping coefficient c, rebound stroke", "700", c_fit, "N s/m", data))
     m_crit = float(model.critical_mass(c, k))
     out.append(_rounding("m_critical", "Sec. 3", "mass at which c = 2 sqrt(mk), m = c^2/4k", "40", m_crit, "kg"))
     zeta40 = float(model.damping_ratio(40.0, c, k))

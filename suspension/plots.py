@@ -48,7 +48,7 @@ def _two_panels():
     return fig, main, resid
 
 
-def spring_figure(spring_test, fit, source="data/spring_test.csv"):
+def spring_figure(spring_test, fit, source="data/spring_test.csv", paper_k=None):
     """Figure 2: load against deflection of the spring test, with the least-squares line.
 
     Parameters
@@ -58,7 +58,10 @@ def spring_figure(spring_test, fit, source="data/spring_test.csv"):
     fit : suspension.fit.LineFit
         From :func:`suspension.fit.spring_rate`.
     source : str
-        Name of the data, shown in the legend.
+        Name of the data, shown in the legend as it is given.
+    paper_k : float, optional
+        The paper's printed spring rate (N/m): if given, the line ``F = paper_k x`` is drawn
+        dashed, for comparison.
 
     Returns
     -------
@@ -70,14 +73,16 @@ def spring_figure(spring_test, fit, source="data/spring_test.csv"):
     force = spring_test["force_N"].to_numpy()
     line = np.array([0.0, x_mm.max() * 1.02])
     lo, hi = fit.slope_ci
-    main.plot(x_mm, force, "o", color="black", label=f"{source} (reconstruction)")
+    main.plot(x_mm, force, "o", color="black", label=source)
     main.plot(
         line,
         fit.slope * line / 1e3 + fit.intercept,
         "-",
         color="tab:red",
-        label=f"least squares: k = {fit.slope:.0f} N/m (95 % CI {lo:.0f} to {hi:.0f})",
+        label=f"least squares: k = {fit.slope:.1f} N/m (95 % CI {lo:.1f} to {hi:.1f})",
     )
+    if paper_k is not None:
+        main.plot(line, paper_k * line / 1e3, "--", color="grey", label=f"the paper's printed k = {paper_k:g} N/m")
     main.set_ylabel("load F (N)")
     main.set_title("Spring load test: load against deflection")
     main.legend(loc="upper left")
@@ -88,7 +93,7 @@ def spring_figure(spring_test, fit, source="data/spring_test.csv"):
     return fig
 
 
-def damper_figure(damper_test, fits, source="data/damper_test.csv"):
+def damper_figure(damper_test, fits, source="data/damper_test.csv", paper_c=None):
     """Figure 3: damper force against piston velocity, both strokes, each with its line.
 
     Parameters
@@ -98,7 +103,10 @@ def damper_figure(damper_test, fits, source="data/damper_test.csv"):
     fits : dict of str to suspension.fit.LineFit
         From :func:`suspension.fit.damping_coefficients`.
     source : str
-        Name of the data, shown in the title.
+        Name of the data, shown in the legend as it is given.
+    paper_c : float, optional
+        The paper's printed rebound coefficient (N s/m): if given, ``F = paper_c v`` is drawn
+        dashed over the rebound speeds, for comparison.
 
     Returns
     -------
@@ -111,15 +119,17 @@ def damper_figure(damper_test, fits, source="data/damper_test.csv"):
         v, f = rows["velocity_m_per_s"].to_numpy(), rows["force_N"].to_numpy()
         colour = _STROKE_COLOURS[stroke]
         span = np.array([0.0, v[np.argmax(np.abs(v))] * 1.03])
-        main.plot(v, f, "o", color=colour, label=f"{stroke} ({source}, reconstruction)")
+        main.plot(v, f, "o", color=colour, label=f"{stroke} ({source})")
         main.plot(
             span,
             fit.slope * span + fit.intercept,
             "-",
             color=colour,
-            label=f"{stroke}: c = {fit.slope:.0f} N s/m (95 % CI {fit.slope_ci[0]:.0f} to {fit.slope_ci[1]:.0f})",
+            label=f"{stroke}: c = {fit.slope:.1f} N s/m (95 % CI {fit.slope_ci[0]:.1f} to {fit.slope_ci[1]:.1f})",
         )
         resid.plot(v, fit.residuals, "o", color=colour)
+        if stroke == "rebound" and paper_c is not None:
+            main.plot(span, paper_c * span, "--", color="grey", label=f"the paper's printed c = {paper_c:g} N s/m")
     main.axhline(0, color="grey", lw=0.8)
     main.axvline(0, color="grey", lw=0.8)
     main.set_ylabel("damper force F (N)")
@@ -139,8 +149,8 @@ def response_figure(t, curves, title, reference=None):
     t : ndarray
         Times (s).
     curves : sequence of dict
-        Each with keys ``m``, ``c``, ``k``, ``x0``, ``v0``, ``label`` and
-        optionally ``style`` (a matplotlib format string) and ``color``.
+        Each with keys ``m``, ``c``, ``k``, ``x0``, ``v0`` and optionally ``label`` (no
+        legend entry without it), ``style`` (a matplotlib format string) and ``color``.
     title : str
     reference : dict, optional
         A parameter set (keys as in ``curves``); if given, a lower panel shows
@@ -161,7 +171,7 @@ def response_figure(t, curves, title, reference=None):
     for curve in curves:
         x = model.free_response(t, curve["m"], curve["c"], curve["k"], curve["x0"], curve["v0"])
         style, colour = curve.get("style", "-"), curve.get("color")
-        ax.plot(t, x * 1e3, style, color=colour, label=curve["label"])
+        ax.plot(t, x * 1e3, style, color=colour, label=curve.get("label"))
         if diff is not None:
             diff.plot(t, (x - x_ref) * 1e3, style, color=colour)
     ax.axhline(0, color="grey", lw=0.8)

@@ -1,9 +1,11 @@
-"""The strict book build of the Makefile fails on a warning (a broken reference, here)."""
+"""The book build: strict (a warning fails it), and the extension that tracks inputs and checks the project."""
 
 import pathlib
 import re
 import subprocess
 import sys
+
+import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 JB = pathlib.Path(sys.executable).with_name("jupyter-book")
@@ -37,3 +39,89 @@ def test_a_warning_fails_the_build(tmp_path):
     )
     assert bad.returncode != 0
     assert "no-such-figure" in bad.stdout + bad.stderr
+
+
+def _extension():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("book_build", ROOT / "book" / "_ext" / "book_build.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_pages_that_paste_a_notebook_are_found():
+    book_build = _extension()
+    text = "k = {glue:text}`../notebooks/spring_test.ipynb::k_fit:.1f`\n```{glue} versions\n:doc: ../notebooks/environment.ipynb\n```"
+    assert book_build.glue_sources("book/index", text) == {"notebooks/spring_test", "notebooks/environment"}
+    assert book_build.glue_sources("book/index", "no glue here") == set()
+
+
+def test_the_outdated_notebooks_are_those_whose_inputs_changed_and_their_pages(tmp_path, monkeypatch):
+    from types import SimpleNamespace
+
+    from suspension import inputs
+
+    book_build = _extension()
+    spring = tmp_path / "spring.csv"
+    spring.write_text((ROOT / "data" / "spring_test.csv").read_text())
+    monkeypatch.setenv("SUSPENSION_SPRING_CSV", str(spring))
+    env = SimpleNamespace(
+        suspension_inputs={
+            "notebooks/spring_test": [
+                {"setting": "spring_csv", "value": str(spring.resolve())},
+                {"file": str(spring.resolve()), "sha256": inputs.sha256(spring)},
+            ],
+            "notebooks/damper_test": [{"setting": "damper_csv", "value": str(ROOT / "data" / "damper_test.csv")}],
+        },
+        suspension_glue={"book/index": {"notebooks/spring_test"}, "book/results": {"notebooks/damper_test"}},
+    )
+    assert book_build._outdated(None, env, set(), set(), set()) == []
+    spring.write_text(spring.read_text() + "\n")  # edited in place
+    assert book_build._outdated(None, env, set(), set(), set()) == ["book/index", "notebooks/spring_test"]
+    monkeypatch.setenv("SUSPENSION_SPRING_CSV", str(ROOT / "data" / "spring_test.csv"))  # switched
+    assert book_build._outdated(None, env, set(), set(), set()) == ["book/index", "notebooks/spring_test"]
+    monkeypatch.delenv("SUSPENSION_SPRING_CSV")
+    spring.write_text((ROOT / "data" / "spring_test.csv").read_text())
+    monkeypatch.setenv("SUSPENSION_SPRING_CSV", str(spring))  # back as it was
+    assert book_build._outdated(None, env, set(), set(), set()) == []
+    # a notebook re-read for its own reasons (its source edited) rewrites the pages that paste it
+    assert book_build._outdated(None, env, set(), {"notebooks/damper_test"}, set()) == ["book/results"]
+
+
+def test_a_notebooks_records_are_kept_and_its_warnings_printed(tmp_path, caplog):
+    from types import SimpleNamespace
+
+    book_build = _extension()
+    app = SimpleNamespace(suspension_logs=str(tmp_path), env=SimpleNamespace(docname="notebooks/spring_test"))
+    app.env.suspension_inputs = {}
+    (tmp_path / "notebooks__spring_test.jsonl").write_text(
+        '{"setting": "spring_csv", "value": "/x.csv"}\n{"warning": "k = 3.07 N/m is below 1000 N/m"}\n'
+        '{"setting": "spring_csv", "value": "/x.csv"}\n'
+    )
+    with caplog.at_level("INFO"):
+        book_build._doctree_read(app, None)
+    assert app.env.suspension_inputs == {"notebooks/spring_test": [{"setting": "spring_csv", "value": "/x.csv"}]}
+    assert "data warning (notebooks/spring_test): k = 3.07 N/m is below 1000 N/m" in caplog.text
+    assert not (tmp_path / "notebooks__spring_test.jsonl").exists()
+
+
+def test_a_build_of_another_folders_package_is_refused(tmp_path):
+    from types import SimpleNamespace
+
+    from sphinx.errors import ConfigError
+
+    book_build = _extension()
+    with pytest.raises(ConfigError, match="the suspension package is imported from .*not from the project being built"):
+        book_build._check(SimpleNamespace(srcdir=str(tmp_path)))
+
+
+def test_an_empty_input_variable_stops_the_build(monkeypatch):
+    from types import SimpleNamespace
+
+    from sphinx.errors import ConfigError
+
+    book_build = _extension()
+    monkeypatch.setenv("SUSPENSION_DAMPER_CSV", "")
+    with pytest.raises(ConfigError, match="input of the book: SUSPENSION_DAMPER_CSV is set but empty"):
+        book_build._check(SimpleNamespace(srcdir=str(ROOT)))

@@ -204,3 +204,33 @@ def test_nbval_reports_a_changed_input_value(tmp_path):
     result = _nbval(_copy(tmp_path, "spring_test.ipynb"), env={"SUSPENSION_SPRING_CSV": str(data)})
     assert result.returncode != 0
     assert "152.0" in result.stdout  # the data table differs, among others
+
+
+@pytest.mark.parametrize("name", ["damper_test", "asymmetric_damper", "errata"])
+def test_a_rebound_only_damper_file_is_reported_not_failed(tmp_path, monkeypatch, name):
+    """The chapters that need the compression stroke say that the file has none."""
+    lines = (ROOT / "data" / "damper_test.csv").read_text().splitlines()
+    rebound_only = tmp_path / "rebound_only.csv"
+    rebound_only.write_text("\n".join([lines[0], *(line for line in lines[1:] if line.startswith("rebound"))]) + "\n")
+    monkeypatch.setenv("SUSPENSION_DAMPER_CSV", str(rebound_only))
+    nb = execute.execute(ROOT / "notebooks" / f"{name}.ipynb")
+    assert execution_problems(nb, name) == []
+    shown = json.dumps([cell.outputs for cell in _code_cells(nb)])
+    assert "no compression stroke" in shown
+    assert str(rebound_only) in shown or "rebound_only.csv" in shown
+
+
+def test_millimetres_under_a_metre_header_are_warned_of_on_the_page_and_in_the_log(tmp_path, monkeypatch):
+    lines = (ROOT / "data" / "spring_test.csv").read_text().splitlines()
+    in_mm = [lines[0]] + [f"{f},{float(x) * 1e3:.2f}" for f, x in (line.split(",") for line in lines[1:])]
+    spring = tmp_path / "spring_mm.csv"
+    spring.write_text("\n".join(in_mm) + "\n")
+    log = tmp_path / "inputs.jsonl"
+    monkeypatch.setenv("SUSPENSION_SPRING_CSV", str(spring))
+    monkeypatch.setenv("SUSPENSION_INPUT_LOG", str(log))
+    nb = execute.execute(ROOT / "notebooks" / "spring_test.ipynb")
+    warnings = [json.loads(line)["warning"] for line in log.read_text().splitlines() if '"warning"' in line]
+    assert len(warnings) == 2  # the spring rate, and the deflections
+    assert all("spring_mm.csv" in w for w in warnings) and any("Use 'displacement_mm'" in w for w in warnings)
+    shown = json.dumps([cell.outputs for cell in _code_cells(nb)])
+    assert "WARNING:" in shown and "```{warning}" in shown  # printed, and glued as an admonition

@@ -29,7 +29,7 @@ def test_figure_2_plots_the_csv_and_its_least_squares_line():
     np.testing.assert_array_equal(points.get_ydata(), df.force_N.to_numpy())
     slope, intercept, *_ = exact_fit(df.displacement_m, df.force_N)
     np.testing.assert_allclose(line.get_ydata(), slope * line.get_xdata() / 1e3 + intercept, rtol=1e-12)
-    assert "k = 3066 N/m" in line.get_label()
+    assert f"k = {float(slope):.1f} N/m" in line.get_label()
     residuals = resid.get_lines()[-1].get_ydata()
     np.testing.assert_allclose(residuals, df.force_N - (slope * df.displacement_m + intercept), atol=1e-9)
 

@@ -1,0 +1,257 @@
+"""The book is a function of its inputs: switch the bench files, and every data page follows.
+
+Needs the book built on the committed data first (``make test`` does it). The build state of
+``_build`` is copied to a temporary folder, and ``make book OUT=<folder>`` runs there: the same
+incremental build a user gets after changing an environment variable. In turn:
+
+1. the bench files are switched, through the environment, to a second data set that a seeded
+   generator below writes (a stiffer, progressive spring in mm; a harder damper whose compression
+   damping exceeds its rebound damping, in mm/s): every data page's numbers and figures change,
+   the fit pages name the new files, and no page keeps a sentence that is false for them;
+2. a build with nothing changed re-executes nothing; the damper file edited in place re-executes
+   the notebooks that read it and not the spring notebook;
+3. the switch back to the committed data is killed while pages are being written; the next
+   ``make book`` starts afresh and gives the same book as the original build.
+"""
+
+import html.parser
+import os
+import pathlib
+import re
+import shutil
+import signal
+import subprocess
+import time
+
+import numpy as np
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+HTML = ROOT / "_build" / "html"
+MAKE = ["make", "-C", str(ROOT), "--no-print-directory", "book"]
+VARIABLES = ("SUSPENSION_SPRING_CSV", "SUSPENSION_DAMPER_CSV")
+
+# Pages computed from the bench files, and the pages among them whose figures are all data figures.
+DATA_PAGES = [
+    "notebooks/spring_test",
+    "notebooks/damper_test",
+    "notebooks/free_response",
+    "notebooks/asymmetric_damper",
+    "notebooks/plausibility",
+    "notebooks/forced_response",
+    "notebooks/ride_comfort",
+    "notebooks/claims",
+    "notebooks/environment",
+    "book/index",
+    "book/results",
+    "book/conclusion",
+    "book/method",
+]
+FIGURE_PAGES = DATA_PAGES[:7]
+# Sentences that are true of the committed reconstruction and false of the second data set.
+FALSE_FOR_OTHER_DATA = [
+    "reconstructed bench data",
+    "(reconstruction)",
+    "a reconstruction, not the paper's measurements",
+    "lies inside the 95 % confidence interval",
+    "rebound damping is",
+    "the asymmetry assumed in the reconstruction",
+]
+
+pytestmark = pytest.mark.skipif(not (HTML / "index.html").exists(), reason="build the book first: make book")
+
+
+def write_other_bench(folder, seed=8608):
+    """A second bench data set, unlike the committed one: returns (spring path, damper path)."""
+    rng = np.random.default_rng(seed)
+    x = np.linspace(0.0, 0.12, 13)  # m
+    force = 18000.0 * x + 40000.0 * x**2 + rng.normal(0.0, 2.0, x.size)  # progressive: stiffens
+    force[0] = 0.0
+    spring = folder / "progressive_spring.csv"
+    rows = [f"{f:.1f},{d * 1e3:.3f}" for f, d in zip(np.maximum(force, 0.0), x, strict=True)]
+    spring.write_text("force_N,displacement_mm\n" + "\n".join(rows) + "\n")
+    v = np.linspace(0.05, 1.0, 12)  # m/s
+    lines = []
+    for stroke, c, sign in (("compression", 1800.0, -1.0), ("rebound", 1500.0, 1.0)):
+        f = sign * (c * v + 20.0) + rng.normal(0.0, 5.0, v.size)
+        lines += [f"{stroke},{sign * s * 1e3:.1f},{force:.0f}" for s, force in zip(v, f, strict=True)]
+    damper = folder / "hard_damper.csv"
+    damper.write_text("stroke,velocity_mm_per_s,force_N\n" + "\n".join(lines) + "\n")
+    return spring, damper
+
+
+class _Page(html.parser.HTMLParser):
+    """The text a reader reads (code cells left out), the pasted numbers and the images of a built page."""
+
+    def __init__(self):
+        super().__init__()
+        self.text, self.pasted, self.images, self._in_pasted, self._skip = [], [], [], 0, 0
+        self._divs, self._code_from = 0, None
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        if tag in ("script", "style"):
+            self._skip += 1
+        if tag == "div":
+            self._divs += 1
+            if self._code_from is None and "cell_input" in (attrs.get("class") or ""):
+                self._code_from = self._divs
+        if tag == "img" and "_images/" in attrs.get("src", ""):
+            self.images.append(attrs["src"].rsplit("/", 1)[-1])
+        if tag == "span" and "pasted-text" in (attrs.get("class") or ""):
+            self._in_pasted += 1
+            self.pasted.append("")
+
+    def handle_endtag(self, tag):
+        if tag in ("script", "style"):
+            self._skip -= 1
+        if tag == "div":
+            if self._code_from == self._divs:
+                self._code_from = None
+            self._divs -= 1
+        if tag == "span" and self._in_pasted:
+            self._in_pasted -= 1
+
+    def handle_data(self, data):
+        if self._skip or self._code_from is not None:
+            return
+        self.text.append(data)
+        if self._in_pasted:
+            self.pasted[-1] += data
+
+
+def page(html_dir, name):
+    parsed = _Page()
+    parsed.feed((html_dir / f"{name}.html").read_text())
+    parsed.text = re.sub(r"\s+", " ", "".join(parsed.text))
+    return parsed
+
+
+def _environ(**switch):
+    env = {k: v for k, v in os.environ.items() if k not in VARIABLES}
+    env.update({k: str(v) for k, v in switch.items()})
+    return env
+
+
+def _build(out, **switch):
+    run = subprocess.run([*MAKE, f"OUT={out}"], capture_output=True, text=True, env=_environ(**switch), timeout=900)
+    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
+    return run.stdout
+
+
+def _reexecuted(log):
+    return set(re.findall(r"re-executing (\S+?):", log))
+
+
+@pytest.fixture(scope="module")
+def switched(tmp_path_factory):
+    """The committed build copied, then rebuilt with the second data set."""
+    out = tmp_path_factory.mktemp("book")
+    shutil.copytree(ROOT / "_build", out / "_build", symlinks=True, ignore=shutil.ignore_patterns("screenshots"))
+    spring, damper = write_other_bench(tmp_path_factory.mktemp("bench"))
+    log = _build(out, SUSPENSION_SPRING_CSV=spring, SUSPENSION_DAMPER_CSV=damper)
+    return out, spring, damper, log
+
+
+def test_switching_the_files_reexecutes_the_notebooks_that_read_them(switched):
+    log = switched[3]
+    reexecuted = _reexecuted(log)
+    assert {name for name in DATA_PAGES if name.startswith("notebooks/")} <= reexecuted, log[-3000:]
+    assert "notebooks/derivation" not in reexecuted  # it reads no bench file
+    assert "build succeeded" in log
+
+
+@pytest.mark.parametrize("name", DATA_PAGES)
+def test_every_data_page_changed(switched, name):
+    before, after = page(HTML, name), page(switched[0] / "_build" / "html", name)
+    if before.pasted:
+        assert after.pasted != before.pasted, f"{name}: no glued number changed"
+    else:  # the page shows computed tables, not pasted numbers
+        assert after.text != before.text, f"{name}: nothing changed"
+    if name in FIGURE_PAGES:
+        assert after.images and not set(after.images) & set(before.images), f"{name}: a figure did not change"
+
+
+@pytest.mark.parametrize("name", DATA_PAGES)
+def test_no_page_keeps_a_sentence_false_for_the_new_data(switched, name):
+    text = page(switched[0] / "_build" / "html", name).text
+    for sentence in FALSE_FOR_OTHER_DATA:
+        assert sentence not in text, f"{name}: {sentence!r}"
+
+
+def test_the_fit_pages_name_the_new_files_and_say_what_they_show(switched):
+    out, spring, damper, _ = switched
+    html_dir = out / "_build" / "html"
+    spring_page, damper_page = (
+        page(html_dir, "notebooks/spring_test").text,
+        page(html_dir, "notebooks/damper_test").text,
+    )
+    assert str(spring) in spring_page and str(damper) in damper_page
+    assert "column displacement_mm converted to displacement_m" in spring_page
+    assert "column velocity_mm_per_s converted to velocity_m_per_s" in damper_page
+    assert "lies outside the 95 % confidence interval" in spring_page  # k is about 23 kN/m, not 3065
+    assert "progressive: the spring stiffens as it is loaded" in spring_page
+    assert "the compression damping is" in damper_page and "times the rebound damping" in damper_page
+    index = page(html_dir, "book/index").text
+    assert str(spring) in index and "reconstructed bench data" not in index
+
+
+def test_a_rebuild_with_nothing_changed_reexecutes_nothing_and_an_edit_reexecutes_its_readers(switched):
+    out, spring, damper, _ = switched
+    switch = dict(SUSPENSION_SPRING_CSV=spring, SUSPENSION_DAMPER_CSV=damper)
+    assert _reexecuted(_build(out, **switch)) == set()
+    damper.write_text(damper.read_text().replace("rebound,50.0,", "rebound,50.0,1", 1))
+    reexecuted = _reexecuted(_build(out, **switch))
+    assert "notebooks/damper_test" in reexecuted and "notebooks/spring_test" not in reexecuted
+
+
+def test_a_killed_build_is_followed_by_a_complete_one(switched):
+    """Kill the switch back to the committed data while pages are written; rebuild; compare with the original."""
+    out = switched[0]
+    marker = out / "_build" / ".unfinished"
+    seen, deadline = [], time.monotonic() + 600
+    with subprocess.Popen(
+        [*MAKE, f"OUT={out}"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        env={**_environ(), "PYTHONUNBUFFERED": "1"},  # each line as it is printed
+        start_new_session=True,
+    ) as build:
+        for line in build.stdout:
+            seen.append(line)
+            if "writing output" in line and len([s for s in seen if "writing output" in s]) > 3:
+                break
+            assert time.monotonic() < deadline, "".join(seen[-50:])
+        os.killpg(build.pid, signal.SIGKILL)
+        build.wait()
+    assert any("writing output" in s for s in seen), "".join(seen[-50:])
+    assert marker.exists()
+    log = _build(out)
+    assert "the last build did not finish: building from scratch" in log
+    assert not marker.exists()
+    html_dir = out / "_build" / "html"
+    pages = sorted(p.relative_to(HTML).as_posix() for p in HTML.rglob("*.html") if "_static" not in p.parts)
+    assert (
+        sorted(p.relative_to(html_dir).as_posix() for p in html_dir.rglob("*.html") if "_static" not in p.parts)
+        == pages
+    )
+    for name in [p.removesuffix(".html") for p in pages if p.startswith(("book/", "notebooks/"))]:
+        before, after = page(HTML, name), page(html_dir, name)
+        assert after.images == before.images, name
+        if name != "book/status":  # the execution table gives times
+            assert after.pasted == before.pasted, name
+        for image in after.images:
+            assert (html_dir / "_images" / image).is_file(), f"{name}: {image} missing"
+    for key in ("docnames", "titles"):  # every page in the search index
+        pattern = rf'"{key}": ?\[([^\]]*)\]'
+        assert re.search(pattern, (html_dir / "searchindex.js").read_text()).group(1) == re.search(
+            pattern, (HTML / "searchindex.js").read_text()
+        ).group(1)
+
+
+def test_the_generator_is_seeded(tmp_path):
+    first, second = tmp_path / "a", tmp_path / "b"
+    first.mkdir(), second.mkdir()
+    for a, b in zip(write_other_bench(first), write_other_bench(second), strict=True):
+        assert a.read_bytes() == b.read_bytes()

@@ -52,7 +52,10 @@ def _extension():
 
 def test_pages_that_paste_a_notebook_are_found():
     book_build = _extension()
-    text = "k = {glue:text}`../notebooks/spring_test.ipynb::k_fit:.1f`\n```{glue} versions\n:doc: ../notebooks/environment.ipynb\n```"
+    text = (
+        "k = {glue:text}`../notebooks/spring_test.ipynb::k_fit:.1f`\n"
+        "```{glue} versions\n:doc: ../notebooks/environment.ipynb\n```"
+    )
     assert book_build.glue_sources("book/index", text) == {"notebooks/spring_test", "notebooks/environment"}
     assert book_build.glue_sources("book/index", "no glue here") == set()
 
@@ -112,7 +115,7 @@ def test_a_build_of_another_folders_package_is_refused(tmp_path):
     from sphinx.errors import ConfigError
 
     book_build = _extension()
-    with pytest.raises(ConfigError, match="the suspension package is imported from .*not from the project being built"):
+    with pytest.raises(ConfigError, match=r"suspension package is imported from .*not from the project being built"):
         book_build._check(SimpleNamespace(srcdir=str(tmp_path)))
 
 

@@ -1,7 +1,9 @@
 """The book build: strict (a warning fails it), and the extension that tracks inputs and checks the project."""
 
+import os
 import pathlib
 import re
+import shutil
 import subprocess
 import sys
 
@@ -128,3 +130,22 @@ def test_an_empty_input_variable_stops_the_build(monkeypatch):
     monkeypatch.setenv("SUSPENSION_DAMPER_CSV", "")
     with pytest.raises(ConfigError, match="input of the book: SUSPENSION_DAMPER_CSV is set but empty"):
         book_build._check(SimpleNamespace(srcdir=str(ROOT)))
+
+
+def test_a_copied_project_runs_its_own_code(tmp_path):
+    """A copy whose environment is the original's (as after cp -a, .venv included) imports the copy's package."""
+    copy = tmp_path / "copy"
+    files = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
+    for name in files:
+        (copy / name).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(ROOT / name, copy / name)
+    (copy / ".venv").symlink_to(ROOT / ".venv")
+    show = 'which: ; @$(BIN)/python -c "import suspension.inputs as i; print(i.ROOT)"'
+    run = subprocess.run(
+        ["make", "-s", "-C", str(copy), "-o", ".venv/.installed", "--eval", show, "which"],
+        capture_output=True,
+        text=True,
+        env={k: v for k, v in os.environ.items() if k != "PYTHONPATH"},
+    )
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.strip() == str(copy)

@@ -20,8 +20,14 @@ overflows), or a decimal comma. A decimal comma shows as a quoted cell
 (``"0,049"``), as a row with more cells than the header, or, when an unchecked
 column follows the number's, as an integer followed by digits with a leading
 zero (``150,0,049`` under ``force_N,displacement_m,note``; see
-``_check_split_numbers``). Rows are counted as a spreadsheet does: the header
-is row 1, the first data row is row 2. Of several bad cells, the first (in the
+``_check_split_numbers``). A comma followed by exactly three digits after a
+leading group of one to three digits (``"1,000"``, ``"12,500"``) may as well be
+a thousands separator: the message then names both readings (``1.000`` or
+``1000``), since they differ by a factor of 1000. A header separated by ``;`` or
+by tabs is named as such. Too few rows for the book's fits (see
+:data:`MIN_ROWS`), or an x column (``displacement_m``; ``velocity_m_per_s`` on a
+stroke) with fewer than 3 distinct values, is rejected too. Rows are counted as
+a spreadsheet does: the header is row 1, the first data row is row 2. Of several bad cells, the first (in the
 order of the columns, then of the rows) is named.
 
 Units. A number column is named ``<quantity>_<unit>``; the units accepted are
@@ -45,7 +51,8 @@ and renamed to the SI name, so the loaders always return ``force_N`` and
 
 After a successful load the file and its SHA-256 are passed to
 :func:`suspension.inputs.record_file`. :func:`plausibility` flags numbers that
-look like a unit mistake (millimetres under a metre header, for instance).
+look like a unit mistake (millimetres under a metre header, for instance) and a
+file whose every row appears twice or more (a table pasted twice).
 """
 
 import csv
@@ -67,6 +74,7 @@ __all__ = [
     "STROKES",
     "UNITS",
     "SPRING_RATE_RANGE",
+    "DAMPING_RANGE",
     "MAX_DEFLECTION",
     "MAX_PISTON_SPEED",
     "DataError",
@@ -75,9 +83,14 @@ __all__ = [
     "plausibility",
 ]
 
-#: The fewest data rows (per stroke, for the damper) that a line fit with a
-#: standard error needs: two parameters and at least one residual degree of freedom.
-MIN_ROWS = 3
+#: The fewest data rows (per stroke, for the damper) that the book's fits need. The book fits a line with a standard
+#: error (two parameters and at least one residual degree of freedom: 3 points) AND tests its residuals for curvature
+#: with a quadratic term (:func:`suspension.fit.curvature`: three parameters and at least one residual degree of
+#: freedom), which needs 4 points at 3 distinct x (see _MIN_DISTINCT).
+MIN_ROWS = 4
+# The fewest distinct x values (displacement_m; velocity_m_per_s per stroke) the quadratic term of the curvature test
+# needs: with 2, a parabola passes through any means of y at those x, and its coefficient is undetermined.
+_MIN_DISTINCT = 3
 
 #: The allowed values of the ``stroke`` column.
 STROKES = ("rebound", "compression")
@@ -98,9 +111,17 @@ SPRING_RATE_RANGE = (1e3, 1e6)
 MAX_DEFLECTION = 0.5
 #: The highest plausible piston speed (m/s): dampers are tested up to a few m/s.
 MAX_PISTON_SPEED = 10.0
+#: Damping coefficients of vehicle dampers (N s/m), from a light scooter damper to a heavy-truck damper: outside it
+#: the numbers most likely carry a unit mistake (forces in kN, or speeds in mm/s, under an SI header, for instance).
+DAMPING_RANGE = (10.0, 1e5)
 
 _NUMBER = re.compile(r"[+-]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][+-]?[0-9]+)?")  # ASCII digits only
 _DECIMAL_COMMA = re.compile(r"[+-]?\d+,\d+")
+# A decimal comma that may as well be a thousands separator: a leading group of 1 to 3 digits (no leading zero, as
+# thousands are written) and exactly three digits after the comma ('1,000', '12,500'). The two readings differ by a
+# factor of 1000, so the message names both and chooses neither. ('0,049' or '1234,567' is not written with a
+# thousands separator: it is a decimal comma.)
+_THOUSANDS = re.compile(r"[+-]?[1-9][0-9]{0,2},[0-9]{3}")
 _NOT_FINITE = re.compile(r"[+-]?(nan|inf|infinity)", re.IGNORECASE)
 # A character that no number of _NUMBER has. A cell free of them that float() parses matches _NUMBER: float()
 # accepts more (blanks, '_' between digits, 'inf', 'nan', non-ASCII digits), but only with other characters.
@@ -253,6 +274,11 @@ def _read_cells(path):
             f"{path}, row 1: the header {first!r} is separated by ';'; the files are comma-separated, "
             "with '.' as the decimal separator"
         )
+    if "\t" in first and "," not in first:
+        raise DataError(
+            f"{path}, row 1: the header {first!r} is separated by tabs; the files are comma-separated, "
+            "with '.' as the decimal separator"
+        )
     parsed = list(csv.reader([first, ""]))  # a quote left open in the header swallows the next line
     if len(parsed) == 1:
         raise DataError(f"{path}, row 1: the header {first!r} opens a '\"' that it does not close")
@@ -346,6 +372,11 @@ def _number(path, row, column, cell):
         return value
     if cell == "":
         raise DataError(f"{where}: empty cell, a number is required")
+    if _THOUSANDS.fullmatch(cell):
+        raise DataError(
+            f"{where}: {cell!r} has a comma that is either a decimal comma or a thousands separator; write "
+            f"{cell.replace(',', '.')!r} (if a decimal comma) or {cell.replace(',', '')!r} (if a thousands separator)"
+        )
     if _DECIMAL_COMMA.fullmatch(cell):
         raise DataError(f"{where}: {cell!r} uses a decimal comma; write {cell.replace(',', '.')!r}")
     if _NOT_FINITE.fullmatch(cell):
@@ -400,9 +431,16 @@ def _check_split_numbers(path, header, cells, columns, checked):
     if found:
         i, column, after = min(found, key=lambda item: (item[0], item[1].position))
         number, decimals = cells.iat[i, column.position], cells.iat[i, column.position + 1]
+        where = f"{path}, row {cells.index[i]}, column {column.name}: {number!r} followed by {decimals!r} in column"
+        if _THOUSANDS.fullmatch(f"{number},{decimals}"):
+            raise DataError(
+                f"{where} {after} looks like the number {number},{decimals} split by a comma that is either a decimal "
+                f"comma or a thousands separator; write {number}.{decimals} (if a decimal comma) or "
+                f"{number}{decimals} (if a thousands separator)"
+            )
         raise DataError(
-            f"{path}, row {cells.index[i]}, column {column.name}: {number!r} followed by {decimals!r} in column "
-            f"{after} looks like the number {number},{decimals} split by a decimal comma; write {number}.{decimals}"
+            f"{where} {after} looks like the number {number},{decimals} split by a decimal comma; write "
+            f"{number}.{decimals}"
         )
 
 
@@ -449,9 +487,33 @@ def _load(path, quantities, text=()):
     return frame, columns, written, digest
 
 
+_FITS = "a line fit with a standard error and its test for curvature (a quadratic term) need"
+
+
 def _too_few(path, n, what=""):
     if n < MIN_ROWS:
-        raise DataError(f"{path}: {n} data rows{what}; a line fit with a standard error needs at least {MIN_ROWS}")
+        raise DataError(f"{path}: {n} data rows{what}; {_FITS} at least {MIN_ROWS}")
+
+
+def _too_few_distinct(path, column, written, what=""):
+    """Raise if the x column has fewer than _MIN_DISTINCT distinct values (vectorised: no sort of the column).
+
+    ``written`` holds the numbers as written in the file (in the column's unit); ``what`` names the stroke.
+    """
+    first = written[0]
+    other = written != first
+    if not other.any():
+        raise DataError(
+            f"{path}, column {column.name}{what}: x is constant ({float(first)!r} {_unit_text(column.unit)} in every "
+            f"row); {_FITS} at least {_MIN_DISTINCT} distinct values"
+        )
+    second = written[int(np.argmax(other))]
+    if not (other & (written != second)).any():
+        low, high = sorted((float(first), float(second)))
+        raise DataError(
+            f"{path}, column {column.name}{what}: only 2 distinct values ({low!r} and {high!r} "
+            f"{_unit_text(column.unit)}); {_FITS} at least {_MIN_DISTINCT} distinct values"
+        )
 
 
 def load_spring_test(path):
@@ -477,8 +539,10 @@ def load_spring_test(path):
         If the file is missing, empty or not UTF-8; a row is blank or its cell
         count differs from the header's; a column is missing, duplicated or in
         an unknown unit; a cell is not a finite number, overflows, or looks like
-        a number split by a decimal comma; a value is negative; or there are
-        fewer than :data:`MIN_ROWS` rows.
+        a number split by a decimal comma; a value is negative; there are
+        fewer than :data:`MIN_ROWS` rows; or the displacements have fewer than 3
+        distinct values (the fit and its curvature test need 4 rows at 3
+        distinct x).
 
     Examples
     --------
@@ -499,6 +563,7 @@ def load_spring_test(path):
                 "from the unloaded length"
             )
     _too_few(path, len(frame))
+    _too_few_distinct(path, columns["displacement"], written["displacement_m"])
     inputs.record_file(path, digest)
     return frame
 
@@ -530,8 +595,10 @@ def load_damper_test(path):
         an unknown unit; a cell is not a finite number, overflows, or looks like
         a number split by a decimal comma; a stroke label is unknown; the sign
         of a velocity or force contradicts its stroke; the rebound stroke has
-        fewer than :data:`MIN_ROWS` rows; or the compression stroke has some
-        rows, but fewer than :data:`MIN_ROWS`.
+        fewer than :data:`MIN_ROWS` rows; the compression stroke has some
+        rows, but fewer than :data:`MIN_ROWS`; or the velocities of a stroke
+        have fewer than 3 distinct values (the fit and its curvature test need
+        4 rows at 3 distinct x).
 
     Examples
     --------
@@ -568,7 +635,8 @@ def load_damper_test(path):
                     f"{path}, row {row}, column {column.name}: {value!r} {_unit_text(column.unit)} on a {label} row; "
                     f"{rule}"
                 )
-    n_rebound, n_compression = int((stroke == "rebound").sum()), int((stroke == "compression").sum())
+    on = {name: stroke == name for name in STROKES}
+    n_rebound, n_compression = int(on["rebound"].sum()), int(on["compression"].sum())
     if n_rebound == 0:
         raise DataError(
             f"{path}: no rebound rows; the paper's damping coefficient c is the slope of the rebound stroke"
@@ -576,6 +644,10 @@ def load_damper_test(path):
     _too_few(path, n_rebound, " on the rebound stroke")
     if n_compression:
         _too_few(path, n_compression, " on the compression stroke")
+    velocity = written["velocity_m_per_s"]
+    for name, n in (("rebound", n_rebound), ("compression", n_compression)):
+        if n:
+            _too_few_distinct(path, columns["velocity"], velocity[on[name]], f" on the {name} stroke")
     inputs.record_file(path, digest)
     return frame
 
@@ -593,13 +665,36 @@ def _source(frame, what):
     return frame.attrs.get("path", what) if frame is not None else what
 
 
-def plausibility(spring=None, damper=None, k=None):
-    """Warn about bench data whose numbers look like a unit mistake.
+def _either(hints, fallback):
+    """The likely mistakes, most likely first, joined with 'or'; the fallback when none applies."""
+    return "; or ".join(hints) if hints else fallback
+
+
+def _repeated(frame, name):
+    """A warning if every data row of the frame appears at least twice (the whole table pasted twice), else None."""
+    if frame is None or len(frame) < 2:
+        return None
+    if not frame.duplicated(keep=False).all():
+        return None
+    copies = int(frame.duplicated(keep="first").sum())
+    return (
+        f"{name}: every data row appears at least twice ({copies} of the {len(frame)} rows repeat an earlier row), "
+        "as if the table were pasted twice: each copy counts as a new measurement and narrows the confidence "
+        "interval; remove the copies, unless each point was measured again"
+    )
+
+
+def plausibility(spring=None, damper=None, k=None, c=None):
+    """Warn about bench data whose numbers look like a unit mistake, or a table pasted twice.
 
     Millimetres under a metre header load without error (the numbers are
     valid) but give a spring rate a thousand times too small. This flags a
-    spring rate outside :data:`SPRING_RATE_RANGE`, a spring deflection over
+    spring rate outside :data:`SPRING_RATE_RANGE`, a damping coefficient
+    outside :data:`DAMPING_RANGE`, a spring deflection over
     :data:`MAX_DEFLECTION` and a piston speed over :data:`MAX_PISTON_SPEED`.
+    It also flags a file in which every data row appears at least twice: the
+    whole table pasted twice, which the fits would take for twice as many
+    measurements (some repeated points alone are legitimate, and not flagged).
 
     Parameters
     ----------
@@ -609,33 +704,44 @@ def plausibility(spring=None, damper=None, k=None):
         A damper test, as returned by :func:`load_damper_test`.
     k : float, optional
         The spring rate fitted to ``spring``, in N/m.
+    c : float, optional
+        The rebound damping coefficient fitted to ``damper``, in N s/m.
 
     Returns
     -------
     list of str
         One warning per implausible finding, naming the file (``attrs["path"]``)
-        and the likely unit mistake; empty if nothing is implausible.
+        and the likely unit mistakes, most likely first; empty if nothing is
+        implausible.
 
     Examples
     --------
-    >>> plausibility(k=3065.0)
+    >>> plausibility(k=3065.0, c=698.0)
     []
     >>> print(*plausibility(k=20.1)[0].split(": "), sep="\\n")
     the spring test
     k = 20.1 N/m is below 1000 N/m, softer than any vehicle suspension spring
-    are the deflections in mm under the header 'displacement_m'? Use 'displacement_mm'
-    """
+    are the deflections in mm under the header 'displacement_m'? Use 'displacement_mm'; or are the loads in kN under the header 'force_N'? Use 'force_kN'
+    """  # noqa: E501
     found = []
     spring_name, damper_name = _source(spring, "the spring test"), _source(damper, "the damper test")
     force, displacement = _name_in_file(spring, "force_N"), _name_in_file(spring, "displacement_m")
-    velocity = _name_in_file(damper, "velocity_m_per_s")
+    velocity, damper_force = _name_in_file(damper, "velocity_m_per_s"), _name_in_file(damper, "force_N")
     in_mm = f"are the deflections in mm under the header {displacement!r}? Use 'displacement_mm'"
+    in_kn = f"are the loads in kN under the header {force!r}? Use 'force_kN'"
     units = f"check the units of {force!r} and {displacement!r}"
     low, high = SPRING_RATE_RANGE
     if k is not None and k < low:
-        likely = in_mm if displacement == "displacement_m" else units
+        hints = [in_mm] if displacement == "displacement_m" else []
+        if force == "force_N":
+            # Deflections that are plausible in metres, under loads of a few newtons: the loads are more likely kN.
+            kn_first = (
+                spring is not None and spring["displacement_m"].max() <= MAX_DEFLECTION and spring["force_N"].max() < 50
+            )
+            hints.insert(0 if kn_first else len(hints), in_kn)
         found.append(
-            f"{spring_name}: k = {k:.3g} N/m is below {low:g} N/m, softer than any vehicle suspension spring: {likely}"
+            f"{spring_name}: k = {k:.3g} N/m is below {low:g} N/m, softer than any vehicle suspension spring: "
+            f"{_either(hints, units)}"
         )
     if k is not None and k > high:
         in_m = f"are the deflections in m under the header {displacement!r}? Use 'displacement_m'"
@@ -652,7 +758,32 @@ def plausibility(spring=None, damper=None, k=None):
             f"{spring_name}, row {row}, column {displacement}: a deflection of {value:.3g} m is over "
             f"{MAX_DEFLECTION:g} m, more than any vehicle suspension travels: {likely}"
         )
-    if damper is not None and damper["velocity_m_per_s"].abs().max() > MAX_PISTON_SPEED:
+    too_fast = damper is not None and damper["velocity_m_per_s"].abs().max() > MAX_PISTON_SPEED
+    damper_units = f"check the units of {damper_force!r} and {velocity!r}"
+    low, high = DAMPING_RANGE
+    if c is not None and c < low:
+        hints = []
+        if damper_force == "force_N":
+            hints.append(f"are the forces in kN under the header {damper_force!r}? Use 'force_kN'")
+        if velocity == "velocity_m_per_s":
+            # Speeds beyond any damper test make mm/s the more likely mistake.
+            in_mm_per_s = f"are the speeds in mm/s under the header {velocity!r}? Use 'velocity_mm_per_s'"
+            hints.insert(0 if too_fast else len(hints), in_mm_per_s)
+        found.append(
+            f"{damper_name}: c = {c:.3g} N s/m is below {low:g} N s/m, softer than any vehicle damper: "
+            f"{_either(hints, damper_units)}"
+        )
+    if c is not None and c > high:
+        hints = []
+        if velocity in ("velocity_mm_per_s", "velocity_cm_per_s", "velocity_mm/s", "velocity_cm/s"):
+            hints.append(f"are the speeds in m/s under the header {velocity!r}? Use 'velocity_m_per_s'")
+        if damper_force == "force_kN":
+            hints.append(f"are the forces in N under the header {damper_force!r}? Use 'force_N'")
+        found.append(
+            f"{damper_name}: c = {c:.3g} N s/m is above {high:g} N s/m, stiffer than any vehicle damper: "
+            f"{_either(hints, damper_units)}"
+        )
+    if too_fast:
         row = damper["velocity_m_per_s"].abs().idxmax()
         value = abs(damper.at[row, "velocity_m_per_s"])
         likely = (
@@ -664,4 +795,8 @@ def plausibility(spring=None, damper=None, k=None):
             f"{damper_name}, row {row}, column {velocity}: a piston speed of {value:.3g} m/s is over "
             f"{MAX_PISTON_SPEED:g} m/s, beyond any damper test: {likely}"
         )
+    for frame, name in ((spring, spring_name), (damper, damper_name)):
+        repeated = _repeated(frame, name)
+        if repeated:
+            found.append(repeated)
     return found

@@ -13,7 +13,10 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import stats
 
-from .data import MIN_ROWS, STROKES
+from .data import STROKES
+
+# A line with a standard error: two parameters and at least one residual degree of freedom.
+_MIN_POINTS = 3
 
 __all__ = ["ALPHA", "Curvature", "LineFit", "curvature", "damping_coefficients", "line_fit", "spring_rate"]
 
@@ -90,8 +93,8 @@ def line_fit(x, y, level=0.95):
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
     if x.ndim != 1 or x.shape != y.shape:
         raise ValueError(f"x and y must be 1-D arrays of equal length, got shapes {x.shape} and {y.shape}")
-    if x.size < MIN_ROWS:
-        raise ValueError(f"a line fit with a standard error needs at least {MIN_ROWS} points, got {x.size}")
+    if x.size < _MIN_POINTS:
+        raise ValueError(f"a line fit with a standard error needs at least {_MIN_POINTS} points, got {x.size}")
     if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
         raise ValueError("x and y must be finite")
     if np.all(x == x[0]):

@@ -88,8 +88,8 @@ def test_committed_files_load():
 SPRING_OK = "force_N,displacement_m\n0,0.0\n100,0.0327\n200,0.0652\n300,0.0979\n"
 DAMPER_OK = (
     "stroke,velocity_m_per_s,force_N\n"
-    "compression,-0.2,-82\ncompression,-0.4,-149\ncompression,-0.6,-220\n"
-    "rebound,0.2,153\nrebound,0.4,294\nrebound,0.6,436\n"
+    "compression,-0.2,-82\ncompression,-0.4,-149\ncompression,-0.6,-220\ncompression,-0.8,-286\n"
+    "rebound,0.2,153\nrebound,0.4,294\nrebound,0.6,436\nrebound,0.8,568\n"
 )
 
 
@@ -104,8 +104,9 @@ SPRING_BAD = [
     ("\n\n", "bench.csv: file is empty"),
     ("force_N,displacement_m\n", "bench.csv: has a header but no data rows"),
     (
-        "force_N,displacement_m\n0,0\n100,0.03\n",
-        "bench.csv: 2 data rows; a line fit with a standard error needs at least 3",
+        "force_N,displacement_m\n0,0\n100,0.03\n200,0.06\n",
+        "bench.csv: 3 data rows; a line fit with a standard error and its test for curvature (a quadratic term) "
+        "need at least 4",
     ),
     (
         "force_n,displacement_m\n0,0\n",
@@ -221,23 +222,23 @@ def test_spring_loader_rejects_bad_input(tmp_path, text, message):
 DAMPER_BAD = [
     (
         DAMPER_OK.replace("rebound,0.4", "Rebound,0.4"),
-        "row 6, column stroke: 'Rebound' is not a stroke (use 'rebound' or 'compression'); did you mean 'rebound'?",
+        "row 7, column stroke: 'Rebound' is not a stroke (use 'rebound' or 'compression'); did you mean 'rebound'?",
     ),
-    (DAMPER_OK.replace("rebound,0.4", "bump,0.4"), "row 6, column stroke: 'bump' is not a stroke"),
+    (DAMPER_OK.replace("rebound,0.4", "bump,0.4"), "row 7, column stroke: 'bump' is not a stroke"),
     (
         DAMPER_OK.replace("rebound,0.4,294", "rebound,0.4,-294"),
-        "row 6, column force_N: -294.0 N on a rebound row; rebound forces are positive, compression forces negative",
+        "row 7, column force_N: -294.0 N on a rebound row; rebound forces are positive, compression forces negative",
     ),
     (
         DAMPER_OK.replace("compression,-0.4,-149", "compression,-0.4,149"),
         "row 3, column force_N: 149.0 N on a compression row; compression forces are negative, rebound forces positive",
     ),
-    (DAMPER_OK.replace("rebound,0.4", "rebound,-0.4"), "row 6, column velocity_m_per_s: -0.4 m/s on a rebound row"),
+    (DAMPER_OK.replace("rebound,0.4", "rebound,-0.4"), "row 7, column velocity_m_per_s: -0.4 m/s on a rebound row"),
     (
         DAMPER_OK.replace("compression,-0.4", "compression,0.4"),
         "row 3, column velocity_m_per_s: 0.4 m/s on a compression row",
     ),
-    (DAMPER_OK.replace("compression,-0.6,-220\n", ""), "2 data rows on the compression stroke; a line fit"),
+    (DAMPER_OK.replace("compression,-0.6,-220\n", ""), "3 data rows on the compression stroke; a line fit"),
     (DAMPER_OK.replace("stroke,", "direction,"), "row 1: missing column 'stroke'"),
     (
         DAMPER_OK.replace("velocity_m_per_s", "velocity_m_s"),
@@ -245,14 +246,14 @@ DAMPER_BAD = [
         "mm_per_s, in_per_s ('/' may be written for '_per_'), as in 'velocity_m_per_s'",
     ),
     (DAMPER_OK.replace("-149", "-1,49"), "row 3: 4 cells, but the header has 3 (a decimal comma"),
-    (DAMPER_OK.replace("0.6,436", "0.6,"), "row 7, column force_N: empty cell"),
-    (DAMPER_OK.replace("rebound,0.4,294", "rebound,0.4"), "row 6: 2 cells, but the header has 3"),
+    (DAMPER_OK.replace("0.6,436", "0.6,"), "row 8, column force_N: empty cell"),
+    (DAMPER_OK.replace("rebound,0.4,294", "rebound,0.4"), "row 7: 2 cells, but the header has 3"),
     (
         "stroke,velocity_m_per_s,force_N\ncompression,-0.2,-82\ncompression,-0.4,-149\ncompression,-0.6,-220\n",
         "no rebound rows; the paper's damping coefficient c is the slope of the rebound stroke",
     ),
-    (DAMPER_OK.replace("rebound,0.6,436\n", ""), "2 data rows on the rebound stroke; a line fit"),
-    (DAMPER_OK.replace("0.6,436", "0.6,1e400"), "row 7, column force_N: '1e400' overflows"),
+    (DAMPER_OK.replace("rebound,0.6,436\n", ""), "3 data rows on the rebound stroke; a line fit"),
+    (DAMPER_OK.replace("0.6,436", "0.6,1e400"), "row 8, column force_N: '1e400' overflows"),
     (DAMPER_OK.replace("-0.6,-220", "-0.6,-1E+999"), "row 4, column force_N: '-1E+999' overflows"),
     (
         "stroke,velocity_m_per_s,note,force_N\n"
@@ -405,13 +406,15 @@ SPRING_UNITS = [
     ("displacement_mm", ["0", "32.7", "65.2", "97.9"], "displacement_m", [0, 0.0327, 0.0652, 0.0979], 0.001),
     ("displacement_in", ["0", "1", "2", "3.5"], "displacement_m", [0, 0.0254, 0.0508, 0.0889], 0.0254),
 ]
+V = np.array([0.2, 0.4, 0.6, 0.8])  # the speeds of the damper cases below, in m/s
+IN = np.array([0.127, 0.254, 0.508, 0.762])  # 5, 10, 20 and 30 in/s, in m/s
 DAMPER_UNITS = [
-    ("velocity_m_per_s", ["-0.2", "-0.4", "-0.6", "0.2", "0.4", "0.6"], [-0.2, -0.4, -0.6, 0.2, 0.4, 0.6], None),
-    ("velocity_m/s", ["-0.2", "-0.4", "-0.6", "0.2", "0.4", "0.6"], [-0.2, -0.4, -0.6, 0.2, 0.4, 0.6], 1.0),
-    ("velocity_cm_per_s", ["-20", "-40", "-60", "20", "40", "60"], [-0.2, -0.4, -0.6, 0.2, 0.4, 0.6], 0.01),
-    ("velocity_mm_per_s", ["-200", "-400", "-600", "200", "400", "600"], [-0.2, -0.4, -0.6, 0.2, 0.4, 0.6], 0.001),
-    ("velocity_mm/s", ["-200", "-400", "-600", "200", "400", "600"], [-0.2, -0.4, -0.6, 0.2, 0.4, 0.6], 0.001),
-    ("velocity_in_per_s", ["-5", "-10", "-20", "5", "10", "20"], [-0.127, -0.254, -0.508, 0.127, 0.254, 0.508], 0.0254),
+    ("velocity_m_per_s", ["-0.2", "-0.4", "-0.6", "-0.8", "0.2", "0.4", "0.6", "0.8"], [*-V, *V], None),
+    ("velocity_m/s", ["-0.2", "-0.4", "-0.6", "-0.8", "0.2", "0.4", "0.6", "0.8"], [*-V, *V], 1.0),
+    ("velocity_cm_per_s", ["-20", "-40", "-60", "-80", "20", "40", "60", "80"], [*-V, *V], 0.01),
+    ("velocity_mm_per_s", ["-200", "-400", "-600", "-800", "200", "400", "600", "800"], [*-V, *V], 0.001),
+    ("velocity_mm/s", ["-200", "-400", "-600", "-800", "200", "400", "600", "800"], [*-V, *V], 0.001),
+    ("velocity_in_per_s", ["-5", "-10", "-20", "-30", "5", "10", "20", "30"], [*-IN, *IN], 0.0254),
 ]
 LBF = 0.45359237 * 9.80665  # the pound-force: the avoirdupois pound under standard gravity
 
@@ -436,15 +439,16 @@ def test_spring_units_convert_to_si(tmp_path, header, written, si, values, facto
 
 @pytest.mark.parametrize(("header", "written", "values", "factor"), DAMPER_UNITS, ids=[c[0] for c in DAMPER_UNITS])
 def test_damper_units_convert_to_si(tmp_path, header, written, values, factor):
-    strokes = ["compression"] * 3 + ["rebound"] * 3
-    forces = ["-0.082", "-0.149", "-0.220", "0.153", "0.294", "0.436"]
+    strokes = ["compression"] * 4 + ["rebound"] * 4
+    forces = ["-0.082", "-0.149", "-0.220", "-0.286", "0.153", "0.294", "0.436", "0.568"]
     text = f"stroke,{header},force_kN\n" + "".join(
         f"{s},{w},{f}\n" for s, w, f in zip(strokes, written, forces, strict=True)
     )
     df = load_damper_test(_write(tmp_path, text))
     assert list(df.columns) == ["stroke", "velocity_m_per_s", "force_N"]
     np.testing.assert_allclose(df["velocity_m_per_s"].to_numpy(), values, rtol=1e-15, atol=0)
-    np.testing.assert_allclose(df["force_N"].to_numpy(), [-82, -149, -220, 153, 294, 436], rtol=1e-15, atol=0)
+    forces_n = [-82, -149, -220, -286, 153, 294, 436, 568]
+    np.testing.assert_allclose(df["force_N"].to_numpy(), forces_n, rtol=1e-15, atol=0)
     expected = [] if factor is None else [(header, "velocity_m_per_s", factor)]
     assert df.attrs["conversions"] == [*expected, ("force_kN", "force_N", 1000.0)]
 
@@ -497,23 +501,23 @@ def test_no_record_without_the_variable(tmp_path, monkeypatch):
 
 
 def test_a_rebound_only_damper_file_loads(tmp_path):
-    text = "stroke,velocity_m_per_s,force_N\nrebound,0.2,153\nrebound,0.4,294\nrebound,0.6,436\n"
+    text = "stroke,velocity_m_per_s,force_N\nrebound,0.2,153\nrebound,0.4,294\nrebound,0.6,436\nrebound,0.8,568\n"
     df = load_damper_test(_write(tmp_path, text))
-    assert list(df.stroke) == ["rebound"] * 3 and not (df.stroke == "compression").any()
-    assert list(df.index) == [2, 3, 4]
+    assert list(df.stroke) == ["rebound"] * 4 and not (df.stroke == "compression").any()
+    assert list(df.index) == [2, 3, 4, 5]
 
 
 @pytest.mark.parametrize(
     ("loader", "text"),
     [
         (load_spring_test, "force_N,displacement_m,run\n0,0,1\n100,0.0327,2\n200,0.0652,3\n300,0.0979,10\n"),
-        (load_spring_test, "force_N,displacement_m,run\n0,0,0\n100,0,1\n200,0,2\n300,0,3\n"),
+        (load_spring_test, "force_N,displacement_m,run\n0,0,0\n100,1,1\n200,2,2\n300,3,3\n"),
         (load_spring_test, "force_N,displacement_m,note\n0,0,start\n100,0.0327,\n200,0.0652,0.03\n300,0.1,x\n"),
         (
             load_damper_test,
             "stroke,velocity_m_per_s,force_N,run\n"
-            "compression,-0.2,-82,1\ncompression,-0.4,-149,2\ncompression,-0.6,-220,3\n"
-            "rebound,0.2,153,4\nrebound,0.4,294,5\nrebound,0.6,436,10\n",
+            "compression,-0.2,-82,1\ncompression,-0.4,-149,2\ncompression,-0.6,-220,3\ncompression,-0.8,-286,4\n"
+            "rebound,0.2,153,5\nrebound,0.4,294,6\nrebound,0.6,436,7\nrebound,0.8,568,10\n",
         ),
     ],
     ids=["run-numbers", "run-numbers-after-integers", "notes", "damper-run-numbers"],
@@ -535,7 +539,11 @@ def test_plausibility_flags_millimetres_under_a_metre_header(tmp_path):
     k = np.polyfit(spring.displacement_m, spring.force_N, 1)[0]
     rate, deflection = plausibility(spring=spring, k=k)
     assert rate.startswith(f"{path}: k = 3.07 N/m is below 1000 N/m")
-    assert rate.endswith("are the deflections in mm under the header 'displacement_m'? Use 'displacement_mm'")
+    # Both readings, deflections in mm first: 97.9 m is no deflection, so the metres are the likely mistake.
+    assert rate.endswith(
+        ": are the deflections in mm under the header 'displacement_m'? Use 'displacement_mm'; "
+        "or are the loads in kN under the header 'force_N'? Use 'force_kN'"
+    )
     assert deflection.startswith(f"{path}, row 5, column displacement_m: a deflection of 97.9 m is over 0.5 m")
     assert deflection.endswith("Use 'displacement_mm'")
 
@@ -550,17 +558,24 @@ def test_plausibility_flags_metres_under_a_millimetre_header(tmp_path):
 
 
 def test_plausibility_flags_millimetres_per_second_under_a_metre_header(tmp_path):
-    text = DAMPER_OK.replace("0.2,", "200,").replace("0.4,", "400,").replace("0.6,", "600,")
+    text = DAMPER_OK
+    for v in ("0.2", "0.4", "0.6", "0.8"):
+        text = text.replace(f"{v},", f"{float(v) * 1000:.0f},")
     path = _write(tmp_path, text)
     (speed,) = plausibility(damper=load_damper_test(path))
-    assert speed.startswith(f"{path}, row 4, column velocity_m_per_s: a piston speed of 600 m/s is over 10 m/s")
+    assert speed.startswith(f"{path}, row 5, column velocity_m_per_s: a piston speed of 800 m/s is over 10 m/s")
     assert speed.endswith("Use 'velocity_mm_per_s'")
 
 
 def test_plausibility_passes_the_committed_files():
     spring, damper = load_spring_test(SPRING), load_damper_test(DAMPER)
     k = np.polyfit(spring.displacement_m, spring.force_N, 1)[0]
+    rebound = damper[damper.stroke == "rebound"]
+    c = np.polyfit(rebound.velocity_m_per_s, rebound.force_N, 1)[0]
+    assert 690 < c < 705  # about 698 N s/m
     assert plausibility(spring=spring, damper=damper, k=k) == []
+    assert plausibility(spring=spring, damper=damper, k=k, c=c) == []
+    assert plausibility(k=3065.0) == []
     assert plausibility() == []
 
 
@@ -602,3 +617,196 @@ def test_a_loader_reads_a_million_rows_in_under_2_s(tmp_path, loader, block):
     seconds, df = _best_of_2(lambda: loader(path))
     assert len(df) == ROWS and df.index[-1] == ROWS + 1
     assert seconds < 2, f"{loader.__name__} took {seconds:.2f} s for {ROWS} rows"
+
+
+# --- the reviewer's bench files -----------------------------------------------------------------
+
+
+def _rejects(tmp_path, loader, text):
+    path = _write(tmp_path, text)
+    with pytest.raises(DataError) as err:
+        loader(path)
+    return path, str(err.value)
+
+
+def test_min_rows_is_what_the_curvature_test_needs():
+    """A line with a standard error needs 3 points; its curvature test (a quadratic term) needs 4 at 3 distinct x."""
+    from suspension import data
+
+    assert data.MIN_ROWS == 4
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        (
+            "force_N,displacement_m\n100,0.03\n100,0.03\n100,0.03\n100,0.03\n",
+            "column displacement_m: x is constant (0.03 m in every row); a line fit with a standard error and its "
+            "test for curvature (a quadratic term) need at least 3 distinct values",
+        ),
+        (
+            "force_N,displacement_mm\n0,0\n100,30\n0,0\n100,30\n",
+            "column displacement_mm: only 2 distinct values (0.0 and 30.0 mm); a line fit with a standard error and "
+            "its test for curvature (a quadratic term) need at least 3 distinct values",
+        ),
+    ],
+    ids=["constant", "two-values"],
+)
+def test_spring_file_needs_three_distinct_displacements(tmp_path, text, message):
+    path, error = _rejects(tmp_path, load_spring_test, text)
+    assert error == f"{path}, {message}"
+
+
+def test_three_distinct_displacements_in_four_rows_load(tmp_path):
+    df = load_spring_test(_write(tmp_path, "force_N,displacement_m\n0,0\n100,0.03\n100,0.03\n200,0.06\n"))
+    assert len(df) == 4
+
+
+TWO_SPEEDS = {
+    "rebound": "rebound,0.2,153\nrebound,0.6,436\nrebound,0.2,150\nrebound,0.6,440\n",
+    "compression": "compression,-0.2,-82\ncompression,-0.6,-220\ncompression,-0.2,-80\ncompression,-0.6,-222\n",
+}
+
+
+@pytest.mark.parametrize(
+    ("stroke", "message"),
+    [
+        ("rebound", "column velocity_m_per_s on the rebound stroke: only 2 distinct values (0.2 and 0.6 m/s)"),
+        (
+            "compression",
+            "column velocity_m_per_s on the compression stroke: only 2 distinct values (-0.6 and -0.2 m/s)",
+        ),
+    ],
+)
+def test_damper_stroke_needs_three_distinct_velocities(tmp_path, stroke, message):
+    """Four rows, but at two speeds: the other stroke is fine, and the stroke at fault is named."""
+    strokes = DAMPER_OK.split("\n", 1)[1].splitlines(keepends=True)
+    other = "".join(line for line in strokes if not line.startswith(stroke))
+    path, error = _rejects(tmp_path, load_damper_test, DAMPER_OK.split("\n", 1)[0] + "\n" + other + TWO_SPEEDS[stroke])
+    assert error == (
+        f"{path}, {message}; a line fit with a standard error and its test for curvature (a quadratic term) need at "
+        "least 3 distinct values"
+    )
+
+
+def test_damper_stroke_with_constant_velocity(tmp_path):
+    text = "stroke,velocity_mm/s,force_N\n" + "rebound,200,150\n" * 3 + "rebound,200,155\n"
+    path, error = _rejects(tmp_path, load_damper_test, text)
+    assert error.startswith(
+        f"{path}, column velocity_mm/s on the rebound stroke: x is constant (200.0 mm/s in every row); "
+    )
+
+
+@pytest.mark.parametrize(
+    ("cell", "dot", "plain"),
+    [("1,000", "1.000", "1000"), ("12,500", "12.500", "12500"), ("-1,000", "-1.000", "-1000")],
+)
+def test_a_comma_before_three_digits_is_named_both_ways(tmp_path, cell, dot, plain):
+    """'1,000' is 1 (decimal comma) or 1000 (thousands separator): the message names both and chooses neither."""
+    text = f'force_N,displacement_m\n0,0\n"{cell}",0.03\n200,0.06\n300,0.09\n'
+    path, error = _rejects(tmp_path, load_spring_test, text)
+    assert error == (
+        f"{path}, row 3, column force_N: {cell!r} has a comma that is either a decimal comma or a thousands "
+        f"separator; write {dot!r} (if a decimal comma) or {plain!r} (if a thousands separator)"
+    )
+
+
+@pytest.mark.parametrize("cell", ["0,049", "1,5", "12,5000", "1234,567"])
+def test_other_decimal_commas_keep_their_message(tmp_path, cell):
+    text = f'force_N,displacement_m\n0,0\n100,"{cell}"\n200,0.06\n300,0.09\n'
+    path, error = _rejects(tmp_path, load_spring_test, text)
+    dot = cell.replace(",", ".")
+    assert error == f"{path}, row 3, column displacement_m: {cell!r} uses a decimal comma; write {dot!r}"
+
+
+def test_a_split_number_with_three_digits_is_named_both_ways(tmp_path):
+    """'1,000' unquoted lines up when an unchecked column follows: the split is named both ways too."""
+    text = "force_N,note,displacement_m\n0,,0\n1,000,0.03\n200,,0.06\n300,,0.09\n"
+    path, error = _rejects(tmp_path, load_spring_test, text)
+    assert error == (
+        f"{path}, row 3, column force_N: '1' followed by '000' in column note looks like the number 1,000 "
+        "split by a comma that is either a decimal comma or a thousands separator; write 1.000 (if a decimal comma) "
+        "or 1000 (if a thousands separator)"
+    )
+
+
+@pytest.mark.parametrize("loader", [load_spring_test, load_damper_test])
+def test_a_tab_separated_file_is_named_as_such(tmp_path, loader):
+    text = (SPRING_OK if loader is load_spring_test else DAMPER_OK).replace(",", "\t")
+    path, error = _rejects(tmp_path, loader, text)
+    header = text.partition("\n")[0]
+    assert error == (
+        f"{path}, row 1: the header {header!r} is separated by tabs; the files are comma-separated, with '.' as the "
+        "decimal separator"
+    )
+
+
+def _damper_c(damper):
+    rebound = damper[damper.stroke == "rebound"]
+    return np.polyfit(rebound.velocity_m_per_s, rebound.force_N, 1)[0]
+
+
+def test_plausibility_flags_a_damper_in_kilonewtons_under_a_newton_header(tmp_path):
+    lines = DAMPER.read_text().splitlines()
+    in_kn = [lines[0]] + [f"{s},{v},{float(f) / 1000:.3f}" for s, v, f in (line.split(",") for line in lines[1:])]
+    path = _write(tmp_path, "\n".join(in_kn) + "\n")
+    damper = load_damper_test(path)
+    c = _damper_c(damper)
+    (warning,) = plausibility(damper=damper, c=c)
+    assert warning == (
+        f"{path}: c = 0.698 N s/m is below 10 N s/m, softer than any vehicle damper: are the forces in kN under the "
+        "header 'force_N'? Use 'force_kN'; or are the speeds in mm/s under the header 'velocity_m_per_s'? "
+        "Use 'velocity_mm_per_s'"
+    )
+
+
+def test_plausibility_damping_limits():
+    from suspension.data import DAMPING_RANGE
+
+    assert DAMPING_RANGE == (10.0, 1e5)
+    assert [bool(plausibility(c=c)) for c in (9.9, 10.0, 1e5, 1.01e5)] == [True, False, False, True]
+    (high,) = plausibility(c=2e5)
+    assert high.startswith("the damper test: c = 2e+05 N s/m is above 100000 N s/m")
+
+
+def test_plausibility_flags_a_spring_in_kilonewtons_under_a_newton_header_kn_first(tmp_path):
+    """Plausible deflections (metres) under loads of a few newtons: the loads in kN are the likelier mistake."""
+    lines = SPRING.read_text().splitlines()
+    in_kn = [lines[0]] + [f"{float(f) / 1000:.3f},{x}" for f, x in (line.split(",") for line in lines[1:])]
+    path = _write(tmp_path, "\n".join(in_kn) + "\n")
+    spring = load_spring_test(path)
+    k = np.polyfit(spring.displacement_m, spring.force_N, 1)[0]
+    (rate,) = plausibility(spring=spring, k=k)
+    assert rate == (
+        f"{path}: k = 3.07 N/m is below 1000 N/m, softer than any vehicle suspension spring: are the loads in kN "
+        "under the header 'force_N'? Use 'force_kN'; or are the deflections in mm under the header "
+        "'displacement_m'? Use 'displacement_mm'"
+    )
+
+
+def test_plausibility_of_a_soft_spring_names_the_kilonewton_reading_alone_under_a_millimetre_header(tmp_path):
+    path = _write(tmp_path, "force_N,displacement_mm\n0,0\n0.1,32.7\n0.2,65.2\n0.3,97.9\n")
+    spring = load_spring_test(path)
+    k = np.polyfit(spring.displacement_m, spring.force_N, 1)[0]
+    (rate,) = plausibility(spring=spring, k=k)
+    assert rate.startswith(f"{path}: k = 3.07 N/m")
+    assert rate.endswith(": are the loads in kN under the header 'force_N'? Use 'force_kN'")
+
+
+@pytest.mark.parametrize("loader", [load_spring_test, load_damper_test])
+def test_plausibility_flags_a_table_pasted_twice(tmp_path, loader):
+    committed = SPRING if loader is load_spring_test else DAMPER
+    header, _, rows = committed.read_text().partition("\n")
+    path = _write(tmp_path, header + "\n" + rows + rows)
+    frame = loader(path)
+    n = len(rows.splitlines())
+    (warning,) = plausibility(**{"spring" if loader is load_spring_test else "damper": frame})
+    assert warning.startswith(
+        f"{path}: every data row appears at least twice ({n} of the {2 * n} rows repeat an earlier row)"
+    )
+
+
+def test_plausibility_accepts_some_repeated_measurements(tmp_path):
+    """Repeating some points is legitimate; only a file with every row repeated is flagged."""
+    text = SPRING_OK + "100,0.0327\n200,0.0652\n300,0.0979\n"  # all but the first row twice
+    assert plausibility(spring=load_spring_test(_write(tmp_path, text))) == []

@@ -97,6 +97,21 @@ def _number(text, variable, low=None, high=None, low_open=True, integer=False):
     return value
 
 
+def _underdamped(value, variable, text):
+    if value >= 1:
+        raise InputError(f"{variable}={text!r}: must be < 1: Figure 5 shows an underdamped decay and its envelope")
+    return value
+
+
+def _nonzero(value, variable, text):
+    if value == 0:
+        raise InputError(
+            f"{variable}={text!r}: must not be 0: the free response starts from a displacement, and "
+            "the decay measures are relative to it"
+        )
+    return value
+
+
 def _masses(text, variable):
     items = [item.strip() for item in str(text).split(",")]
     if not all(items):
@@ -151,8 +166,14 @@ SETTINGS = (
     Setting("spring_csv", "SUSPENSION_SPRING_CSV", "data/spring_test.csv", _path, "a path to a spring test CSV"),
     Setting("damper_csv", "SUSPENSION_DAMPER_CSV", "data/damper_test.csv", _path, "a path to a damper test CSV"),
     Setting("masses", "SUSPENSION_MASSES", paper.FIG4_MASSES, _masses, "masses in kg, such as '30,40,50'"),
-    Setting("zeta", "SUSPENSION_ZETA", paper.FIG5_ZETA, _between(0, None), "a damping ratio, such as 0.25"),
-    Setting("x0", "SUSPENSION_X0", paper.X0, _between(None, None), "an initial displacement in m"),
+    Setting(
+        "zeta",
+        "SUSPENSION_ZETA",
+        paper.FIG5_ZETA,
+        lambda text, variable: _underdamped(_number(text, variable, low=0), variable, text),
+        "a damping ratio below 1, such as 0.25",
+    ),
+    Setting("x0", "SUSPENSION_X0", paper.X0, lambda t, v: _nonzero(_number(t, v), v, t), "a displacement in m"),
     Setting("v0", "SUSPENSION_V0", paper.V0, _between(None, None), "an initial velocity in m/s"),
     Setting("machine_mass", "SUSPENSION_MACHINE_MASS", scenario.MACHINE_MASS, _between(0, None), "a mass in kg"),
     Setting("rider_mass", "SUSPENSION_RIDER_MASS", scenario.RIDER_MASS, _between(0, None, low_open=False), "kg"),

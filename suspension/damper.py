@@ -115,7 +115,8 @@ def bilinear_response(t, m, c_rebound, c_compression, k, x0=0.1, v0=0.0, rtol=1e
             raise RuntimeError(f"solve_ivp failed: {sol.message}")
         stop = sol.t[-1]
         here = ~done & (t <= stop)
-        x[here], v[here] = sol.sol(t[here])
+        if np.any(here):  # a half cycle may fall between two times of a sparse grid
+            x[here], v[here] = sol.sol(t[here])
         done |= here
         if sol.status != 1 or stop >= end:
             break

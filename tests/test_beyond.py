@@ -245,3 +245,13 @@ def test_road_classes_are_those_of_iso_8608():
     assert comfort.ROAD_CLASSES.keys() == table.keys()
     for name, value in table.items():
         assert comfort.ROAD_CLASSES[name] == pytest.approx(value * 1e-6, rel=1e-15)
+
+
+def test_bilinear_response_on_a_grid_sparser_than_its_half_cycles():
+    """Light damping, two times ten seconds apart: many velocity reversals fall between them."""
+    t = np.array([0.0, 10.0])
+    x, v, switches = damper.bilinear_response(t, 50.0, 0.7, 0.7, 3065.0, 0.1, 0.0)
+    assert len(switches) > 10
+    # equal coefficients: the linear closed form
+    np.testing.assert_allclose(x, model.free_response(t, 50.0, 0.7, 3065.0, 0.1, 0.0), atol=1e-9)
+    np.testing.assert_allclose(v, model.free_velocity(t, 50.0, 0.7, 3065.0, 0.1, 0.0), atol=1e-8)

@@ -115,7 +115,8 @@ def interval_sentence(fit, printed, unit, what):
     """
     lo, hi = fit.slope_ci
     level = f"{100 * fit.level:g} %"
-    if lo <= printed <= hi:
+    slack = 1e-9 * max(abs(lo), abs(hi), abs(printed))  # rounding of an interval of zero width
+    if lo - slack <= printed <= hi + slack:
         return f"The paper's {what} = {printed:g} {unit} lies inside the {level} confidence interval."
     return (
         f"The paper's {what} = {printed:g} {unit} lies outside the {level} confidence interval: "

@@ -65,6 +65,9 @@ def test_interval_sentence_follows_the_interval():
     assert "inside the 95 %" in inside and "outside" not in inside
     assert "outside the 95 %" in outside and "do not give the paper's value" in outside
     assert "inside the 90 %" in edge
+    exact = report.interval_sentence(SimpleNamespace(slope_ci=(700.0 + 1e-13, 700.0 + 2e-13), level=0.95), 700, "", "c")
+    assert "inside" in exact  # exactly linear data: an interval of zero width, off by rounding
+    assert "outside" in report.interval_sentence(SimpleNamespace(slope_ci=(700.01, 700.02), level=0.95), 700, "", "c")
 
 
 def test_curvature_sentence_follows_the_test():

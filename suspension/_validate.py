@@ -7,7 +7,15 @@ parameter, and the offending value with its unit.
 
 import numpy as np
 
-__all__ = ["as_float_array", "check_finite", "check_nonnegative", "check_positive"]
+__all__ = [
+    "as_float_array",
+    "check_finite",
+    "check_increasing",
+    "check_nonnegative",
+    "check_parameters",
+    "check_positive",
+    "check_scalar",
+]
 
 
 def as_float_array(value, name):
@@ -51,3 +59,41 @@ def check_positive(value, name, symbol, unit=""):
 def check_nonnegative(value, name, symbol, unit=""):
     """Return ``value`` as an array; raise ValueError unless every element is finite and >= 0."""
     return _check(value, name, symbol, unit, lambda a: ~(a >= 0), "non-negative and finite")
+
+
+def check_parameters(m, c, k):
+    """Check the mass (kg, > 0), damping coefficient (N s/m, >= 0) and stiffness (N/m, > 0).
+
+    The public form of the check every function of :mod:`suspension.model` applies; returns the
+    three as arrays.
+    """
+    return (
+        check_positive(m, "mass", "m", "kg"),
+        check_nonnegative(c, "damping coefficient", "c", "N s/m"),
+        check_positive(k, "stiffness", "k", "N/m"),
+    )
+
+
+def check_scalar(value, name, symbol, unit=""):
+    """Return ``value`` (already checked) as a float; raise ValueError unless it is a single number."""
+    arr = as_float_array(value, name)
+    if arr.size != 1:
+        unit_text = f" in {unit}" if unit else ""
+        raise ValueError(f"{name} must be a single number{unit_text}, got {symbol} of shape {arr.shape}")
+    return float(arr.reshape(()))
+
+
+def check_increasing(value, name, symbol, unit=""):
+    """Return ``value`` as a 1-D array; raise ValueError naming the first element not above its predecessor."""
+    arr = np.atleast_1d(as_float_array(value, name))
+    if arr.ndim != 1:
+        raise ValueError(f"{name} must be a 1-D array of increasing values, got {symbol} of shape {arr.shape}")
+    bad = np.nonzero(~(np.diff(arr) > 0))[0]
+    if bad.size:
+        i = int(bad[0]) + 1
+        unit_text = f" {unit}" if unit else ""
+        raise ValueError(
+            f"{name} must be increasing, got {symbol}[{i}]={float(arr[i])!r}{unit_text} "
+            f"after {symbol}[{i - 1}]={float(arr[i - 1])!r}{unit_text}"
+        )
+    return arr

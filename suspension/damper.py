@@ -6,26 +6,78 @@ more than compression. With :math:`x` measured upward from static equilibrium, t
 
 .. math::
 
-    m\ddot x + c(\dot x)\,\dot x + kx = 0, \qquad
-    c(\dot x) = \begin{cases} c_r & \dot x > 0 \ \text{(rebound)} \\
-                               c_c & \dot x < 0 \ \text{(compression)} \end{cases}
+    m\ddot x + c(\dot x)\,\dot x + F(\dot x) + kx = 0, \qquad
+    c(\dot x), F(\dot x) = \begin{cases} c_r, +F_r & \dot x > 0 \ \text{(rebound)} \\
+                                         c_c, -F_c & \dot x < 0 \ \text{(compression)} \end{cases}
 
-The equation is linear between the instants where the velocity changes sign; it is integrated
-with scipy's ``solve_ivp``, stopping at each zero of the velocity (an event) and restarting with
-the other coefficient.
+with an optional Coulomb (seal) friction of magnitude :math:`F_r` or :math:`F_c` opposing the
+motion on each stroke. The equation is linear between the instants where the velocity changes
+sign: each half cycle is a linear oscillator about the offset equilibrium :math:`-F_r/k` (rebound)
+or :math:`+F_c/k` (compression). It is integrated with scipy's ``solve_ivp``, stopping at each zero
+of the velocity (an event). There the mass restarts on the other stroke if the spring force
+:math:`|kx|` exceeds the friction of that stroke, and otherwise sticks, at rest, for good.
 """
 
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from ._validate import check_finite, check_nonnegative, check_positive
+from ._validate import check_finite, check_increasing, check_nonnegative, check_positive, check_scalar
 
-__all__ = ["bilinear_response"]
+__all__ = ["BilinearResponse", "bilinear_response", "count_reversals"]
 
 
-def _rhs(m, c, k):
+class BilinearResponse(tuple):
+    """The result of :func:`bilinear_response`: the tuple ``(x, v, switches)``, and more.
+
+    It unpacks as the three-tuple the function always returned, ``x, v, switches = ...``.
+
+    Attributes
+    ----------
+    x, v : ndarray
+        Displacement (m) and velocity (m/s) at the requested times.
+    switches : ndarray
+        The times (s) at which the velocity changed sign (a reversal; not the final stop).
+    turning_points : ndarray
+        The displacement (m) at each of ``switches``.
+    x0 : float
+        The initial displacement (m).
+    stuck_time : float or None
+        The time (s) at which friction holds the mass at rest for good (the velocity zero after
+        which :math:`|kx|` does not exceed the friction of the stroke it would start), 0.0 if it
+        never moves, or None if it does not stick within the times asked for.
+    stuck_at : float or None
+        Where it sticks (m from the static equilibrium), or None.
+    """
+
+    def __new__(cls, x, v, switches, turning_points, x0, stuck_time=None, stuck_at=None):
+        self = super().__new__(cls, (x, v, switches))
+        self.turning_points = np.asarray(turning_points, dtype=float)
+        self.x0 = float(x0)
+        self.stuck_time = stuck_time
+        self.stuck_at = stuck_at
+        return self
+
+    @property
+    def x(self):
+        return self[0]
+
+    @property
+    def v(self):
+        return self[1]
+
+    @property
+    def switches(self):
+        return self[2]
+
+    @property
+    def swings(self):
+        """The swing of each half cycle that ends in a reversal: |change of x| over it (m)."""
+        return np.abs(np.diff(np.concatenate([[self.x0], self.turning_points])))
+
+
+def _rhs(m, c, k, friction_force):
     def f(_, y):
-        return [y[1], -(c * y[1] + k * y[0]) / m]
+        return [y[1], -(c * y[1] + k * y[0] + friction_force) / m]
 
     return f
 
@@ -40,30 +92,51 @@ def _velocity_zero(direction):
     return event
 
 
-def bilinear_response(t, m, c_rebound, c_compression, k, x0=0.1, v0=0.0, rtol=1e-11, atol=1e-14):
-    """Free response with a bilinear damper, by ``solve_ivp`` with events at zero velocity.
+def _friction(friction):
+    arr = np.asarray(friction, dtype=object)
+    if arr.shape != (2,):
+        raise ValueError(
+            f"friction must be a pair (F_rebound, F_compression) of forces in N, got friction={friction!r}"
+        )
+    fr = check_scalar(check_nonnegative(arr[0], "rebound friction", "F_rebound", "N"), "rebound friction", "F_rebound")
+    fc = check_scalar(
+        check_nonnegative(arr[1], "compression friction", "F_compression", "N"), "compression friction", "F_compression"
+    )
+    return fr, fc
+
+
+def bilinear_response(t, m, c_rebound, c_compression, k, x0=0.1, v0=0.0, rtol=1e-11, atol=1e-14, friction=(0.0, 0.0)):
+    """Free response with a bilinear damper and Coulomb friction, by ``solve_ivp`` with events at zero velocity.
 
     Parameters
     ----------
     t : array_like
-        Increasing times (s) at which to return the state, starting at or after 0.
+        Increasing times (s) at which to return the state, at or after 0; the motion starts at
+        t = 0 whatever the first time, and the grid may be sparser than the half cycles.
     m : float
         Mass (kg), positive.
     c_rebound, c_compression : float
-        Damping coefficients (N s/m) while extending (velocity > 0) and compressing (< 0).
+        Damping coefficients (N s/m), non-negative, while extending (velocity > 0) and compressing
+        (< 0). Zero gives an undamped stroke.
     k : float
         Spring stiffness (N/m), positive.
     x0, v0 : float, optional
         Initial displacement (m, upward) and velocity (m/s).
     rtol, atol : float, optional
-        Tolerances of the integrator (DOP853); ``atol`` is scaled by the initial amplitude.
+        Tolerances of the integrator (DOP853), positive; ``atol`` is scaled by the initial
+        amplitude.
+    friction : pair of float, optional
+        ``(F_rebound, F_compression)``, the magnitudes (N, non-negative) of a Coulomb friction
+        opposing the motion on each stroke; none by default. At rest the mass sticks when
+        :math:`|kx|` does not exceed the friction of the stroke it would start.
 
     Returns
     -------
-    x, v : ndarray
-        Displacement (m) and velocity (m/s) at ``t``.
-    switches : ndarray
-        The times (s) at which the velocity changed sign.
+    BilinearResponse
+        Unpacks as ``x, v, switches``: displacement (m) and velocity (m/s) at ``t``, and the
+        times (s) at which the velocity changed sign. Its attributes ``stuck_time`` and
+        ``stuck_at`` give when and where friction holds the mass (None if it does not), and
+        ``turning_points`` the displacement at each switch.
 
     Raises
     ------
@@ -75,38 +148,58 @@ def bilinear_response(t, m, c_rebound, c_compression, k, x0=0.1, v0=0.0, rtol=1e
     >>> x, v, switches = bilinear_response([0.0, 1.0], 50.0, 700.0, 335.0, 3065.0)
     >>> float(x[0]), len(switches) > 0
     (0.1, True)
+    >>> result = bilinear_response([0.0, 5.0], 50.0, 700.0, 335.0, 3065.0, friction=(15.0, 15.0))
+    >>> round(result.stuck_at * 1e3, 2), result.stuck_time < 5.0
+    (-4.87, True)
     """
-    m = float(check_positive(m, "mass", "m", "kg"))
-    cr = float(check_nonnegative(c_rebound, "rebound damping coefficient", "c_rebound", "N s/m"))
-    cc = float(check_nonnegative(c_compression, "compression damping coefficient", "c_compression", "N s/m"))
-    k = float(check_positive(k, "stiffness", "k", "N/m"))
-    x0 = float(check_finite(x0, "initial displacement", "x0", "m"))
-    v0 = float(check_finite(v0, "initial velocity", "v0", "m/s"))
-    t = np.atleast_1d(check_nonnegative(t, "time", "t", "s")).astype(float)
-    if t.ndim != 1 or np.any(np.diff(t) <= 0):
-        raise ValueError("times t must be a 1-D array of increasing values")
-    scale = abs(x0) + abs(v0) * np.sqrt(m / k)
-    if scale == 0:
-        return np.zeros_like(t), np.zeros_like(t), np.array([])
+    m = check_scalar(check_positive(m, "mass", "m", "kg"), "mass", "m", "kg")
+    cr = check_scalar(
+        check_nonnegative(c_rebound, "rebound damping coefficient", "c_rebound", "N s/m"),
+        "rebound damping coefficient",
+        "c_rebound",
+        "N s/m",
+    )
+    cc = check_scalar(
+        check_nonnegative(c_compression, "compression damping coefficient", "c_compression", "N s/m"),
+        "compression damping coefficient",
+        "c_compression",
+        "N s/m",
+    )
+    k = check_scalar(check_positive(k, "stiffness", "k", "N/m"), "stiffness", "k", "N/m")
+    x0 = check_scalar(check_finite(x0, "initial displacement", "x0", "m"), "initial displacement", "x0", "m")
+    v0 = check_scalar(check_finite(v0, "initial velocity", "v0", "m/s"), "initial velocity", "v0", "m/s")
+    rtol = check_scalar(check_positive(rtol, "relative tolerance", "rtol"), "relative tolerance", "rtol")
+    atol = check_scalar(check_positive(atol, "absolute tolerance", "atol"), "absolute tolerance", "atol")
+    fr, fc = _friction(friction)
+    t = check_increasing(check_nonnegative(t, "time", "t", "s"), "time", "t", "s")
 
     x, v = np.empty_like(t), np.empty_like(t)
-    state, start, switches = np.array([x0, v0]), 0.0, []
+    state, start, switches, turning = np.array([x0, v0]), 0.0, [], []
     done = np.zeros(t.shape, bool)
     end = float(t[-1])
+    scale = abs(x0) + abs(v0) * np.sqrt(m / k)
+    stuck_time = stuck_at = None
+
+    def hold(position, when):
+        x[~done], v[~done] = position, 0.0
+        return when, position
+
     while True:
-        # direction of the coming motion: the sign of v, or of the acceleration when at rest
-        direction = np.sign(state[1]) or np.sign(-k * state[0])
-        if direction == 0:  # at rest in equilibrium: stays there
-            x[~done], v[~done] = 0.0, 0.0
-            break
-        c = cr if direction > 0 else cc
-        event = _velocity_zero(-direction)
+        if state[1] != 0:
+            direction = np.sign(state[1])
+        else:  # at rest: the spring starts the stroke it pulls towards, unless friction holds it
+            spring = -k * state[0]
+            direction = np.sign(spring)
+            if direction == 0 or abs(spring) <= (fr if direction > 0 else fc):
+                stuck_time, stuck_at = hold(float(state[0]), float(start))
+                break
+        c, friction_force = (cr, fr) if direction > 0 else (cc, -fc)
         sol = solve_ivp(
-            _rhs(m, c, k),
-            (start, end),
+            _rhs(m, c, k, friction_force),
+            (start, max(end, start)),
             state,
             method="DOP853",
-            events=event,
+            events=_velocity_zero(-direction),
             dense_output=True,
             rtol=rtol,
             atol=atol * scale,
@@ -120,10 +213,54 @@ def bilinear_response(t, m, c_rebound, c_compression, k, x0=0.1, v0=0.0, rtol=1e
         done |= here
         if sol.status != 1 or stop >= end:
             break
-        switches.append(stop)
         state = np.array([sol.y_events[0][0][0], 0.0])
         start = stop
-        if abs(state[0]) <= 1e-15 * scale:  # decayed to rounding level
+        if fr == fc == 0 and abs(state[0]) <= 1e-15 * scale:  # decayed to rounding level
+            switches.append(stop)
+            turning.append(state[0])
             x[~done], v[~done] = 0.0, 0.0
             break
-    return x, v, np.array(switches)
+        spring = -k * state[0]
+        if spring != 0 and abs(spring) > (fr if spring > 0 else fc):  # it moves on: a reversal
+            switches.append(stop)
+            turning.append(state[0])
+    return BilinearResponse(x, v, np.array(switches), turning, x0, stuck_time, stuck_at)
+
+
+def count_reversals(response, threshold):
+    """Number of velocity reversals after a half cycle whose swing exceeds ``threshold``.
+
+    The swing of a half cycle is the change of the displacement over it, from the start (or the
+    previous reversal) to the reversal; reversals after swings of rounding size, or far below what
+    could be measured, are not counted.
+
+    Parameters
+    ----------
+    response : BilinearResponse
+        As returned by :func:`bilinear_response`.
+    threshold : float
+        The smallest swing counted (m), non-negative.
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    ValueError
+        If ``threshold`` is negative or not a single finite number.
+    TypeError
+        If ``response`` is not a :class:`BilinearResponse`.
+
+    Examples
+    --------
+    >>> result = bilinear_response([0.0, 5.0], 50.0, 700.0, 335.0, 3065.0)
+    >>> count_reversals(result, 1e-4) < len(result.switches)
+    True
+    """
+    if not isinstance(response, BilinearResponse):
+        raise TypeError(f"response must be the result of bilinear_response, got {type(response).__name__}")
+    threshold = check_scalar(
+        check_nonnegative(threshold, "reversal threshold", "threshold", "m"), "reversal threshold", "threshold", "m"
+    )
+    return int(np.count_nonzero(response.swings > threshold))

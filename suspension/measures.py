@@ -14,7 +14,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from . import model
-from ._validate import check_finite, check_positive
+from ._validate import check_finite, check_parameters, check_positive, check_scalar
 
 __all__ = ["G", "damped_period", "log_decrement", "overshoot", "settling_time", "static_sag"]
 
@@ -22,8 +22,23 @@ __all__ = ["G", "damped_period", "log_decrement", "overshoot", "settling_time", 
 G = 9.80665
 
 
+def _scalar_parameters(m, c, k):
+    """Check m (kg), c (N s/m) and k (N/m): single numbers in their physical ranges, as floats."""
+    m, c, k = check_parameters(m, c, k)
+    return (
+        check_scalar(m, "mass", "m", "kg"),
+        check_scalar(c, "damping coefficient", "c", "N s/m"),
+        check_scalar(k, "stiffness", "k", "N/m"),
+    )
+
+
+def _zeta(m, c, k):
+    m, c, k = _scalar_parameters(m, c, k)
+    return c / (2 * np.sqrt(m) * np.sqrt(k))
+
+
 def _underdamped(m, c, k, what):
-    zeta = float(model.damping_ratio(m, c, k))
+    zeta = _zeta(m, c, k)
     if not zeta < 1:
         raise ValueError(f"the {what} is defined for underdamped motion only, got zeta={zeta!r}")
     return zeta
@@ -31,6 +46,12 @@ def _underdamped(m, c, k, what):
 
 def damped_period(m, c, k):
     """Damped period :math:`T_d = 2\\pi/\\omega_d` (s) of an underdamped system.
+
+    Raises
+    ------
+    ValueError
+        If a parameter is not a single number in its physical range, or the motion does not
+        oscillate (:math:`\\zeta \\ge 1`).
 
     Examples
     --------
@@ -44,19 +65,26 @@ def damped_period(m, c, k):
 def log_decrement(m, c, k):
     """Logarithmic decrement :math:`2\\pi\\zeta/\\sqrt{1-\\zeta^2}` of an underdamped system.
 
+    Raises
+    ------
+    ValueError
+        If a parameter is not a single number in its physical range, or the motion does not
+        oscillate (:math:`\\zeta \\ge 1`).
+
     Examples
     --------
     >>> round(float(log_decrement(640.0, 700.0, 3065.0)), 4)
     1.6216
     """
     zeta = _underdamped(m, c, k, "logarithmic decrement")
-    return 2 * np.pi * zeta / np.sqrt(1 - zeta * zeta)
+    return float(2 * np.pi * zeta / np.sqrt(1 - zeta * zeta))
 
 
 def overshoot(m, c, k):
     """First overshoot past equilibrium, as a fraction of x0, after a release from rest.
 
-    Zero for a critically damped or overdamped system.
+    Zero for a critically damped or overdamped system. Raises ValueError if a parameter is not a
+    single number in its physical range.
 
     Examples
     --------
@@ -65,7 +93,7 @@ def overshoot(m, c, k):
     >>> float(overshoot(30.0, 700.0, 3065.0))
     0.0
     """
-    zeta = float(model.damping_ratio(m, c, k))
+    zeta = _zeta(m, c, k)
     if zeta >= 1:
         return 0.0
     return float(np.exp(-zeta * np.pi / np.sqrt(1 - zeta * zeta)))
@@ -91,19 +119,22 @@ def settling_time(m, c, k, x0=0.1, v0=0.0, band=0.02):
     Raises
     ------
     ValueError
-        If ``x0`` is zero or ``band`` is not in (0, 1).
+        If ``x0`` is zero, ``band`` is not in (0, 1), or a parameter is not a single number in its
+        physical range.
 
     Examples
     --------
     >>> round(settling_time(640.0, 700.0, 3065.0), 3)
     6.451
     """
-    x0 = float(check_finite(x0, "initial displacement", "x0", "m"))
+    m, c, k = _scalar_parameters(m, c, k)
+    x0 = check_scalar(check_finite(x0, "initial displacement", "x0", "m"), "initial displacement", "x0", "m")
+    v0 = check_scalar(check_finite(v0, "initial velocity", "v0", "m/s"), "initial velocity", "v0", "m/s")
+    band = check_scalar(check_finite(band, "band", "band"), "band", "band")
     if x0 == 0:
         raise ValueError("settling time needs a non-zero initial displacement, got x0=0.0 m")
     if not 0 < band < 1:
-        raise ValueError(f"band must be in (0, 1), got band={band!r}")
-    m, c, k = (float(v) for v in model._params(m, c, k))
+        raise ValueError(f"band must be in (0, 1) (a fraction of |x0|), got band={band!r}")
     level = band * abs(x0)
     # |x(t)| <= e^{-s t} (|x0| + (|v0| + a |x0|) t) in every regime (|cos| <= 1, |sin(wt)/w| <= t,
     # and likewise for cosh and sinh), with s the slow decay rate: past the time where this bound
@@ -130,6 +161,11 @@ def settling_time(m, c, k, x0=0.1, v0=0.0, band=0.02):
 
 def static_sag(m, k):
     """Static deflection :math:`m g / k` (m) of the spring under the weight of ``m``.
+
+    Raises
+    ------
+    ValueError
+        If ``m`` or ``k`` is not positive and finite.
 
     Examples
     --------

@@ -112,6 +112,39 @@ def test_measures_reject_non_oscillating_motion():
     assert measures.overshoot(30.0, C, K) == 0.0
 
 
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: measures.damped_period(0.0, C, K), r"mass must be positive and finite, got m=0\.0 kg"),
+        (
+            lambda: measures.damped_period([50.0, 60.0], C, K),
+            r"mass must be a single number in kg, got m of shape \(2,\)",
+        ),
+        (
+            lambda: measures.log_decrement(50.0, -1.0, K),
+            r"damping coefficient must be non-negative and finite, got c=-1\.0 N s/m",
+        ),
+        (lambda: measures.overshoot(50.0, C, np.nan), r"stiffness must be positive and finite, got k=nan N/m"),
+        (lambda: measures.overshoot(50.0, [C, C], K), r"damping coefficient must be a single number in N s/m"),
+        (lambda: measures.settling_time(50.0, C, -K), r"stiffness must be positive and finite, got k=-3065\.0 N/m"),
+        (lambda: measures.settling_time(50.0, C, K, x0=np.inf), r"initial displacement must be finite, got x0=inf m"),
+        (lambda: measures.settling_time(50.0, C, K, x0=0.0), r"non-zero initial displacement, got x0=0\.0 m"),
+        (lambda: measures.settling_time(50.0, C, K, v0=np.nan), r"initial velocity must be finite, got v0=nan m/s"),
+        (lambda: measures.settling_time(50.0, C, K, v0=[0.0, 1.0]), r"initial velocity must be a single number in m/s"),
+        (
+            lambda: measures.settling_time(50.0, C, K, band=1.5),
+            r"band must be in \(0, 1\) \(a fraction of \|x0\|\), got band=1\.5",
+        ),
+        (lambda: measures.settling_time(50.0, C, K, band="2 %"), r"band must be a real number"),
+        (lambda: measures.static_sag(50.0, 0.0), r"stiffness must be positive and finite, got k=0\.0 N/m"),
+        (lambda: measures.static_sag(-1.0, K), r"mass must be positive and finite, got m=-1\.0 kg"),
+    ],
+)
+def test_measures_reject(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()
+
+
 def test_static_sag():
     assert measures.static_sag(640.0, K) == pytest.approx(640 * 9.80665 / 3065, rel=1e-15)
 

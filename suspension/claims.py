@@ -1,21 +1,23 @@
 """Every numeric statement of Rusianto (2023), recomputed, with a verdict.
 
-In the manner of ReScience reproductions: for each claim the paper's value as
-printed, the reproduced value, their difference, the tolerance implied by the
-printed precision (half a unit in the last printed digit) and a verdict:
+In the manner of ReScience reproductions: one row per statement of the paper, with the
+paper's values as printed, the reproduced values, their differences, the tolerance implied by
+the printed precision and one verdict from :data:`VERDICTS`:
 
 ``reproduced``
-    the reproduced value rounds to the printed one (|difference| <= tolerance);
+    every reproduced value rounds to the printed one (see :func:`printed_tolerance` for the
+    rounding convention, the same for every number);
 ``differs``
-    it does not;
+    one of them does not;
 ``erratum``
-    the statement itself is wrong, whatever the rounding (see the errata chapter);
-``within 95 % CI``
-    a slope fitted to the bench data (the committed reconstruction, or the user's
-    files): the paper's value lies inside the fitted 95 % confidence interval;
-``cited``
-    a value quoted from the literature, not a result of the paper; the
-    reproduced column shows what it implies for this suspension.
+    the statement is wrong whatever the rounding (see the errata chapter);
+``unsupported``
+    the paper asserts it, and measures or computes nothing that would show it;
+``within the interval``
+    a slope fitted to the bench data: the paper's value lies inside the fit's 95 %
+    confidence interval (``differs`` when it lies outside).
+
+Every derived value uses the paper's printed k and c, from which it derives its numbers.
 """
 
 from dataclasses import dataclass
@@ -23,70 +25,107 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from . import measures, model, paper
+from . import model, paper
 
-__all__ = ["Claim", "claims", "claims_table", "formatted", "printed_tolerance"]
+__all__ = ["VERDICTS", "Claim", "claims", "claims_table", "formatted", "printed_tolerance", "tally"]
+
+#: The verdicts, in the order the book lists them.
+VERDICTS = ("reproduced", "within the interval", "differs", "erratum", "unsupported")
 
 
 def printed_tolerance(text):
-    """Half a unit in the last printed digit of a number as printed.
+    """Half a unit in the last significant digit of a number as printed.
+
+    The one rounding convention of the claims table: the digits after a decimal point are
+    significant; the trailing zeros of a number without a decimal point are not. So "5.84" is
+    printed to 0.01 and tolerates 0.005; "3065" tolerates 0.5; "40" and "640", like any number
+    rounded to its tens, tolerate 5: 39.967 kg prints as 40 and 639.48 kg as 640 alike.
 
     Examples
     --------
     >>> printed_tolerance("5.84"), printed_tolerance("3065"), printed_tolerance("-17.49")
     (0.005, 0.5, 0.005)
+    >>> printed_tolerance("40"), printed_tolerance("640"), printed_tolerance("700")
+    (5.0, 5.0, 50.0)
     """
     text = text.strip().lstrip("+-")
-    decimals = len(text.split(".")[1]) if "." in text else 0
-    return 0.5 * 10.0**-decimals
+    if "." in text:
+        return 0.5 * 10.0 ** -len(text.split(".")[1])
+    digits = text.lstrip("0") or "0"
+    return 0.5 * 10.0 ** (len(digits) - len(digits.rstrip("0")) if digits != "0" else 0)
 
 
 @dataclass(frozen=True)
 class Claim:
-    """One statement of the paper and its check."""
+    """One statement of the paper and its check.
+
+    Attributes
+    ----------
+    key, where, statement : str
+        An identifier, where the paper makes the statement, and the statement.
+    printed : str
+        The statement's values as the paper prints them (text, for the table).
+    values : tuple of str
+        The numbers of ``printed`` that are checked, as printed; empty for a statement with
+        no number to check.
+    reproduced : tuple of float
+        The reproduced value of each of ``values`` (or what the row shows instead).
+    unit, verdict, note : str
+        The unit of the values, one of :data:`VERDICTS`, and the reason for the verdict.
+    """
 
     key: str
     where: str
     statement: str
     printed: str
-    reproduced: float
+    values: tuple
+    reproduced: tuple
     unit: str
     verdict: str
-    note: str = ""
+    note: str
 
     @property
     def paper(self):
-        """The printed value as a number (NaN for a statement that is not a number)."""
-        try:
-            return float(self.printed)
-        except ValueError:
-            return np.nan
+        """The printed values as numbers."""
+        return tuple(float(v) for v in self.values)
 
     @property
     def tolerance(self):
-        return printed_tolerance(self.printed) if np.isfinite(self.paper) else np.nan
+        """The tolerance of each printed value (:func:`printed_tolerance`)."""
+        return tuple(printed_tolerance(v) for v in self.values)
 
     @property
     def difference(self):
-        return self.reproduced - self.paper
+        """Reproduced minus printed, for each value."""
+        return tuple(r - p for r, p in zip(self.reproduced, self.paper, strict=True))
 
 
-def _rounding(key, where, statement, printed, reproduced, unit, note=""):
-    tol = printed_tolerance(printed)
-    verdict = "reproduced" if abs(float(reproduced) - float(printed)) <= tol else "differs"
-    return Claim(key, where, statement, printed, float(reproduced), unit, verdict, note)
+def _rounding(key, where, statement, printed, values, reproduced, unit, note):
+    """A statement whose numbers are checked against their printed precision."""
+    reproduced = tuple(float(r) for r in reproduced)
+    ok = all(abs(r - float(v)) <= printed_tolerance(v) for r, v in zip(reproduced, values, strict=True))
+    return Claim(
+        key, where, statement, printed, tuple(values), reproduced, unit, "reproduced" if ok else "differs", note
+    )
 
 
 def _fitted(key, where, statement, printed, fit, unit, data):
     lo, hi = fit.slope_ci
     inside = lo <= float(printed) <= hi
-    verdict = "within 95 % CI" if inside else "differs"
-    note = f"fit to {data}: 95 % CI {lo:.1f} to {hi:.1f} {unit}"
-    return Claim(key, where, statement, printed, fit.slope, unit, verdict, note)
+    where_it_lies = "inside" if inside else "outside"
+    note = f"fit to {data}: 95 % CI {lo:.1f} to {hi:.1f} {unit}; the printed value lies {where_it_lies} it"
+    verdict = "within the interval" if inside else "differs"
+    return Claim(key, where, statement, printed, (printed,), (fit.slope,), unit, verdict, note)
+
+
+def _roots(m, c, k):
+    """The characteristic roots at mass m: the slow (or upper) root first."""
+    l1, l2 = model.characteristic_roots(m, c, k)
+    return complex(l2), complex(l1)
 
 
 def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed data"):
-    """The list of checked claims.
+    """The list of checked claims, one per statement of the paper, in the paper's order.
 
     Parameters
     ----------
@@ -111,92 +150,113 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed
     if c_fit is not None:
         out.append(_fitted("c", "Sec. 3, Fig. 3", "damping coefficient c, rebound stroke", "700", c_fit, "N s/m", data))
     m_crit = float(model.critical_mass(c, k))
-    out.append(_rounding("m_critical", "Sec. 3", "mass at which c = 2 sqrt(mk), m = c^2/4k", "40", m_crit, "kg"))
     zeta40 = float(model.damping_ratio(40.0, c, k))
-    l1, l2 = model.characteristic_roots(40.0, c, k)
     out.append(
-        Claim(
-            "zeta_40",
+        _rounding(
+            "m_critical",
             "Sec. 3",
-            "at m = 40 kg the damping is critical, zeta = 1",
-            "1",
-            zeta40,
-            "",
-            "erratum" if model.regime(40.0, c, k) != "critical" else "reproduced",
-            f"{model.regime(40.0, c, k)}: roots {l2.real:.4g} ± {l2.imag:.4g}i",
+            "for zeta = 1, c = 2 sqrt(mk) gives m = 40 kg",
+            "40",
+            ("40",),
+            (m_crit,),
+            "kg",
+            f"c^2/4k = {m_crit:.3f} kg rounds to 40 kg; at exactly 40 kg zeta = {zeta40:.5f}, slightly "
+            "underdamped, so 40 kg is not itself critical (erratum 7)",
         )
     )
-    l1, l2 = model.characteristic_roots(30.0, c, k)
-    out.append(_rounding("l1_30", "Sec. 3", "m = 30 kg: root lambda_1", "-5.84", l2.real, "1/s"))
-    out.append(_rounding("l2_30", "Sec. 3", "m = 30 kg: root lambda_2", "-17.49", l1.real, "1/s"))
-    x30 = _paper_30kg_mismatch(c, k)
+    slow, fast = _roots(30.0, c, k)
+    out.append(
+        _rounding(
+            "roots_30",
+            "Sec. 3",
+            "m = 30 kg: lambda_1 and lambda_2 = -5.84 and -17.49",
+            "-5.84, -17.49",
+            ("-5.84", "-17.49"),
+            (slow.real, fast.real),
+            "1/s",
+            "two real roots: the exact roots of m lambda^2 + c lambda + k",
+        )
+    )
     out.append(
         Claim(
             "x_30",
             "Sec. 3",
-            "m = 30 kg: the solution, with one constant A; reproduced: its x'(0) with A set by x(0) = 0.1 m",
+            "m = 30 kg: the general solution x(t) = A(e^{-5.84t} + e^{-17.49t})",
             "A(e^{-5.84t} + e^{-17.49t})",
-            x30,
+            (),
+            (_paper_30kg_mismatch(c, k),),
             "m/s",
             "erratum",
-            f"x'(0) must be 0; the solution is {_solution_30(c, k)}",
+            f"one constant cannot meet x(0) = 0.1 m and x'(0) = 0: with A = 0.05 m, x'(0) = "
+            f"{_paper_30kg_mismatch(c, k):.4g} m/s; the solution is {_solution_30(c, k)}",
         )
     )
     out.append(_regime("regime_30", 30.0, "over damping", "overdamped", c, k))
-    l1, l2 = model.characteristic_roots(50.0, c, k)
-    out.append(_regime("regime_50", 50.0, "under damping", "underdamped", c, k))
-    out.append(_rounding("re_50", "Sec. 3", "m = 50 kg: real part of the roots", "-7", l2.real, "1/s"))
-    out.append(_rounding("im_50", "Sec. 3", "m = 50 kg: imaginary part of the roots", "3.51", l2.imag, "rad/s"))
+    upper, _ = _roots(50.0, c, k)
     out.append(
         _rounding(
-            "wd_50_solution",
+            "roots_50",
             "Sec. 3",
-            "m = 50 kg: frequency in the written solution",
-            "3.5",
-            l2.imag,
-            "rad/s",
-            "the paper prints 3.51 for the root, then 3.5 in x(t)",
+            "m = 50 kg: lambda_1 and lambda_2 = -7 ± 3.51i",
+            "-7 ± 3.51i",
+            ("-7", "3.51"),
+            (upper.real, upper.imag),
+            "1/s",
+            "a complex pair: real part -c/2m, imaginary part omega_d",
         )
     )
+    out.append(
+        _rounding(
+            "x_50",
+            "Sec. 3",
+            "m = 50 kg: the general solution x(t) = e^{-7t}(A_1 cos 3.5t + A_2 sin 3.5t)",
+            "e^{-7t}, cos 3.5t",
+            ("-7", "3.5"),
+            (upper.real, upper.imag),
+            "1/s",
+            "the frequency of the roots, 3.51, is printed as 3.5 here; the constants are left undetermined "
+            "(a general solution)",
+        )
+    )
+    out.append(_regime("regime_50", 50.0, "under damping", "underdamped", c, k))
     m25 = float(model.mass_for_damping_ratio(paper.FIG5_ZETA, c, k))
+    zeta640 = float(model.damping_ratio(paper.FIG5_MASS, c, k))
     out.append(
         _rounding(
             "m_zeta_025",
-            "Sec. 3",
-            "zeta = 0.25 gives m = 640 kg, m = c^2/(4 k zeta^2)",
+            "Abstract, Sec. 3",
+            "zeta = 0.25 gives m = 640 kg",
             "640",
-            m25,
+            ("640",),
+            (m25,),
             "kg",
-            f"{m25:.2f} kg rounds to {m25:.0f} kg; 640 kg is a rounding up",
+            f"c^2/(4 k zeta^2) = {m25:.2f} kg rounds to 640 kg; at 640 kg zeta = {zeta640:.5f}",
         )
     )
-    l1, l2 = model.characteristic_roots(paper.FIG5_MASS, c, k)
-    out.append(_rounding("decay_640", "Sec. 3", "m = 640 kg: decay rate c/2m in x(t)", "0.55", -l2.real, "1/s"))
-    out.append(_rounding("wd_640", "Sec. 3", "m = 640 kg: damped frequency in x(t)", "2.12", l2.imag, "rad/s"))
+    upper, _ = _roots(paper.FIG5_MASS, c, k)
     out.append(
         _rounding(
-            "zeta_640",
-            "Abstract",
-            "m = 640 kg has zeta = 0.25",
-            "0.25",
-            model.damping_ratio(paper.FIG5_MASS, c, k),
-            "",
+            "x_640",
+            "Sec. 3",
+            "m = 640 kg: x(t) = e^{-0.55t}(A_1 cos 2.12t + A_2 sin 2.12t)",
+            "e^{-0.55t}, cos 2.12t",
+            ("0.55", "2.12"),
+            (-upper.real, upper.imag),
+            "1/s",
+            "decay rate c/2m and damped frequency omega_d at 640 kg; the constants are left undetermined",
         )
     )
-    sag = float(measures.static_sag(paper.FIG5_MASS, k))
-    tested = paper.SPRING_TEST_MAX_LOAD / k
-    fn = float(model.natural_frequency(paper.FIG5_MASS, k)) / (2 * np.pi)
     out.append(
         Claim(
             "comfort_640",
-            "Abstract, Sec. 4",
-            "at 640 kg, zeta = 0.25 'still gives comfortable' (static sag m g / k, in m)",
+            "Abstract, Sec. 3, Sec. 4",
+            "at 640 kg and zeta = 0.25 the suspension 'still gives comfortable'",
             "comfortable",
-            sag,
-            "m",
-            "erratum",
-            f"not measured; sag {sag / tested:.0f} times the tested deflection range; natural frequency "
-            f"{fn:.3f} Hz, in the band below 0.5 Hz associated with motion sickness",
+            (),
+            (),
+            "",
+            "unsupported",
+            "the paper computes no comfort measure; the ride-comfort chapter judges it by ISO 2631-1",
         )
     )
     m_lo = float(model.mass_for_damping_ratio(0.3, c, k))
@@ -205,12 +265,14 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed
         Claim(
             "zeta_automotive",
             "Sec. 1, Sec. 3",
-            "an automotive suspension has zeta = 0.2 to 0.3 (cited); lower end of the implied mass range",
+            "an automotive suspension has zeta = 0.2 to 0.3",
             "0.2-0.3",
-            m_lo,
+            (),
+            (m_lo, m_hi),
             "kg",
-            "cited",
-            f"with this c and k, zeta = 0.3 to 0.2 needs {m_lo:.0f} to {m_hi:.0f} kg on one damper",
+            "unsupported",
+            f"asserted without a source or a measurement; with this c and k it would need {m_lo:.0f} to "
+            f"{m_hi:.0f} kg on one damper",
         )
     )
     return out
@@ -219,15 +281,17 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed
 def _regime(key, m, printed, expected, c, k):
     """A claim on the regime at mass m; reproduced is the damping ratio."""
     found = model.regime(m, c, k)
+    zeta = float(model.damping_ratio(m, c, k))
     return Claim(
         key,
         "Sec. 3, Fig. 4",
-        f"m = {m:g} kg shows {printed}; reproduced: zeta",
+        f"m = {m:g} kg shows {printed}",
         printed,
-        float(model.damping_ratio(m, c, k)),
+        (),
+        (zeta,),
         "",
         "reproduced" if found == expected else "differs",
-        found,
+        f"zeta = {zeta:.5f}: {found}",
     )
 
 
@@ -248,18 +312,24 @@ def _solution_30(c, k):
 
 
 def claims_table(items):
-    """The claims as a pandas DataFrame, one row each, in the paper's order."""
+    """The claims as a pandas DataFrame, one row each, in the paper's order.
+
+    Numeric columns hold tuples, one entry per checked value of the row.
+    """
     rows = []
     for item in items:
         if not isinstance(item, Claim):
             raise TypeError(f"claims_table takes Claim items, got {type(item).__name__}")
+        if item.verdict not in VERDICTS:
+            raise ValueError(f"claim {item.key!r}: verdict {item.verdict!r} is not one of {VERDICTS}")
         rows.append(
             {
                 "claim": item.statement,
                 "where": item.where,
                 "paper": item.printed,
+                "values": item.values,
                 "reproduced": item.reproduced,
-                "difference": item.difference,
+                "difference": item.difference if item.values else (),
                 "tolerance": item.tolerance,
                 "unit": item.unit,
                 "verdict": item.verdict,
@@ -267,6 +337,18 @@ def claims_table(items):
             }
         )
     return pd.DataFrame(rows, index=pd.Index([item.key for item in items], name="key"))
+
+
+def tally(table):
+    """The number of claims of each verdict, every verdict of :data:`VERDICTS` included.
+
+    Examples
+    --------
+    >>> tally(claims_table(claims()))["erratum"]
+    1
+    """
+    counts = table["verdict"].value_counts()
+    return {verdict: int(counts.get(verdict, 0)) for verdict in VERDICTS}
 
 
 def formatted(table, digits=5):
@@ -279,16 +361,13 @@ def formatted(table, digits=5):
         ``reproduced``, ``difference``, ``tolerance``, ``verdict`` and ``note``.
     """
 
-    def fmt(x, unit=""):
-        if not np.isfinite(x):
-            return ""
-        return f"{x:.{digits}g} {unit}".strip()
+    def fmt(values, unit=""):
+        return ", ".join(f"{x:.{digits}g}" for x in values if np.isfinite(x)) + (f" {unit}" if values and unit else "")
 
     out = pd.DataFrame(index=table.index)
     out["claim"] = [f"{c} ({w})" for c, w in zip(table["claim"], table["where"], strict=True)]
     out["paper"] = [
-        f"{p} {u}".strip() if np.isfinite(v) else p
-        for p, u, v in zip(table["paper"], table["unit"], pd.to_numeric(table["paper"], errors="coerce"), strict=True)
+        f"{p} {u}".strip() if v else p for p, u, v in zip(table["paper"], table["unit"], table["values"], strict=True)
     ]
     out["reproduced"] = [fmt(x, u) for x, u in zip(table["reproduced"], table["unit"], strict=True)]
     out["difference"] = [fmt(x) for x in table["difference"]]

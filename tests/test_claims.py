@@ -2,7 +2,6 @@
 
 import pathlib
 
-import numpy as np
 import pytest
 import sympy as sp
 
@@ -28,22 +27,20 @@ def zeta(m):
 
 # Independent values of every reproduced number, and the verdict each claim must have.
 EXPECTED = {
-    "m_critical": (float(c**2 / (4 * k)), "reproduced"),
-    "zeta_40": (zeta(40), "erratum"),
-    "l1_30": (roots(30)[1].real, "reproduced"),
-    "l2_30": (roots(30)[0].real, "reproduced"),
-    "x_30": (float(sp.Rational(1, 20) * (-c / 30)), "erratum"),  # A (l1 + l2) with A = x0/2, l1 + l2 = -c/m
-    "regime_30": (zeta(30), "reproduced"),
-    "regime_50": (zeta(50), "reproduced"),
-    "re_50": (-7.0, "reproduced"),
-    "im_50": (roots(50)[1].imag, "reproduced"),
-    "wd_50_solution": (roots(50)[1].imag, "reproduced"),
-    "m_zeta_025": (float(c**2 / (4 * k * sp.Rational(1, 4) ** 2)), "differs"),
-    "decay_640": (float(c / (2 * 640)), "reproduced"),
-    "wd_640": (roots(640)[1].imag, "reproduced"),
-    "zeta_640": (zeta(640), "reproduced"),
-    "comfort_640": (float(640 * sp.Rational("9.80665") / k), "erratum"),
-    "zeta_automotive": (float(c**2 / (4 * k * sp.Rational(3, 10) ** 2)), "cited"),
+    "m_critical": ((float(c**2 / (4 * k)),), "reproduced"),
+    "roots_30": ((roots(30)[1].real, roots(30)[0].real), "reproduced"),
+    "x_30": ((float(sp.Rational(1, 20) * (-c / 30)),), "erratum"),  # A (l1 + l2) with A = x0/2, l1 + l2 = -c/m
+    "regime_30": ((zeta(30),), "reproduced"),
+    "roots_50": ((-7.0, roots(50)[1].imag), "reproduced"),
+    "x_50": ((-7.0, roots(50)[1].imag), "reproduced"),
+    "regime_50": ((zeta(50),), "reproduced"),
+    "m_zeta_025": ((float(c**2 / (4 * k * sp.Rational(1, 4) ** 2)),), "reproduced"),
+    "x_640": ((float(c / (2 * 640)), roots(640)[1].imag), "reproduced"),
+    "comfort_640": ((), "unsupported"),
+    "zeta_automotive": (
+        (float(c**2 / (4 * k * sp.Rational(3, 10) ** 2)), float(c**2 / (4 * k * sp.Rational(2, 10) ** 2))),
+        "unsupported",
+    ),
 }
 
 
@@ -66,47 +63,84 @@ def test_reproduced_value_and_verdict(table, key):
     assert row.verdict == verdict
 
 
-NUMERIC_REPRODUCED = [
-    "decay_640",
-    "im_50",
-    "l1_30",
-    "l2_30",
-    "m_critical",
-    "re_50",
-    "wd_50_solution",
-    "wd_640",
-    "zeta_640",
-]
+def test_one_statement_is_one_row(table):
+    statements = table["claim"].str.replace(r"\s+", " ", regex=True)
+    assert statements.is_unique
+    assert "zeta_40" not in table.index and "zeta_640" not in table.index  # graded with m_critical, m_zeta_025
 
 
-def test_numeric_reproduced_claims_are_all_listed(table):
-    numeric = table[(table.verdict == "reproduced") & np.isfinite(table.tolerance)]
-    assert sorted(numeric.index) == NUMERIC_REPRODUCED
+# Every printed value of the paper that is checked against its printed precision, with the
+# tolerance the convention gives it, typed from the paper (trailing zeros of an integer are not
+# significant digits): 40 and 640 are both rounded to the tens.
+PRINTED = {
+    "m_critical": {"40": 5.0},
+    "roots_30": {"-5.84": 0.005, "-17.49": 0.005},
+    "roots_50": {"-7": 0.5, "3.51": 0.005},
+    "x_50": {"-7": 0.5, "3.5": 0.05},
+    "m_zeta_025": {"640": 5.0},
+    "x_640": {"0.55": 0.005, "2.12": 0.005},
+}
 
 
-@pytest.mark.parametrize("key", NUMERIC_REPRODUCED)
+def test_numeric_claims_are_all_listed_with_their_tolerances(table):
+    numeric = table[[bool(v) for v in table["values"]]].drop(index=["k", "c"])
+    assert sorted(numeric.index) == sorted(PRINTED)
+    for key, printed in PRINTED.items():
+        assert dict(zip(table.loc[key, "values"], table.loc[key, "tolerance"], strict=True)) == printed
+
+
+@pytest.mark.parametrize("key", sorted(PRINTED))
 def test_reproduced_claims_are_within_printed_precision(table, key):
-    """Fails when a reproduced value drifts beyond half a unit of the paper's last digit."""
-    row = table.loc[key]
-    assert abs(row.reproduced - float(row.paper)) <= row.tolerance
+    """Fails when a reproduced value drifts beyond half a unit of the paper's last significant digit."""
+    value, _ = EXPECTED[key]
+    for (printed, tol), reproduced in zip(PRINTED[key].items(), value, strict=True):
+        assert abs(reproduced - float(printed)) <= tol
 
 
 def test_fitted_slopes_bracket_the_paper(table):
     for key, value in (("k", paper.K), ("c", paper.C)):
-        assert table.loc[key].verdict == "within 95 % CI"
-        assert abs(table.loc[key].reproduced - value) < 0.01 * value
+        assert table.loc[key].verdict == "within the interval"
+        assert abs(table.loc[key].reproduced[0] - value) < 0.01 * value
 
 
 def test_a_drift_is_caught():
-    """With k off by 2 %, the rounding claims that depend on it no longer reproduce."""
+    """With k off by 2 %, the claims printed to hundredths no longer reproduce; off by 20 %, the tens."""
     drifted = claims_mod.claims_table(claims_mod.claims(k=paper.K * 1.02))
-    assert drifted.loc["l1_30"].verdict == "differs"
-    assert drifted.loc["im_50"].verdict == "differs"
-    assert drifted.loc["m_critical"].verdict == "differs"  # 39.18 kg
-    assert drifted.loc["wd_640"].verdict == "differs"
+    assert drifted.loc["roots_30"].verdict == "differs"
+    assert drifted.loc["roots_50"].verdict == "differs"
+    assert drifted.loc["x_640"].verdict == "differs"
+    assert drifted.loc["m_critical"].verdict == "reproduced"  # 39.18 kg still rounds to 40
+    far = claims_mod.claims_table(claims_mod.claims(k=paper.K * 1.2))
+    assert far.loc["m_critical"].verdict == "differs"  # 33.3 kg
+    assert far.loc["m_zeta_025"].verdict == "differs"  # 533 kg
+    assert far.loc["regime_50"].verdict == "reproduced" and far.loc["regime_30"].verdict == "reproduced"
+
+
+def test_a_fitted_slope_outside_its_interval_differs():
+    from types import SimpleNamespace
+
+    fit = SimpleNamespace(slope=20000.0, slope_ci=(19800.0, 20200.0))
+    (row,) = [c for c in claims_mod.claims(k_fit=fit) if c.key == "k"]
+    assert row.verdict == "differs" and "lies outside it" in row.note
+
+
+def test_the_tally_counts_every_verdict(table):
+    counts = claims_mod.tally(table)
+    assert list(counts) == list(claims_mod.VERDICTS)
+    assert sum(counts.values()) == len(table)
+    assert counts == {"reproduced": 8, "within the interval": 2, "differs": 0, "erratum": 1, "unsupported": 2}
 
 
 def test_printed_tolerance():
-    assert claims_mod.printed_tolerance("640") == 0.5
+    assert claims_mod.printed_tolerance("640") == 5.0
+    assert claims_mod.printed_tolerance("40") == 5.0
+    assert claims_mod.printed_tolerance("3065") == 0.5
     assert claims_mod.printed_tolerance("0.25") == 0.005
     assert claims_mod.printed_tolerance("-17.49") == 0.005
+    assert claims_mod.printed_tolerance("3.5") == 0.05
+
+
+def test_an_unknown_verdict_is_refused():
+    bad = claims_mod.Claim("x", "Sec. 1", "a statement", "1", ("1",), (1.0,), "", "cited", "")
+    with pytest.raises(ValueError, match="verdict 'cited' is not one of"):
+        claims_mod.claims_table([bad])

@@ -1,4 +1,4 @@
-r"""Ride comfort: a random road of ISO 8608, the vertical acceleration, and ISO 2631-1's W_k.
+r"""Ride comfort: a random road of ISO 8608, the vertical acceleration, and ISO 2631-1's W_k and W_f.
 
 * Road: ISO 8608:2016 displacement power spectral density
   :math:`G_d(n) = G_d(n_0)\,(n/n_0)^{-2}`, :math:`n_0 = 0.1` cycles/m, for
@@ -7,30 +7,48 @@ r"""Ride comfort: a random road of ISO 8608, the vertical acceleration, and ISO 
   and the temporal PSD is :math:`G_d(f/V)/V`.
 * Vehicle: the mass on the spring and damper, its lower end following the road
   (:mod:`suspension.forced`); body acceleration per unit road displacement
-  :math:`(2\pi f)^2\,|H(2\pi i f)|`.
-* Weighting: ISO 2631-1:1997 Annex A, W_k (vertical, seated), the product of a band limit
-  (high pass at 0.4 Hz, low pass at 100 Hz, Butterworth, :math:`Q = 1/\sqrt 2`), an
-  acceleration-velocity transition (12.5 Hz, :math:`Q_4 = 0.63`) and an upward step
-  (2.37 Hz to 3.35 Hz, :math:`Q_5 = Q_6 = 0.91`).
-* Comfort: the weighted r.m.s. acceleration against the likely reactions of ISO 2631-1 Annex C.
+  :math:`(2\pi f)^2\,|H(2\pi i f)|`. The two-mass quarter car is in :mod:`suspension.quarter_car`.
+* Weighting: ISO 2631-1:1997 Annex A. Each weighting is the product of a band limit (high pass
+  at :math:`f_1`, low pass at :math:`f_2`, Butterworth, :math:`Q = 1/\sqrt 2`), an
+  acceleration-velocity transition (:math:`f_3`, :math:`f_4`, :math:`Q_4`) and an upward step
+  (:math:`f_5`, :math:`Q_5`, :math:`f_6`, :math:`Q_6`). W_k (vertical, seated, comfort and health):
+  0.4 Hz, 100 Hz, 12.5 Hz, 12.5 Hz, 0.63, 2.37 Hz, 0.91, 3.35 Hz, 0.91. W_f (vertical, motion
+  sickness): 0.08 Hz, 0.63 Hz, :math:`\infty`, 0.25 Hz, 0.86, 0.0625 Hz, 0.80, 0.1 Hz, 0.80.
+* Comfort: the W_k-weighted r.m.s. acceleration against the likely reactions of ISO 2631-1
+  Annex C (:func:`comfort_reactions`, :func:`comfort_margin`).
+* Motion sickness: ISO 2631-1 Annex D, the motion sickness dose value
+  :math:`\mathrm{MSDV}_z = a_{w,f}\,T^{1/2}` of a stationary motion (:func:`msdv`) and the
+  percentage of people who may vomit, :math:`K_m\,\mathrm{MSDV}_z` (:func:`vomiting_percentage`).
 
 Everything is computed with numpy and scipy (``scipy.signal`` for the filter, ``numpy.fft`` for
-the road, ``scipy.signal.lsim`` for the response).
+the road, ``scipy.signal.lsim`` for the response). Every public function checks its inputs and
+raises ValueError naming the parameter, the value and its unit.
 """
+
+from typing import NamedTuple
 
 import numpy as np
 from scipy import integrate, signal
 
 from . import forced, model
+from ._validate import check_nonnegative, check_positive
 
 __all__ = [
     "COMFORT_BANDS",
+    "COMFORT_EDGES",
     "ROAD_CLASSES",
+    "WEIGHTINGS",
+    "ComfortMargin",
+    "comfort_margin",
     "comfort_reactions",
+    "msdv",
     "road_profile",
     "road_psd",
     "simulate_ride",
+    "vomiting_percentage",
     "weighted_rms",
+    "wf_coefficients",
+    "wf_weighting",
     "wk_coefficients",
     "wk_filter",
     "wk_weighting",
@@ -43,6 +61,7 @@ N0 = 0.1
 N_BAND = (0.011, 2.83)  # cycles/m, the range of ISO 8608's classification
 
 #: Likely reactions to a weighted r.m.s. acceleration (m/s^2), ISO 2631-1 Annex C; the bands overlap.
+#: Each band is taken as half open, lower edge included: ``lo <= a_w < hi``.
 COMFORT_BANDS = (
     ("not uncomfortable", 0.0, 0.315),
     ("a little uncomfortable", 0.315, 0.63),
@@ -51,23 +70,107 @@ COMFORT_BANDS = (
     ("very uncomfortable", 1.25, 2.5),
     ("extremely uncomfortable", 2.0, np.inf),
 )
+#: The accelerations (m/s^2) at which the list of likely reactions changes, in increasing order.
+COMFORT_EDGES = tuple(sorted({edge for _, lo, hi in COMFORT_BANDS for edge in (lo, hi) if 0 < edge < np.inf}))
 
-# ISO 2631-1 Annex A, W_k: band limits f1, f2; transition f3, f4, Q4; upward step f5, Q5, f6, Q6.
+# ISO 2631-1:1997 Annex A, Table A.2 (parameters of the transfer functions of the principal
+# weightings): band limits f1, f2 (Hz); transition f3, f4 (Hz), Q4; upward step f5 (Hz), Q5, f6 (Hz), Q6.
 WK = dict(f1=0.4, f2=100.0, f3=12.5, f4=12.5, q4=0.63, f5=2.37, q5=0.91, f6=3.35, q6=0.91)
+# W_f, motion sickness. These are the values of Table A.2 as the author of this module recalls them
+# (the standard itself was not at hand); they are checked, and borne out, by the test that compares
+# |W_f| with the factors of ISO 2631-1 Table 3 at its one-third-octave bands from 0.02 Hz to 4 Hz
+# (tests/test_comfort.py). f3 = inf: the transition has no zero, a pure second-order low pass.
+WF = dict(f1=0.08, f2=0.63, f3=np.inf, f4=0.25, q4=0.86, f5=0.0625, q5=0.80, f6=0.1, q6=0.80)
+#: The weightings of :func:`weighted_rms` and :func:`suspension.quarter_car.weighted_rms`, by name.
+WEIGHTINGS = {"k": WK, "f": WF}
+
+# The corner frequencies at which weighted_rms breaks its quadrature, for each weighting.
+_CORNERS = {"k": ("f5", "f6", "f3"), "f": ("f1", "f4", "f5", "f6", "f2")}
+
+#: K_m of ISO 2631-1 Annex D for a mixed population of men and women (% per m/s^1.5).
+K_M_MIXED = 1 / 3
+
+
+# --- argument checks --------------------------------------------------------------------------
+
+
+def _scalar(value, name, symbol, unit, check=check_positive):
+    """``check`` the value, then require a single number; return it as a float."""
+    arr = check(value, name, symbol, unit)
+    if arr.size != 1:
+        raise ValueError(f"{name} must be a single number in {unit}, got {symbol} of shape {arr.shape}")
+    return float(arr.reshape(()))
+
+
+def _road_class(road_class):
+    if not isinstance(road_class, str) or road_class not in ROAD_CLASSES:
+        raise ValueError(f"road_class must be one of {sorted(ROAD_CLASSES)}, got {road_class!r}")
+    return road_class
+
+
+def _speed(speed):
+    return _scalar(speed, "speed", "speed", "m/s")
+
+
+def _seed(seed):
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed must be a non-negative whole number, got seed={seed!r}")
+    return int(seed)
+
+
+def _weighting(weighting):
+    """The parameters of the weighting named ``weighting`` ('k' or 'f')."""
+    if not isinstance(weighting, str) or weighting not in WEIGHTINGS:
+        raise ValueError(f"weighting must be one of {sorted(WEIGHTINGS)}, got weighting={weighting!r}")
+    return WEIGHTINGS[weighting]
+
+
+def _acceleration(a_w):
+    """A single weighted r.m.s. acceleration (m/s^2), finite and >= 0."""
+    return _scalar(a_w, "weighted r.m.s. acceleration", "a_w", "m/s^2", check_nonnegative)
+
+
+# --- road ---------------------------------------------------------------------------------------
 
 
 def road_psd(n, road_class="A"):
     """ISO 8608 displacement PSD G_d(n) (m^3) at spatial frequency ``n`` (cycles/m).
+
+    Parameters
+    ----------
+    n : array_like
+        Spatial frequency (cycles/m), positive.
+    road_class : {'A', 'B', 'C', 'D', 'E', 'F', 'G', 'H'}
+        ISO 8608 class: G_d(0.1 cycles/m) is 16e-6 m^3 for A, four times more from class to class.
+
+    Returns
+    -------
+    ndarray
+        :math:`G_d(n) = G_d(n_0)(n/n_0)^{-2}` (m^3), the shape of ``n``.
+
+    Raises
+    ------
+    ValueError
+        If ``n`` is not positive and finite, or ``road_class`` is not a class of ISO 8608.
 
     Examples
     --------
     >>> float(road_psd(0.1, "B"))
     6.4e-05
     """
-    if road_class not in ROAD_CLASSES:
-        raise ValueError(f"road_class must be one of {sorted(ROAD_CLASSES)}, got {road_class!r}")
-    n = np.asarray(n, dtype=float)
+    road_class = _road_class(road_class)
+    n = check_positive(n, "spatial frequency", "n", "cycles/m")
     return ROAD_CLASSES[road_class] * (n / N0) ** -2.0
+
+
+def _road_band(speed):
+    """The temporal frequencies (Hz) of the ISO 8608 band at ``speed`` (m/s): f = n V."""
+    return N_BAND[0] * speed, N_BAND[1] * speed
+
+
+def _temporal_psd(f, road_class, speed):
+    """The road's displacement PSD in time (m^2/Hz) at frequency ``f`` (Hz): G_d(f/V)/V."""
+    return road_psd(f / speed, road_class) / speed
 
 
 def road_profile(length, dx, road_class="A", seed=0):
@@ -81,12 +184,12 @@ def road_profile(length, dx, road_class="A", seed=0):
     Parameters
     ----------
     length : float
-        Length of road (m); the profile repeats with this period.
+        Length of road (m), positive; the profile repeats with this period.
     dx : float
-        Spacing of the samples (m), at most 1/(2 * 2.83) m so that the band is resolved.
-    road_class : {'A', 'B', 'C', 'D'}
+        Spacing of the samples (m), positive and at most 1/(2 * 2.83) m so that the band is resolved.
+    road_class : {'A', 'B', 'C', 'D', 'E', 'F', 'G', 'H'}
     seed : int
-        Seed of numpy's default generator: the same seed gives the same road.
+        Seed of numpy's default generator, >= 0: the same seed gives the same road.
 
     Returns
     -------
@@ -94,12 +197,27 @@ def road_profile(length, dx, road_class="A", seed=0):
         Distance (m).
     z, slope : ndarray
         Elevation (m) and its derivative dz/dx (dimensionless).
+
+    Raises
+    ------
+    ValueError
+        If ``length`` or ``dx`` is not a positive number, ``dx`` is too coarse, the road holds
+        fewer than 16 samples, ``road_class`` is unknown or ``seed`` is not a whole number >= 0.
+
+    Examples
+    --------
+    >>> x, z, slope = road_profile(100.0, 0.1, "A", seed=1)
+    >>> x.size, float(x[1])
+    (1000, 0.1)
     """
+    length = _scalar(length, "road length", "length", "m")
+    dx = _scalar(dx, "sample spacing", "dx", "m")
+    road_class, seed = _road_class(road_class), _seed(seed)
     if not dx <= 1 / (2 * N_BAND[1]):
-        raise ValueError(f"dx must be at most {1 / (2 * N_BAND[1]):.4f} m to resolve 2.83 cycles/m, got dx={dx!r}")
+        raise ValueError(f"dx must be at most {1 / (2 * N_BAND[1]):.4f} m to resolve 2.83 cycles/m, got dx={dx!r} m")
     count = round(length / dx)
     if count < 16:
-        raise ValueError(f"length must hold at least 16 samples of dx, got length={length!r}")
+        raise ValueError(f"length must hold at least 16 samples of dx, got length={length!r} m")
     rng = np.random.default_rng(seed)
     n = np.fft.rfftfreq(count, d=dx)
     dn = n[1]
@@ -112,86 +230,235 @@ def road_profile(length, dx, road_class="A", seed=0):
     return np.arange(count) * dx, z, slope
 
 
+# --- ISO 2631-1 weightings ----------------------------------------------------------------------
+
+
 def _quadratic(f, q):
     """s^2 + (w/q) s + w^2 for the corner frequency f (Hz)."""
     w = 2 * np.pi * f
     return np.array([1.0, w / q, w * w])
 
 
-def wk_coefficients():
-    """Numerator and denominator (descending powers of s) of the analogue W_k filter.
+def _coefficients(p):
+    """Numerator and denominator of the Annex A weighting with the parameters ``p``.
 
     H_h = s^2 / (s^2 + w1 s / Q1 + w1^2), H_l = w2^2 / (s^2 + w2 s / Q1 + w2^2), Q1 = 1/sqrt 2;
-    H_t = (1 + s/w3) / (1 + s/(Q4 w4) + s^2/w4^2);
+    H_t = (1 + s/w3) / (1 + s/(Q4 w4) + s^2/w4^2), with 1 + s/w3 = 1 when f3 is infinite;
     H_s = (s^2 + w5 s/Q5 + w5^2) / (s^2 + w6 s/Q6 + w6^2).
     """
-    p, q1 = WK, 1 / np.sqrt(2)
-    w2, w3, w4 = (2 * np.pi * p[f] for f in ("f2", "f3", "f4"))
+    q1 = 1 / np.sqrt(2)
+    w2, w4 = 2 * np.pi * p["f2"], 2 * np.pi * p["f4"]
     num = np.polymul([1.0, 0.0, 0.0], [w2 * w2])  # H_h and H_l numerators
     den = np.polymul(_quadratic(p["f1"], q1), _quadratic(p["f2"], q1))
-    num = np.polymul(num, np.array([1 / w3, 1.0]) * w4 * w4)  # H_t, multiplied through by w4^2
+    transition = [w4 * w4] if np.isinf(p["f3"]) else np.array([1 / (2 * np.pi * p["f3"]), 1.0]) * w4 * w4
+    num = np.polymul(num, transition)  # H_t, multiplied through by w4^2
     den = np.polymul(den, _quadratic(p["f4"], p["q4"]))
     num = np.polymul(num, _quadratic(p["f5"], p["q5"]))
     den = np.polymul(den, _quadratic(p["f6"], p["q6"]))
     return num, den
 
 
+def _magnitude(f, p):
+    """|W| at ``f`` (Hz) for the parameters ``p``: the shape of ``f``, a numpy float for a scalar."""
+    f = check_nonnegative(f, "frequency", "f", "Hz")
+    num, den = _coefficients(p)
+    s = 2j * np.pi * f
+    return np.abs(np.polyval(num, s) / np.polyval(den, s))[()]
+
+
+def wk_coefficients():
+    """Numerator and denominator (descending powers of s) of the analogue W_k filter.
+
+    The product of the four factors of ISO 2631-1 Annex A with W_k's parameters (:data:`WK`):
+    H_h = s^2 / (s^2 + w1 s / Q1 + w1^2), H_l = w2^2 / (s^2 + w2 s / Q1 + w2^2), Q1 = 1/sqrt 2;
+    H_t = (1 + s/w3) / (1 + s/(Q4 w4) + s^2/w4^2);
+    H_s = (s^2 + w5 s/Q5 + w5^2) / (s^2 + w6 s/Q6 + w6^2).
+
+    Returns
+    -------
+    num, den : ndarray
+        Coefficients for ``scipy.signal`` (s in rad/s): degree 5 over degree 8.
+
+    Examples
+    --------
+    >>> num, den = wk_coefficients()
+    >>> len(num), len(den)
+    (6, 9)
+    """
+    return _coefficients(WK)
+
+
+def wf_coefficients():
+    """Numerator and denominator (descending powers of s) of the analogue W_f filter (motion sickness).
+
+    As :func:`wk_coefficients`, with W_f's parameters (:data:`WF`); f3 is infinite, so the
+    transition is a plain second-order low pass.
+
+    Returns
+    -------
+    num, den : ndarray
+        Coefficients for ``scipy.signal`` (s in rad/s): degree 4 over degree 8.
+
+    Examples
+    --------
+    >>> num, den = wf_coefficients()
+    >>> len(num), len(den)
+    (5, 9)
+    """
+    return _coefficients(WF)
+
+
 def wk_weighting(f):
-    """|W_k| at frequency ``f`` (Hz), from the analogue filter (scipy.signal.freqs).
+    """|W_k| at frequency ``f`` (Hz), from the analogue filter of ISO 2631-1 Annex A.
+
+    Parameters
+    ----------
+    f : array_like
+        Frequency (Hz), non-negative.
+
+    Returns
+    -------
+    numpy.float64 or ndarray
+        |W_k|, dimensionless: a numpy float (0-d) for a scalar ``f``, else an array of the shape of
+        ``f`` (of length 1 for a length-1 array).
+
+    Raises
+    ------
+    ValueError
+        If ``f`` is negative or not finite.
 
     Examples
     --------
     >>> round(float(wk_weighting(1.0)), 3), round(float(wk_weighting(6.3)), 3)
     (0.482, 1.054)
+    >>> wk_weighting([1.0]).shape
+    (1,)
     """
-    f = np.atleast_1d(np.asarray(f, dtype=float))
-    num, den = wk_coefficients()
-    _, h = signal.freqs(num, den, worN=2 * np.pi * f)
-    out = np.abs(h)
-    return out if out.size > 1 else out[0]
+    return _magnitude(f, WK)
+
+
+def wf_weighting(f):
+    """|W_f| at frequency ``f`` (Hz): ISO 2631-1's weighting for motion sickness (vertical).
+
+    W_f passes 0.1 Hz to 0.5 Hz, the band of motion sickness, with a peak of 1.006 near 0.16 Hz,
+    and falls off steeply above 0.63 Hz.
+
+    Parameters
+    ----------
+    f : array_like
+        Frequency (Hz), non-negative.
+
+    Returns
+    -------
+    numpy.float64 or ndarray
+        |W_f|, dimensionless: a numpy float (0-d) for a scalar ``f``, else an array of the shape of
+        ``f``.
+
+    Raises
+    ------
+    ValueError
+        If ``f`` is negative or not finite.
+
+    Examples
+    --------
+    >>> round(float(wf_weighting(0.1)), 3), round(float(wf_weighting(0.16)), 3)
+    (0.695, 1.006)
+    """
+    return _magnitude(f, WF)
 
 
 def wk_filter(fs):
     """W_k as a digital filter for sample rate ``fs`` (Hz): second-order sections (bilinear transform).
 
-    ``fs`` must be well above the 100 Hz band limit (at least 1000 Hz) for the warping of the
-    bilinear transform to stay small below 80 Hz.
+    Parameters
+    ----------
+    fs : float
+        Sample rate (Hz). It must be well above the 100 Hz band limit (at least 1000 Hz) for the
+        warping of the bilinear transform to stay small below 80 Hz.
+
+    Returns
+    -------
+    ndarray
+        Second-order sections for ``scipy.signal.sosfilt``, shape (4, 6).
+
+    Raises
+    ------
+    ValueError
+        If ``fs`` is not a number of at least 1000 Hz.
+
+    Examples
+    --------
+    >>> wk_filter(1000.0).shape
+    (4, 6)
     """
+    fs = _scalar(fs, "sample rate", "fs", "Hz")
     if not fs >= 1000:
-        raise ValueError(f"fs must be at least 1000 Hz for the W_k filter, got fs={fs!r}")
+        raise ValueError(f"fs must be at least 1000 Hz for the W_k filter, got fs={fs!r} Hz")
     num, den = wk_coefficients()
     z, p, k = signal.tf2zpk(num, den)
     zd, pd, kd = signal.bilinear_zpk(z, p, k, fs)
     return signal.zpk2sos(zd, pd, kd)
 
 
-def weighted_rms(m, c, k, road_class="A", speed=50 / 3.6, weighted=True):
-    """W_k-weighted r.m.s. vertical acceleration of the mass on an ISO 8608 road (m/s^2).
+# --- the mass on the spring and damper over a random road --------------------------------------
+
+
+def weighted_rms(m, c, k, road_class="A", speed=50 / 3.6, weighted=True, weighting="k"):
+    """Weighted r.m.s. vertical acceleration of the mass on an ISO 8608 road (m/s^2).
 
     Computed in the frequency domain, the square root of
-    :math:`\\int |W_k(f)|^2 \\,[(2\\pi f)^2 |H|]^2\\, G_d(f/V)/V\\, df` over the ISO band.
+    :math:`\\int |W(f)|^2 \\,[(2\\pi f)^2 |H|]^2\\, G_d(f/V)/V\\, df` over the ISO band
+    :math:`0.011 V \\le f \\le 2.83 V` (adaptive quadrature in :math:`\\ln f`).
 
     Parameters
     ----------
     m, c, k : float
-        Mass (kg), damping coefficient (N s/m), stiffness (N/m).
-    road_class : {'A', 'B', 'C', 'D'}
+        Mass (kg, > 0), damping coefficient (N s/m, > 0: without damping the r.m.s. is infinite),
+        stiffness (N/m, > 0).
+    road_class : {'A', 'B', 'C', 'D', 'E', 'F', 'G', 'H'}
     speed : float
         Speed (m/s), positive.
     weighted : bool
-        False gives the unweighted r.m.s. acceleration.
+        False gives the unweighted r.m.s. acceleration (``weighting`` is then ignored).
+    weighting : {'k', 'f'}
+        ISO 2631-1's W_k (comfort, the default) or W_f (motion sickness). The road band starts at
+        0.011 V, so at low speed part of W_f's band (0.08 Hz to 0.63 Hz) lies below the road's.
+
+    Returns
+    -------
+    float
+        :math:`a_w` (m/s^2), or :math:`a_{w,f}` with ``weighting='f'``.
+
+    Raises
+    ------
+    ValueError
+        If a parameter is not a single number in its range, or ``road_class`` or ``weighting`` is
+        unknown.
+
+    Examples
+    --------
+    >>> round(weighted_rms(50.0, 700.0, 3065.0, "A"), 4)
+    0.5551
+    >>> round(weighted_rms(640.0, 700.0, 3065.0, "A", weighting="f"), 4)
+    0.0111
     """
-    if not speed > 0:
-        raise ValueError(f"speed must be positive, got speed={speed!r} m/s")
-    lo, hi = N_BAND[0] * speed, N_BAND[1] * speed
+    m = _scalar(m, "mass", "m", "kg")
+    c = _scalar(c, "damping coefficient", "c", "N s/m")
+    k = _scalar(k, "stiffness", "k", "N/m")
+    road_class, speed = _road_class(road_class), _speed(speed)
+    if not isinstance(weighted, (bool, np.bool_)):
+        raise ValueError(f"weighted must be True or False, got weighted={weighted!r}")
+    p = _weighting(weighting)
+    lo, hi = _road_band(speed)
 
     def integrand(log_f):
         f = np.exp(log_f)
-        gain = forced.acceleration_gain(f, m, c, k) * (wk_weighting(f) if weighted else 1.0)
-        return float(gain**2 * road_psd(f / speed, road_class) / speed * f)
+        gain = forced.acceleration_gain(f, m, c, k) * (_magnitude(f, p) if weighted else 1.0)
+        return float(gain**2 * _temporal_psd(f, road_class, speed) * f)
 
     fn = float(model.natural_frequency(m, k)) / (2 * np.pi)
-    points = [np.log(p) for p in (fn, WK["f5"], WK["f6"], WK["f3"]) if lo < p < hi]
+    corners = [p[name] for name in _CORNERS[weighting]] if weighted else []
+    points = [np.log(q) for q in (fn, *corners) if lo < q < hi]
     value, _ = integrate.quad(integrand, np.log(lo), np.log(hi), points=points, limit=200, epsabs=0, epsrel=1e-10)
     return float(np.sqrt(value))
 
@@ -204,12 +471,45 @@ def simulate_ride(m, c, k, road_class="A", speed=50 / 3.6, duration=60.0, fs=100
     on the state space of :math:`m\\ddot x = -c(\\dot x - \\dot y) - k(x - y)`, started from the
     periodic steady state by running the road twice and keeping the second pass.
 
+    Parameters
+    ----------
+    m, c, k : float
+        Mass (kg, > 0), damping coefficient (N s/m, >= 0), stiffness (N/m, > 0).
+    road_class : {'A', 'B', 'C', 'D', 'E', 'F', 'G', 'H'}
+    speed : float
+        Speed (m/s), positive.
+    duration : float
+        Length of the ride (s), positive; the road is ``speed * duration`` metres long.
+    fs : float
+        Sample rate (Hz), at least 1000 Hz (:func:`wk_filter`).
+    seed : int
+        Seed of the road (:func:`road_profile`), >= 0.
+
     Returns
     -------
     dict
         ``t`` (s), ``road`` (m), ``x`` (m), ``acc`` and ``acc_w`` (m/s^2), and the r.m.s. values
         ``rms`` and ``rms_w`` (m/s^2).
+
+    Raises
+    ------
+    ValueError
+        If a parameter is not a single number in its range, ``road_class`` is unknown or ``seed``
+        is not a whole number >= 0.
+
+    Examples
+    --------
+    >>> ride = simulate_ride(50.0, 700.0, 3065.0, "A", duration=5.0)
+    >>> ride["acc"].size, bool(0 < ride["rms_w"] < ride["rms"])
+    (5000, True)
     """
+    m = _scalar(m, "mass", "m", "kg")
+    c = _scalar(c, "damping coefficient", "c", "N s/m", check_nonnegative)
+    k = _scalar(k, "stiffness", "k", "N/m")
+    road_class, speed, seed = _road_class(road_class), _speed(speed), _seed(seed)
+    duration = _scalar(duration, "duration", "duration", "s")
+    sos = wk_filter(fs)
+    fs = float(fs)
     length = speed * duration
     dx = speed / fs
     _, z, slope = road_profile(length, dx, road_class, seed)
@@ -224,7 +524,6 @@ def simulate_ride(m, c, k, road_class="A", speed=50 / 3.6, duration=60.0, fs=100
     _, y, _ = signal.lsim(system, u, t)
     second = slice(z.size, None)
     acc = y[second, 1]
-    sos = wk_filter(fs)
     acc_w = signal.sosfilt(sos, np.tile(acc, 2))[z.size :]  # filter also started in its steady state
     return {
         "t": t[: z.size],
@@ -237,8 +536,30 @@ def simulate_ride(m, c, k, road_class="A", speed=50 / 3.6, duration=60.0, fs=100
     }
 
 
+# --- ISO 2631-1 Annex C: comfort ----------------------------------------------------------------
+
+
 def comfort_reactions(a_w):
     """The likely reactions of ISO 2631-1 Annex C whose band contains ``a_w`` (m/s^2).
+
+    The bands overlap, so a value in an overlap gets both labels, in increasing order. Each band
+    is taken as half open, ``lo <= a_w < hi`` (:data:`COMFORT_BANDS`): a value on an edge belongs
+    to the band that starts there.
+
+    Parameters
+    ----------
+    a_w : float
+        W_k-weighted r.m.s. acceleration (m/s^2), finite and >= 0.
+
+    Returns
+    -------
+    list of str
+        One or two labels.
+
+    Raises
+    ------
+    ValueError
+        If ``a_w`` is not a single finite number >= 0.
 
     Examples
     --------
@@ -247,6 +568,127 @@ def comfort_reactions(a_w):
     >>> comfort_reactions(0.55)
     ['a little uncomfortable', 'fairly uncomfortable']
     """
-    if not a_w >= 0:
-        raise ValueError(f"a weighted r.m.s. acceleration must be >= 0, got {a_w!r} m/s^2")
+    a_w = _acceleration(a_w)
     return [name for name, lo, hi in COMFORT_BANDS if lo <= a_w < hi]
+
+
+class ComfortMargin(NamedTuple):
+    """How far a weighted acceleration lies from the nearest edge of the Annex C bands."""
+
+    #: The nearest edge (m/s^2), one of :data:`COMFORT_EDGES`.
+    edge: float
+    #: ``a_w - edge`` (m/s^2): positive above the edge, negative below it.
+    distance: float
+    #: ``distance / edge``, dimensionless (0.003 for 0.3 % above the edge).
+    relative: float
+
+
+def comfort_margin(a_w):
+    """The signed distance from ``a_w`` (m/s^2) to the nearest edge of ISO 2631-1 Annex C's bands.
+
+    The edges are the accelerations at which the labels of :func:`comfort_reactions` change,
+    :data:`COMFORT_EDGES` = 0.315, 0.5, 0.63, 0.8, 1, 1.25, 1.6, 2 and 2.5 m/s^2: the nearer edge of
+    a band found, or the start of the next band, at which a label is added. Within
+    ``|distance|`` of ``a_w`` the labels stay the same (a value on an edge takes the labels above
+    it, and its distance is 0). Of two edges equally near, the lower is returned.
+
+    Parameters
+    ----------
+    a_w : float
+        W_k-weighted r.m.s. acceleration (m/s^2), finite and >= 0.
+
+    Returns
+    -------
+    ComfortMargin
+        ``edge`` (m/s^2), ``distance = a_w - edge`` (m/s^2; positive above the edge) and
+        ``relative = distance / edge``.
+
+    Raises
+    ------
+    ValueError
+        If ``a_w`` is not a single finite number >= 0.
+
+    Examples
+    --------
+    >>> margin = comfort_margin(0.632)
+    >>> margin.edge, round(margin.distance, 6), f"{margin.relative:+.1%}"
+    (0.63, 0.002, '+0.3%')
+    >>> comfort_reactions(0.632)
+    ['fairly uncomfortable']
+    >>> round(comfort_margin(0.3).distance, 6)
+    -0.015
+    """
+    a_w = _acceleration(a_w)
+    edge = min(COMFORT_EDGES, key=lambda e: (abs(a_w - e), e))
+    return ComfortMargin(edge, a_w - edge, (a_w - edge) / edge)
+
+
+# --- ISO 2631-1 Annex D: motion sickness -------------------------------------------------------
+
+
+def msdv(a_wf_rms, duration):
+    """Motion sickness dose value of a stationary motion, :math:`a_{w,f}\\,T^{1/2}` (m/s^1.5).
+
+    ISO 2631-1 Annex D: :math:`\\mathrm{MSDV}_z = (\\int_0^T a_w^2(t)\\,dt)^{1/2}` with the W_f-weighted
+    vertical acceleration, which for a motion of constant r.m.s. :math:`a_{w,f}` over the period
+    :math:`T` is :math:`a_{w,f} T^{1/2}`. Broadcasts.
+
+    Parameters
+    ----------
+    a_wf_rms : array_like
+        W_f-weighted r.m.s. vertical acceleration (m/s^2), >= 0.
+    duration : array_like
+        Exposure time T (s), >= 0.
+
+    Returns
+    -------
+    ndarray
+        :math:`\\mathrm{MSDV}_z` (m/s^1.5).
+
+    Raises
+    ------
+    ValueError
+        If either argument is negative or not finite.
+
+    Examples
+    --------
+    >>> float(msdv(0.1, 3600.0))
+    6.0
+    """
+    a = check_nonnegative(a_wf_rms, "W_f-weighted r.m.s. acceleration", "a_wf_rms", "m/s^2")
+    t = check_nonnegative(duration, "duration", "duration", "s")
+    return a * np.sqrt(t)
+
+
+def vomiting_percentage(msdv, k_m=K_M_MIXED):
+    """The percentage of people who may vomit, :math:`K_m\\,\\mathrm{MSDV}_z` (ISO 2631-1 Annex D).
+
+    A linear estimate for exposures of up to about six hours; the standard gives
+    :math:`K_m = 1/3` for a mixed population of adult men and women, and notes that it may vary
+    with the population. The value is not capped at 100 %. Broadcasts.
+
+    Parameters
+    ----------
+    msdv : array_like
+        Motion sickness dose value :math:`\\mathrm{MSDV}_z` (m/s^1.5), >= 0 (:func:`msdv`).
+    k_m : array_like
+        :math:`K_m` (% per m/s^1.5), positive.
+
+    Returns
+    -------
+    ndarray
+        Percentage (%).
+
+    Raises
+    ------
+    ValueError
+        If ``msdv`` is negative or not finite, or ``k_m`` not positive and finite.
+
+    Examples
+    --------
+    >>> float(vomiting_percentage(6.0))
+    2.0
+    """
+    dose = check_nonnegative(msdv, "motion sickness dose value", "MSDV_z", "m/s^1.5")
+    k_m = check_positive(k_m, "K_m", "k_m", "% per m/s^1.5")
+    return k_m * dose

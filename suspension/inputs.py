@@ -8,13 +8,15 @@ environment variable that overrides it:
 
 - ``SUSPENSION_SPRING_CSV``: the spring load test (Figure 2), configured ``data/spring_test.csv``;
 - ``SUSPENSION_DAMPER_CSV``: the absorber test (Figure 3), configured ``data/damper_test.csv``;
-- ``SUSPENSION_MASSES``: the masses of Figure 4 in kg, comma-separated, configured ``30,40,50``;
+- ``SUSPENSION_MASSES``: the masses of Figure 4 in kg, comma-separated, configured ``30,40,50``:
+  the paper's 30 and 50 kg and, added by this book, its critical mass of 40 kg;
 - ``SUSPENSION_ZETA``: the damping ratio of Figure 5, configured ``0.25``;
 - ``SUSPENSION_X0``, ``SUSPENSION_V0``: the initial displacement (m) and velocity (m/s),
   configured ``0.1`` and ``0``;
 - the scenario (:mod:`suspension.scenario`): ``SUSPENSION_MACHINE_MASS`` and
   ``SUSPENSION_RIDER_MASS`` (kg), ``SUSPENSION_REAR_SHARE`` (the share of the weight on the rear
   wheel), ``SUSPENSION_UNSPRUNG_MASS`` (kg), ``SUSPENSION_REAR_SHOCKS``,
+  ``SUSPENSION_TYRE_STIFFNESS`` (N/m, the rear tyre's radial stiffness),
   ``SUSPENSION_SPEED_KMH``, ``SUSPENSION_ROADS`` (ISO 8608 classes, such as ``A,B,C``) and
   ``SUSPENSION_SEED`` (the seed of the random roads).
 
@@ -165,7 +167,14 @@ def _between(low, high, **kw):
 SETTINGS = (
     Setting("spring_csv", "SUSPENSION_SPRING_CSV", "data/spring_test.csv", _path, "a path to a spring test CSV"),
     Setting("damper_csv", "SUSPENSION_DAMPER_CSV", "data/damper_test.csv", _path, "a path to a damper test CSV"),
-    Setting("masses", "SUSPENSION_MASSES", paper.FIG4_MASSES, _masses, "masses in kg, such as '30,40,50'"),
+    # the masses of the paper's Figure 4 and, between them, its critical mass: this book's choice
+    Setting(
+        "masses",
+        "SUSPENSION_MASSES",
+        tuple(sorted((*paper.FIG4_MASSES, paper.CRITICAL_MASS))),
+        _masses,
+        "masses in kg, such as '30,40,50'",
+    ),
     Setting(
         "zeta",
         "SUSPENSION_ZETA",
@@ -191,6 +200,13 @@ SETTINGS = (
         scenario.REAR_SHOCKS,
         lambda text, variable: int(_number(text, variable, low=0, integer=True)),
         "a whole number of shocks, such as 2",
+    ),
+    Setting(
+        "tyre_stiffness",
+        "SUSPENSION_TYRE_STIFFNESS",
+        scenario.TYRE_STIFFNESS,
+        _between(0, None),
+        "a radial tyre stiffness in N/m",
     ),
     Setting("speed_kmh", "SUSPENSION_SPEED_KMH", scenario.SPEED_KMH, _between(0, None), "a speed in km/h"),
     Setting("roads", "SUSPENSION_ROADS", scenario.ROAD_CLASSES, _roads, "ISO 8608 classes, such as 'A,B,C'"),
@@ -267,6 +283,16 @@ class Inputs:
     def speed(self):
         """The riding speed in m/s."""
         return self.speed_kmh / 3.6
+
+    @property
+    def unsprung_mass_per_shock(self):
+        """The unsprung mass that one rear shock's quarter car carries (kg): the rear unsprung mass, shared."""
+        return self.unsprung_mass / self.rear_shocks
+
+    @property
+    def tyre_stiffness_per_shock(self):
+        """The share of the rear tyre's radial stiffness under one shock (N/m)."""
+        return self.tyre_stiffness / self.rear_shocks
 
     @property
     def mass_per_shock(self):

@@ -17,7 +17,8 @@ DAMPER = ROOT / "data" / "damper_test.csv"
 def test_configured_values_are_the_papers_and_the_scenarios():
     now = inputs.current({})
     assert now.spring_csv == SPRING and now.damper_csv == DAMPER
-    assert now.masses == paper.FIG4_MASSES and now.zeta == paper.FIG5_ZETA
+    assert now.masses == (30.0, 40.0, 50.0) and now.zeta == paper.FIG5_ZETA
+    assert set(now.masses) == {*paper.FIG4_MASSES, paper.CRITICAL_MASS}
     assert (now.x0, now.v0) == (paper.X0, paper.V0)
     assert now.speed_kmh == scenario.SPEED_KMH and now.roads == scenario.ROAD_CLASSES
     assert now.rear_shocks == scenario.REAR_SHOCKS and now.seed == scenario.SEED
@@ -41,6 +42,7 @@ def test_the_environment_overrides_every_setting(tmp_path):
         "SUSPENSION_UNSPRUNG_MASS": "20",
         "SUSPENSION_REAR_SHOCKS": "1",
         "SUSPENSION_SPEED_KMH": "72",
+        "SUSPENSION_TYRE_STIFFNESS": "180000",
         "SUSPENSION_ROADS": "d,E",
         "SUSPENSION_SEED": "7",
     }
@@ -49,6 +51,8 @@ def test_the_environment_overrides_every_setting(tmp_path):
     assert now.masses == (35.0, 45.0) and now.zeta == 0.3 and (now.x0, now.v0) == (0.05, -0.2)
     assert now.mass_per_shock == 130.0 and now.speed == 20.0
     assert now.roads == ("D", "E") and now.seed == 7 and now.rear_shocks == 1
+    assert now.tyre_stiffness == 180e3 and now.tyre_stiffness_per_shock == 180e3
+    assert now.unsprung_mass_per_shock == 20.0
     assert {s.variable for s in inputs.SETTINGS} == set(environ) | {"SUSPENSION_DAMPER_CSV"}
 
 

@@ -7,6 +7,7 @@ resolved by :mod:`suspension.inputs`, which takes its configured values from her
 
 __all__ = [
     "C",
+    "CRITICAL_MASS",
     "FIG4_MASSES",
     "FIG5_MASS",
     "FIG5_ZETA",
@@ -25,8 +26,10 @@ SPRING_TEST_MAX_LOAD = 300.0
 #: Initial displacement (m) and velocity (m/s), the paper's "boundary conditions".
 X0 = 0.1
 V0 = 0.0
-#: Masses of Figure 4 (kg): 30 kg (overdamped), 40 kg (the paper's "critical" mass), 50 kg.
-FIG4_MASSES = (30.0, 40.0, 50.0)
+#: Masses of Figure 4 (kg), as its text names them: 30 kg (overdamped) and 50 kg (underdamped).
+FIG4_MASSES = (30.0, 50.0)
+#: The mass the paper finds for critical damping: "let c = 2 sqrt(mk) give solution for m = 40 kg".
+CRITICAL_MASS = 40.0
 #: Damping ratio and mass of Figure 5.
 FIG5_ZETA = 0.25
 FIG5_MASS = 640.0

@@ -178,8 +178,10 @@ def test_the_committed_files_are_known_by_their_checksum_wherever_they_lie(tmp_p
 def test_the_notebooks_take_their_inputs_from_one_place():
     """No notebook reads a path or an input constant of its own: every one goes through inputs.current()."""
     for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
-        source = "\n".join("".join(c["source"]) for c in json.loads(path.read_text())["cells"])
+        cells = json.loads(path.read_text())["cells"]
+        source = "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "code")
         for stale in ("paper.SPRING_CSV", "paper.DAMPER_CSV", "scenario.", "data/spring_test", "data/damper_test"):
+            # code only: the text may name suspension/scenario.py
             assert stale not in source, f"{path.name} uses {stale}"
         if "load_spring_test(" in source or "load_damper_test(" in source:
             assert "inputs.current()" in source, path.name

@@ -234,3 +234,56 @@ def test_millimetres_under_a_metre_header_are_warned_of_on_the_page_and_in_the_l
     assert all("spring_mm.csv" in w for w in warnings) and any("Use 'displacement_mm'" in w for w in warnings)
     shown = json.dumps([cell.outputs for cell in _code_cells(nb)])
     assert "WARNING:" in shown and "```{warning}" in shown  # printed, and glued as an admonition
+
+
+# For each check of the errata chapter, a wrong input that the check must reject: the cell, the
+# text replaced and its replacement. Errata 13 and 15 report what the bench file shows and assert
+# nothing about it (illustrations, not checks).
+ERRATA_MUTATIONS = {
+    1: ("cell-03", "m * g - k * y - c * y.diff(t)", "m * g - k * y + c * y.diff(t)"),
+    2: ("cell-05", "(-k * x(t))", "(k * x(t))"),
+    3: ("cell-07", "sp.sqrt(-(c**2 + 4 * m * k)) * sp.sqrt(-1)", "sp.sqrt(-(c**2 - 4 * m * k)) * sp.sqrt(-1)"),
+    4: (
+        "cell-09",
+        "eq9 = sp.exp(l1 * t) + sp.exp(l2 * t)",
+        "eq9 = ivp_solution(50)",
+    ),
+    5: ("cell-11", "T = sp.pi / sp.sqrt(K / 50)", "T = sp.pi / 2 / sp.sqrt(K / 50)"),
+    6: ("cell-13", "700 * u.newton * u.second / u.meter", "700 * u.newton * u.second"),
+    7: ("cell-15", "zeta40 = C / (2 * sp.sqrt(40 * K))", "zeta40 = C / (2 * sp.sqrt(39 * K))"),
+    8: (
+        "cell-17",
+        "one_constant = A * (sp.exp(l1 * t) + sp.exp(l2 * t))",
+        "one_constant = A * (l2 * sp.exp(l1 * t) - l1 * sp.exp(l2 * t))",
+    ),
+    9: ("cell-19", "x50 = ivp_solution(50)", "x50 = sp.exp(-7 * t) * X0 * sp.cos(3 * t)"),
+    10: ("cell-21", "m_quarter = C**2 / (4 * K * sp.Rational(1, 4) ** 2)", "m_quarter = sp.Integer(640)"),
+    11: ("cell-23", "static_sag(640.0, float(K))", "static_sag(40.0, float(K))"),
+    12: ("cell-25", "(c * Omega) ** 2", "(2 * c * Omega) ** 2"),
+    14: ("cell-29", "+ 0.5 * float(K) * xs**2", "+ float(K) * xs**2"),
+}
+
+
+def test_every_erratum_check_fails_on_a_wrong_input(tmp_path):
+    """Each check of the errata chapter, given a wrong input, raises its AssertionError."""
+    from nbclient import NotebookClient
+
+    nb = _read(ROOT / "notebooks" / "errata.ipynb")
+    cells = {cell.id: cell for cell in nb.cells}
+    mutated = nbformat.v4.new_notebook()
+    mutated.cells = [nbformat.v4.new_code_cell(cells["cell-01"].source)]  # the set-up
+    for number, (cell_id, old, new) in sorted(ERRATA_MUTATIONS.items()):
+        source = cells[cell_id].source
+        assert source.count(old) == 1, f"erratum {number}: {old!r} is not once in {cell_id}"
+        mutated.cells.append(nbformat.v4.new_code_cell(source.replace(old, new), metadata={"erratum": number}))
+    NotebookClient(mutated, timeout=300, kernel_name="python3", allow_errors=True).execute(cwd=str(ROOT / "notebooks"))
+    assert not any(o.output_type == "error" for o in mutated.cells[0].outputs)
+    for cell in mutated.cells[1:]:
+        errors = [o.ename for o in cell.outputs if o.output_type == "error"]
+        assert errors == ["AssertionError"], f"erratum {cell.metadata['erratum']}: {errors}"
+
+
+def test_every_check_of_the_errata_chapter_has_a_mutation():
+    nb = _read(ROOT / "notebooks" / "errata.ipynb")
+    checked = {cell.id for cell in _code_cells(nb) if "assert " in cell.source and cell.id != "cell-01"}
+    assert checked == {cell_id for cell_id, _, _ in ERRATA_MUTATIONS.values()}

@@ -17,6 +17,7 @@ __all__ = [
     "damper_figure",
     "envelope_figure",
     "response_figure",
+    "quarter_car_gain_figure",
     "ride_figure",
     "sag_frequency_figure",
     "schematic_figure",
@@ -291,7 +292,7 @@ def bilinear_figure(t, cases):
 
 
 def sag_frequency_figure(masses, sag, tested, fn, marks):
-    """Static sag and natural frequency against the mass, with the tested range and the 0.5 Hz band.
+    """Static sag and natural frequency against the mass, with the tested range and two frequency bands.
 
     Parameters
     ----------
@@ -314,8 +315,8 @@ def sag_frequency_figure(masses, sag, tested, fn, marks):
     top.loglog(masses, sag * 1e3, color="black")
     top.axhspan(0, tested * 1e3, color="tab:green", alpha=0.15, label="deflection range of the spring test")
     bottom.semilogx(masses, fn, color="black")
-    bottom.axhspan(0, 0.5, color="tab:red", alpha=0.15, label="below 0.5 Hz: motion sickness")
-    bottom.axhspan(1.0, 1.5, color="tab:green", alpha=0.15, label="1-1.5 Hz: usual ride target")
+    bottom.axhspan(0.1, 0.5, color="tab:red", alpha=0.15, label="0.1-0.5 Hz: motion sickness (ISO 2631-1)")
+    bottom.axhspan(1.0, 1.5, color="tab:green", alpha=0.15, label="1-1.5 Hz: passenger cars (Gillespie 1992)")
     for i, (name, m, s, f) in enumerate(marks):
         top.plot(m, s * 1e3, "o", color="tab:blue")
         offset = (6, -12) if i % 2 == 0 else (-10, 8)  # alternate, so that neighbours do not overlap
@@ -395,4 +396,51 @@ def ride_figure(ride, title):
     bottom.set_ylabel("m/s²")
     bottom.set_xlabel("time t (s)")
     bottom.legend(fontsize=8)
+    return fig
+
+
+def quarter_car_gain_figure(f, one_mass, quarter, hop, band, title, parting=None):
+    """Body-acceleration gain of the one-mass model and of the quarter car against frequency.
+
+    Parameters
+    ----------
+    f : ndarray
+        Frequencies (Hz) of the curves, positive and increasing.
+    one_mass, quarter : ndarray
+        Body acceleration per unit road displacement ((m/s^2)/m) at ``f``: of the one-mass model
+        (:func:`suspension.forced.acceleration_gain`) and of the quarter car
+        (:func:`suspension.quarter_car.body_acceleration_gain`).
+    hop : float
+        Wheel-hop frequency (Hz), marked by a vertical line
+        (:func:`suspension.quarter_car.wheel_hop_frequency`).
+    band : tuple of float
+        Lowest and highest frequency (Hz) of the road band at the speed, shaded.
+    title : str
+        Title of the top panel, shown as it is given.
+    parting : float, optional
+        A frequency (Hz) from which the two curves differ (such as by 10 %), marked if given.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Top: the two gains (log-log); bottom: the quarter car's gain over the one-mass gain.
+    """
+    with mpl.rc_context(STYLE):
+        fig = Figure(layout="constrained", figsize=(7.0, 5.4))
+        top, bottom = fig.subplots(2, 1, sharex=True, height_ratios=(3, 2))
+    for ax in (top, bottom):
+        ax.axvspan(*band, color="tab:green", alpha=0.1, label="road band (ISO 8608) at this speed")
+        ax.axvline(hop, color="tab:red", lw=0.9, ls="--", label=f"wheel hop, {hop:.1f} Hz")
+        if parting is not None:
+            ax.axvline(parting, color="grey", lw=0.9, ls=":", label=f"the curves part, {parting:.2g} Hz")
+    top.loglog(f, one_mass, color="black", label="one mass (the paper's model)")
+    top.loglog(f, quarter, color="tab:blue", label="quarter car")
+    top.set_ylabel("body acceleration / road\n((m/s²)/m)")
+    top.set_title(title, fontsize=10)
+    top.legend(fontsize=8)
+    bottom.semilogx(f, quarter / one_mass, color="tab:blue")
+    bottom.axhline(1.0, color="black", lw=0.8)
+    bottom.set_yscale("log")
+    bottom.set_ylabel("quarter car / one mass")
+    bottom.set_xlabel("frequency f (Hz)")
     return fig

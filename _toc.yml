@@ -22,6 +22,7 @@ parts:
           - file: notebooks/asymmetric_damper
           - file: notebooks/plausibility
           - file: notebooks/forced_response
+          - file: notebooks/quarter_car
           - file: notebooks/ride_comfort
   - caption: Reproduction report
     chapters:

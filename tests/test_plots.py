@@ -114,3 +114,20 @@ def test_figures_beyond_the_paper_plot_their_inputs():
     ride = comfort.simulate_ride(50.0, C, K, "A", duration=5.0)
     fig = plots.ride_figure(ride, "test")
     np.testing.assert_array_equal(fig.axes[1].get_lines()[1].get_ydata(), ride["acc_w"])
+
+
+def test_the_quarter_car_figure_plots_both_gains_and_their_ratio():
+    from suspension import forced, quarter_car
+
+    f = np.geomspace(0.1, 100.0, 50)
+    one = forced.acceleration_gain(f, 43.5, 700.0, 3065.0)
+    quarter = quarter_car.body_acceleration_gain(f, 43.5, 7.5, 3065.0, 700.0, 75e3)
+    hop = float(quarter_car.wheel_hop_frequency(7.5, 3065.0, 75e3))
+    fig = plots.quarter_car_gain_figure(f, one, quarter, hop, (0.2, 40.0), "title", parting=2.0)
+    top, bottom = fig.axes
+    curves = {line.get_label(): line.get_ydata() for line in top.get_lines()}
+    np.testing.assert_array_equal(curves["one mass (the paper's model)"], one)
+    np.testing.assert_array_equal(curves["quarter car"], quarter)
+    assert f"wheel hop, {hop:.1f} Hz" in curves
+    (ratio,) = [line.get_ydata() for line in bottom.get_lines() if len(line.get_ydata()) == f.size]
+    np.testing.assert_allclose(ratio, quarter / one, rtol=1e-15)

@@ -72,6 +72,9 @@ class Claim:
         The reproduced value of each of ``values`` (or what the row shows instead).
     unit, verdict, note : str
         The unit of the values, one of :data:`VERDICTS`, and the reason for the verdict.
+    fitted : bool
+        A slope fitted to the bench data, judged by its confidence interval, not by the
+        printed precision: its tolerance is not shown.
     """
 
     key: str
@@ -83,6 +86,7 @@ class Claim:
     unit: str
     verdict: str
     note: str
+    fitted: bool = False
 
     @property
     def paper(self):
@@ -115,7 +119,7 @@ def _fitted(key, where, statement, printed, fit, unit, data):
     where_it_lies = "inside" if inside else "outside"
     note = f"fit to {data}: 95 % CI {lo:.1f} to {hi:.1f} {unit}; the printed value lies {where_it_lies} it"
     verdict = "within the interval" if inside else "differs"
-    return Claim(key, where, statement, printed, (printed,), (fit.slope,), unit, verdict, note)
+    return Claim(key, where, statement, printed, (printed,), (fit.slope,), unit, verdict, note, fitted=True)
 
 
 def _roots(m, c, k):
@@ -330,7 +334,7 @@ def claims_table(items):
                 "values": item.values,
                 "reproduced": item.reproduced,
                 "difference": item.difference if item.values else (),
-                "tolerance": item.tolerance,
+                "tolerance": () if item.fitted else item.tolerance,
                 "unit": item.unit,
                 "verdict": item.verdict,
                 "note": item.note,

@@ -100,6 +100,7 @@ def test_reproduced_claims_are_within_printed_precision(table, key):
 def test_fitted_slopes_bracket_the_paper(table):
     for key, value in (("k", paper.K), ("c", paper.C)):
         assert table.loc[key].verdict == "within the interval"
+        assert table.loc[key].tolerance == ()  # judged by the interval, not the printed digits
         assert abs(table.loc[key].reproduced[0] - value) < 0.01 * value
 
 

@@ -40,9 +40,10 @@ lint: $(STAMP)  ## ruff lint and format check.
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 
-bench: $(STAMP)  ## Time free_response against the floor, solve_ivp and python-control; the loaders on 10^6 rows.
+bench: $(STAMP)  ## Time free_response, the loaders on 10^6 rows, and the quarter-car a_w.
 	$(BIN)/python benchmarks/bench_free_response.py
 	$(BIN)/python benchmarks/bench_loaders.py
+	$(BIN)/python benchmarks/bench_quarter_car.py
 
 notebooks: $(STAMP)  ## Re-execute every notebook in place, after a change meant to change outputs.
 	$(BIN)/python book/_ext/execute.py $(NOTEBOOKS)

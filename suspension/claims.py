@@ -113,11 +113,13 @@ def _rounding(key, where, statement, printed, values, reproduced, unit, note):
     )
 
 
-def _fitted(key, where, statement, printed, fit, unit, data):
+def _fitted(key, where, statement, printed, fit, unit, data, reconstruction):
     lo, hi = fit.slope_ci
     inside = lo <= float(printed) <= hi
     where_it_lies = "inside" if inside else "outside"
     note = f"fit to {data}: 95 % CI {lo:.1f} to {hi:.1f} {unit}; the printed value lies {where_it_lies} it"
+    if reconstruction:
+        note += "; the reconstruction was written from this value, so this checks the fitting, not the paper's bench"
     verdict = "within the interval" if inside else "differs"
     return Claim(key, where, statement, printed, (printed,), (fit.slope,), unit, verdict, note, fitted=True)
 
@@ -128,7 +130,7 @@ def _roots(m, c, k):
     return complex(l2), complex(l1)
 
 
-def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed data"):
+def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed data", reconstruction=True):
     """The list of checked claims, one per statement of the paper, in the paper's order.
 
     Parameters
@@ -141,6 +143,9 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed
         every other number (default: as printed, 3065 N/m and 700 N s/m).
     data : str
         How the notes name the bench data of the fits.
+    reconstruction : bool
+        Whether those data are the committed reconstruction, which was written from the
+        paper's slopes (the notes of the fitted rows then say so).
 
     Returns
     -------
@@ -149,10 +154,30 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed
     out = []
     if k_fit is not None:
         out.append(
-            _fitted("k", "Sec. 3, Fig. 2", "spring rate k from the spring load test", "3065", k_fit, "N/m", data)
+            _fitted(
+                "k",
+                "Sec. 3, Fig. 2",
+                "spring rate k from the spring load test",
+                "3065",
+                k_fit,
+                "N/m",
+                data,
+                reconstruction,
+            )
         )
     if c_fit is not None:
-        out.append(_fitted("c", "Sec. 3, Fig. 3", "damping coefficient c, rebound stroke", "700", c_fit, "N s/m", data))
+        out.append(
+            _fitted(
+                "c",
+                "Sec. 3, Fig. 3",
+                "damping coefficient c, rebound stroke",
+                "700",
+                c_fit,
+                "N s/m",
+                data,
+                reconstruction,
+            )
+        )
     m_crit = float(model.critical_mass(c, k))
     zeta40 = float(model.damping_ratio(40.0, c, k))
     out.append(
@@ -260,7 +285,9 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed
             (),
             "",
             "unsupported",
-            "the paper computes no comfort measure; the ride-comfort chapter judges it by ISO 2631-1",
+            "the paper computes no comfort measure; the ride-comfort chapter asks whether ISO 2631-1 "
+            "comfort contradicts it for a linear quarter car, and, apart, whether one shock can carry "
+            "the mass at all",
         )
     )
     m_lo = float(model.mass_for_damping_ratio(0.3, c, k))

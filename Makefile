@@ -14,6 +14,10 @@ UNFINISHED := $(BUILD)/.unfinished
 # This project's package first, whatever the environment has installed: a copied project
 # (its .venv included) builds from its own code and data.
 export PYTHONPATH := $(CURDIR)$(if $(PYTHONPATH),:$(PYTHONPATH))
+# matplotlib's font cache beside the environment whose fonts it lists: a cache shared with
+# another environment (~/.cache/matplotlib) can name fonts that are gone, and every figure then
+# writes "findfont" warnings to stderr, which fail the notebook checks.
+export MPLCONFIGDIR := $(abspath $(VENV))/mplconfig
 
 .PHONY: book test lint bench notebooks clean
 

@@ -4,9 +4,50 @@ Modules
 -------
 model
     The free vibration m x'' + c x' + k x = 0: roots, damping ratio, exact response.
+data, fit
+    The bench files, loaded and checked; the line fits and their curvature test.
+inputs, paper, scenario
+    The inputs of the book; the paper's printed constants; the assumptions beyond the paper.
+claims
+    Every numeric statement of the paper, recomputed, with a verdict.
+damper, measures, forced, quarter_car, comfort
+    The asymmetric damper with friction; decay measures and sag; forced response and
+    resonance; the two-mass quarter car; ISO 8608 roads and ISO 2631-1 comfort and sickness.
+plots, report
+    The figures; the helpers that glue computed numbers and sentences into the book.
 """
 
-from . import model
+from . import (
+    claims,
+    comfort,
+    damper,
+    data,
+    fit,
+    forced,
+    inputs,
+    measures,
+    model,
+    paper,
+    plots,
+    quarter_car,
+    report,
+    scenario,
+)
 
-__all__ = ["model"]
+__all__ = [
+    "claims",
+    "comfort",
+    "damper",
+    "data",
+    "fit",
+    "forced",
+    "inputs",
+    "measures",
+    "model",
+    "paper",
+    "plots",
+    "quarter_car",
+    "report",
+    "scenario",
+]
 __version__ = "0.1.0"

@@ -62,6 +62,17 @@ class LineFit:
         """Residual degrees of freedom, n - 2."""
         return self.n - 2
 
+    def __eq__(self, other):
+        """Equal when every field is, the residuals compared element by element."""
+        if not isinstance(other, LineFit):
+            return NotImplemented
+        fields = [f for f in self.__dataclass_fields__ if f != "residuals"]
+        return all(getattr(self, f) == getattr(other, f) for f in fields) and np.array_equal(
+            self.residuals, other.residuals
+        )
+
+    __hash__ = None  # mutable residuals: not hashable
+
 
 def line_fit(x, y, level=0.95):
     """Fit ``y = slope * x + intercept`` by ordinary least squares.

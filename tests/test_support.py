@@ -79,3 +79,22 @@ def test_curvature_sentence_follows_the_test():
     say = lambda test: report.curvature_sentence(test, "progressive", "degressive", ALPHA)  # noqa: E731
     assert not straight.significant and "no trend" in say(straight) and "progressive" not in say(straight)
     assert bowed.significant and bowed.q > 0 and "progressive" in say(bowed) and "no trend" not in say(bowed)
+
+
+def test_the_package_exposes_its_public_modules():
+    import pathlib as _pathlib
+
+    import suspension
+
+    modules = {p.stem for p in _pathlib.Path(suspension.__file__).parent.glob("*.py") if not p.stem.startswith("_")}
+    assert set(suspension.__all__) == modules
+    assert all(hasattr(suspension, name) for name in modules)
+
+
+def test_line_fits_compare_by_value():
+    from suspension.fit import line_fit
+
+    a = line_fit([0.0, 1.0, 2.0, 3.0], [0.0, 1.0, 2.0, 3.1])
+    b = line_fit([0.0, 1.0, 2.0, 3.0], [0.0, 1.0, 2.0, 3.1])
+    c = line_fit([0.0, 1.0, 2.0, 3.0], [0.0, 1.0, 2.0, 3.2])
+    assert a == b and a != c and a != "a fit"

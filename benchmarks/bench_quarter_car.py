@@ -85,7 +85,7 @@ def main():
     assert np.array_equal(a_one, a_par)
 
     # the same grid and weights for the loop: frequencies uniform in ln f, the trapezoid rule in ln f
-    lo, hi = comfort._road_band(SPEED)
+    lo, hi = comfort.road_band(SPEED)
     f = np.exp(np.linspace(np.log(lo), np.log(hi), args.points))
     f[0], f[-1] = lo, hi
     h = np.full(args.points, np.log(hi / lo) / (args.points - 1))

@@ -42,11 +42,14 @@ __all__ = [
     "comfort_margin",
     "comfort_reactions",
     "msdv",
+    "road_band",
     "road_profile",
     "road_psd",
     "simulate_ride",
+    "temporal_psd",
     "vomiting_percentage",
     "weighted_rms",
+    "weighting_magnitude",
     "wf_coefficients",
     "wf_weighting",
     "wk_coefficients",
@@ -165,14 +168,61 @@ def road_psd(n, road_class="A"):
     return ROAD_CLASSES[road_class] * (n / N0) ** -2.0
 
 
-def _road_band(speed):
-    """The temporal frequencies (Hz) of the ISO 8608 band at ``speed`` (m/s): f = n V."""
+def road_band(speed):
+    """The temporal frequencies (Hz) of ISO 8608's band of spatial frequencies at ``speed``.
+
+    Parameters
+    ----------
+    speed : float
+        Speed (m/s), positive.
+
+    Returns
+    -------
+    lo, hi : float
+        :math:`f = n V` at the band's edges :data:`N_BAND` (cycles/m).
+
+    Raises
+    ------
+    ValueError
+        If ``speed`` is not a single positive number.
+
+    Examples
+    --------
+    >>> [round(f, 3) for f in road_band(10.0)]
+    [0.11, 28.3]
+    """
+    speed = _speed(speed)
     return N_BAND[0] * speed, N_BAND[1] * speed
 
 
-def _temporal_psd(f, road_class, speed):
-    """The road's displacement PSD in time (m^2/Hz) at frequency ``f`` (Hz): G_d(f/V)/V."""
-    return road_psd(f / speed, road_class) / speed
+def temporal_psd(f, road_class="A", speed=50 / 3.6):
+    """The road's displacement PSD in time (m^2/Hz) at frequency ``f`` (Hz), driven at ``speed``.
+
+    Parameters
+    ----------
+    f : array_like
+        Frequency (Hz), positive.
+    road_class : {'A', 'B', 'C', 'D', 'E', 'F', 'G', 'H'}
+    speed : float
+        Speed (m/s), positive.
+
+    Returns
+    -------
+    ndarray
+        :math:`G_d(f/V)/V`, the shape of ``f``.
+
+    Raises
+    ------
+    ValueError
+        As :func:`road_psd`, or if ``speed`` is not a single positive number.
+
+    Examples
+    --------
+    >>> float(temporal_psd(1.0, "B", 10.0)) == float(road_psd(0.1, "B")) / 10.0
+    True
+    """
+    speed = _speed(speed)
+    return road_psd(np.asarray(f, dtype=float) / speed, road_class) / speed
 
 
 def road_profile(length, dx, road_class="A", seed=0):
@@ -258,6 +308,34 @@ def _coefficients(p):
     num = np.polymul(num, _quadratic(p["f5"], p["q5"]))
     den = np.polymul(den, _quadratic(p["f6"], p["q6"]))
     return num, den
+
+
+def weighting_magnitude(f, weighting="k"):
+    """|W| at frequency ``f`` (Hz) of the ISO 2631-1 weighting named ``weighting``.
+
+    Parameters
+    ----------
+    f : array_like
+        Frequency (Hz), non-negative.
+    weighting : {'k', 'f'}
+        W_k (comfort, :func:`wk_weighting`) or W_f (motion sickness, :func:`wf_weighting`).
+
+    Returns
+    -------
+    ndarray or numpy.float64
+        The shape of ``f``; a numpy float for a scalar.
+
+    Raises
+    ------
+    ValueError
+        If ``weighting`` is unknown or ``f`` is negative or not finite.
+
+    Examples
+    --------
+    >>> bool(weighting_magnitude(0.2, "f") == wf_weighting(0.2))
+    True
+    """
+    return _magnitude(f, _weighting(weighting))
 
 
 def _magnitude(f, p):
@@ -451,12 +529,12 @@ def weighted_rms(m, c, k, road_class="A", speed=50 / 3.6, weighted=True, weighti
     if not isinstance(weighted, (bool, np.bool_)):
         raise ValueError(f"weighted must be True or False, got weighted={weighted!r}")
     p = _weighting(weighting)
-    lo, hi = _road_band(speed)
+    lo, hi = road_band(speed)
 
     def integrand(log_f):
         f = np.exp(log_f)
         gain = forced.acceleration_gain(f, m, c, k) * (_magnitude(f, p) if weighted else 1.0)
-        return float(gain**2 * _temporal_psd(f, road_class, speed) * f)
+        return float(gain**2 * temporal_psd(f, road_class, speed) * f)
 
     fn = float(model.natural_frequency(m, k)) / (2 * np.pi)
     corners = [p[name] for name in _CORNERS[weighting]] if weighted else []

@@ -252,16 +252,16 @@ def _grid(road_class, speed, weighting, points):
     A grid uniform in :math:`\\ln f` over the ISO 8608 band at ``speed``, and the trapezoid rule in
     :math:`\\ln f`: :math:`g_j = h_j f_j |W(f_j)|^2 (2\\pi f_j)^4 G_d(f_j/V)/V`.
     """
-    lo, hi = comfort._road_band(speed)
+    lo, hi = comfort.road_band(speed)
     u = np.linspace(np.log(lo), np.log(hi), points)
     f = np.exp(u)
     f[0], f[-1] = lo, hi
     h = np.full(points, u[1] - u[0])
     h[[0, -1]] /= 2
     w4 = (2 * np.pi * f) ** 4
-    g = h * f * w4 * comfort._temporal_psd(f, road_class, speed)
+    g = h * f * w4 * comfort.temporal_psd(f, road_class, speed)
     if weighting is not None:
-        g = g * comfort._magnitude(f, comfort._weighting(weighting)) ** 2
+        g = g * comfort.weighting_magnitude(f, weighting) ** 2
     return f, g
 
 
@@ -312,16 +312,12 @@ def weighted_rms(m_s, m_u, k_s, c_s, k_t, road_class="A", speed=50 / 3.6, weight
     m_s, m_u, k_s, c_s, k_t = _params(m_s, m_u, k_s, c_s, k_t)
     if np.any(c_s == 0):
         raise ValueError("without damping the r.m.s. acceleration is infinite: c_s must be positive, got c_s=0.0 N s/m")
-    road_class = comfort._road_class(road_class)
-    speed = comfort._speed(speed)
-    if weighting is not None:
-        comfort._weighting(weighting)
     points = _whole(points, "points", 3)
     workers = _whole(workers, "workers", 1)
+    f, g = _grid(road_class, speed, weighting, points)  # checks the road class, speed and weighting
 
     shape = np.broadcast_shapes(m_s.shape, m_u.shape, k_s.shape, c_s.shape, k_t.shape)
     m_s, m_u, k_s, c_s, k_t = (np.broadcast_to(a, shape).ravel() for a in (m_s, m_u, k_s, c_s, k_t))
-    f, g = _grid(road_class, speed, weighting, points)
     w = 2 * np.pi * f
     x = w * w
     x2, w3 = x * x, w * x

@@ -79,12 +79,13 @@ COMFORT_EDGES = tuple(sorted({edge for _, lo, hi in COMFORT_BANDS for edge in (l
 # ISO 2631-1:1997 Annex A, Table A.2 (parameters of the transfer functions of the principal
 # weightings): band limits f1, f2 (Hz); transition f3, f4 (Hz), Q4; upward step f5 (Hz), Q5, f6 (Hz), Q6.
 WK = dict(f1=0.4, f2=100.0, f3=12.5, f4=12.5, q4=0.63, f5=2.37, q5=0.91, f6=3.35, q6=0.91)
-# W_f, motion sickness. The standard itself was not at hand: these are the values of Table A.2 as
-# recalled, and they are the same in an independent published implementation of the ISO
-# 2631-1:1997 filter constants (E. L. Zechmann's whole_body_filter for Matlab, 2007-2012). The
-# test that compares |W_f| with the factors of Table 3 (tests/test_comfort.py) uses factors that
-# were also recalled, not read from the standard. f3 = inf: the transition has no zero, a pure
-# second-order low pass.
+# W_f, motion sickness. The standard itself was not at hand. These parameters, and those of W_k
+# above, are the ones tabulated for ISO 8041 in the Larson Davis HVM200 Reference Manual (Table
+# 3.1, "Parameters and transfer functions of the frequency weightings (source: ISO 8041)"), and
+# the same in an independent implementation of the ISO 2631-1:1997 filter constants (E. L.
+# Zechmann's whole_body_filter for Matlab, 2007-2012). The factors of Table 3 that
+# tests/test_comfort.py compares with |W_f| were recalled, not read from the standard. f3 = inf:
+# the transition has no zero, a pure second-order low pass.
 WF = dict(f1=0.08, f2=0.63, f3=np.inf, f4=0.25, q4=0.86, f5=0.0625, q5=0.80, f6=0.1, q6=0.80)
 #: The weightings of :func:`weighted_rms` and :func:`suspension.quarter_car.weighted_rms`, by name.
 WEIGHTINGS = {"k": WK, "f": WF}

@@ -50,6 +50,7 @@ def test_wf_matches_an_independent_evaluation_of_its_transfer_function():
 
 
 def test_wf_parameters_are_those_of_annex_a():
+    """As tabulated for ISO 8041 in the Larson Davis HVM200 Reference Manual, Table 3.1."""
     expected = dict(f1=0.08, f2=0.63, f3=np.inf, f4=0.25, q4=0.86, f5=0.0625, q5=0.80, f6=0.1, q6=0.80)
     assert comfort.WF == expected
 

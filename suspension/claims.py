@@ -20,6 +20,7 @@ the printed precision and one verdict from :data:`VERDICTS`:
 Every derived value uses the paper's printed k and c, from which it derives its numbers.
 """
 
+import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -27,10 +28,22 @@ import pandas as pd
 
 from . import model, paper
 
-__all__ = ["VERDICTS", "Claim", "claims", "claims_table", "formatted", "printed_tolerance", "tally"]
+__all__ = [
+    "MARKS",
+    "VERDICTS",
+    "Claim",
+    "claims",
+    "claims_table",
+    "formatted",
+    "printed_tolerance",
+    "reading",
+    "tally",
+]
 
 #: The verdicts, in the order the book lists them.
 VERDICTS = ("reproduced", "within the interval", "differs", "erratum", "unsupported")
+#: A mark for each verdict, shown beside its word (never colour alone).
+MARKS = {"reproduced": "✓", "within the interval": "∈", "differs": "≠", "erratum": "✗", "unsupported": "?"}
 
 
 def printed_tolerance(text):
@@ -75,6 +88,9 @@ class Claim:
     fitted : bool
         A slope fitted to the bench data, judged by its confidence interval, not by the
         printed precision: its tolerance is not shown.
+    quantity : str
+        What ``reproduced`` holds when it is not the printed values themselves (a row
+        without ``values``), for the reader: ``"zeta"``, ``"x'(0)"``.
     """
 
     key: str
@@ -87,6 +103,7 @@ class Claim:
     verdict: str
     note: str
     fitted: bool = False
+    quantity: str = ""
 
     @property
     def paper(self):
@@ -218,6 +235,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed
             "erratum",
             f"one constant cannot meet x(0) = 0.1 m and x'(0) = 0: with A = 0.05 m, x'(0) = "
             f"{_paper_30kg_mismatch(c, k):.4g} m/s; the solution is {_solution_30(c, k)}",
+            quantity="x'(0)",
         )
     )
     out.append(_regime("regime_30", 30.0, "over damping", "overdamped", c, k))
@@ -304,6 +322,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed
             "unsupported",
             f"asserted without a source or a measurement; with this c and k it would need {m_lo:.0f} to "
             f"{m_hi:.0f} kg on one damper",
+            quantity="m (zeta 0.3, 0.2)",
         )
     )
     return out
@@ -323,6 +342,7 @@ def _regime(key, m, printed, expected, c, k):
         "",
         "reproduced" if found == expected else "differs",
         f"zeta = {zeta:.5f}: {found}",
+        quantity="zeta",
     )
 
 
@@ -365,6 +385,7 @@ def claims_table(items):
                 "unit": item.unit,
                 "verdict": item.verdict,
                 "note": item.note,
+                "quantity": item.quantity,
             }
         )
     return pd.DataFrame(rows, index=pd.Index([item.key for item in items], name="key"))
@@ -405,4 +426,68 @@ def formatted(table, digits=5):
     out["tolerance"] = [fmt(x) for x in table["tolerance"]]
     out["verdict"] = table["verdict"]
     out["note"] = table["note"]
+    return out
+
+
+def _significant(x, digits):
+    """``x`` to ``digits`` significant digits, in plain notation for the table."""
+    if x == 0:
+        return "0"
+    return np.format_float_positional(float(x), precision=digits, unique=True, fractional=False, trim="-")
+
+
+def reading(table, digits=5):
+    """The claims table as the book shows it: one row per statement, the reason on every row.
+
+    Columns, for :class:`suspension.report.Table`, each cell a text or a (main, detail)
+    pair: the statement, with where the paper makes it; the paper's values as printed; this
+    book's values to ``digits`` significant digits, with their differences and the printed
+    tolerances to two significant digits; and the verdict as a mark and a word
+    (:data:`MARKS`), with the reason for it.
+
+    Examples
+    --------
+    >>> rows = reading(claims_table(claims()))
+    >>> rows.loc["m_critical", "This book"]
+    ('39.967 kg', 'difference −0.033 kg; tolerance ±5 kg')
+    >>> rows.loc["x_30", "This book"], rows.loc["x_30", "Verdict and reason"][0]
+    ("x'(0) = −1.1667 m/s", '✗ erratum')
+    """
+    import pandas as pd
+
+    def numbers(values, unit, sig, sign=""):
+        text = ", ".join(sign + _significant(x, sig) for x in values if np.isfinite(x))
+        return f"{text} {unit}".strip().replace("-", "−") if text else "–"
+
+    rows = []
+    for _, row in table.iterrows():
+        unit = row["unit"]
+        checked = bool(row["values"])
+        numeric = checked and re.fullmatch(r"[-+\d., ±i]+", row["paper"]) is not None
+        found = numbers(row["reproduced"], unit, digits)
+        if row["quantity"] and found != "–":
+            found = f"{row['quantity']} = {found}"
+        difference = numbers(row["difference"], unit, 2) if checked else ""
+        tolerance = numbers(row["tolerance"], unit, 2, sign="±") if len(row["tolerance"]) else ""
+        detail = "; ".join(
+            part
+            for part in (
+                f"difference {difference}" if difference else "",
+                f"tolerance {tolerance}" if tolerance else "",
+            )
+            if part
+        )
+        rows.append(
+            {
+                "Statement of the paper": (row["claim"], row["where"]),
+                "The paper prints": f"{row['paper']} {unit}".strip() if numeric else row["paper"],
+                "This book": (found, detail) if detail else found,
+                "Verdict and reason": (
+                    f"{MARKS[row['verdict']]} {row['verdict']}",
+                    row["note"] or "every value rounds to the printed one",
+                ),
+            }
+        )
+    out = pd.DataFrame(rows, index=table.index)
+    out.index.name = None  # the keys are for code, not for the reader
     return out

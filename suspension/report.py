@@ -11,7 +11,7 @@ import re
 
 import numpy as np
 
-__all__ = ["Prose", "count", "glue", "glue_prose", "stable"]
+__all__ = ["Prose", "Table", "count", "glue", "glue_prose", "stable", "typeset"]
 
 DIGITS = 12
 
@@ -147,3 +147,160 @@ def curvature_sentence(test, bends_up, bends_down, alpha):
         f"The residuals bow: by {name} the bend is significant ({p_value(test.p_value)} < {alpha:g}). "
         f"Over the tested range the data are {shape}, and the slope of a line is an average over it."
     )
+
+
+# --- tables ---------------------------------------------------------------------------------
+
+_SUBSCRIPTS = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
+_GREEK = {"zeta": "ζ", "lambda": "λ", "omega": "ω", "pi": "π"}
+_SUPERSCRIPTS = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+def typeset(text, html=True):
+    """ASCII maths of the package's prose as Unicode, with HTML super- and subscripts.
+
+    Greek names become letters, ``sqrt(`` a radical, digit subscripts Unicode subscripts, a
+    minus before a number the minus sign, ``^2`` a superscript; ``e^{...}`` and letter
+    subscripts such as ``omega_d`` become ``<sup>``/``<sub>`` (kept as ``^{...}``/``_d`` with
+    ``html=False``). Text that is HTML is escaped first.
+
+    Examples
+    --------
+    >>> typeset("zeta = 0.25 gives lambda_1 = -5.84 and c = 2 sqrt(mk)", html=False)
+    'ζ = 0.25 gives λ₁ = −5.84 and c = 2 √(mk)'
+    >>> typeset("x(t) = A(e^{-5.84t} + e^{-17.49t})")
+    'x(t) = A(e<sup>−5.84t</sup> + e<sup>−17.49t</sup>)'
+    >>> typeset("omega_d in m/s^2 and m/s^1.5, a_w < 1, zeta >= 0.707")
+    'ω<sub>d</sub> in m/s² and m/s<sup>1.5</sup>, a<sub>w</sub> &lt; 1, ζ ≥ 0.707'
+    """
+    import html as _html
+
+    if html:
+        text = _html.escape(text, quote=False)
+    for name, letter in _GREEK.items():
+        text = re.sub(rf"\b{name}(?=\b|_)", letter, text)
+    text = re.sub(r"\bsqrt\(", "√(", text)
+    text = re.sub(r"(?<![\w.)])-(?=\d|\.\d)", "−", text)
+    text = text.replace(" - ", " − ")
+    for ascii_, sign in ((">=", "≥"), ("<=", "≤")):
+        text = text.replace(_html.escape(ascii_) if html else ascii_, sign)
+    text = re.sub(r"_(\d+)\b", lambda m: m.group(1).translate(_SUBSCRIPTS), text)
+    text = re.sub(r"\^(\d)(?![\d.])", lambda m: m.group(1).translate(_SUPERSCRIPTS), text)
+    if html:
+        text = re.sub(r"\^\{([^{}]*)\}", r"<sup>\1</sup>", text)
+        text = re.sub(r"\^([\d.]+)", r"<sup>\1</sup>", text)
+        text = re.sub(r"(?<=[A-Za-zα-ω])_([A-Za-z]{1,3})\b", r"<sub>\1</sub>", text)
+    return text
+
+
+# a cell that reads as a number (with a unit or a note after it): aligned like one
+_NUMBER = re.compile(r"[−+-]?(\d|\.\d)")
+
+
+def _cell_text(value):
+    """A text cell: a string, or a (main, detail) pair of strings shown as two lines."""
+    if isinstance(value, tuple):
+        if len(value) != 2:
+            raise ValueError(f"a two-line cell is a (main, detail) pair, got {value!r}")
+        return tuple(str(v) for v in value)
+    if value is None or (isinstance(value, float) and np.isnan(value)):
+        return "–"
+    return str(value)
+
+
+def _decimals(values, significant=3, most=6):
+    """Decimals that give the smallest non-zero magnitude ``significant`` digits, at most ``most``."""
+    finite = [abs(v) for v in values if np.isfinite(v) and v != 0]
+    if not finite:
+        return 0
+    return int(min(most, max(0, significant - 1 - np.floor(np.log10(min(finite))))))
+
+
+class Table:
+    """A table for the book: no index, one format per column, booleans as yes and no.
+
+    Numbers of a column share their decimals and are right-aligned in tabular figures, so
+    their decimal points line up; text is typeset with :func:`typeset`. The HTML form sits in
+    the theme's scrolling container, so a wide table scrolls in its own box and not the page;
+    the plain-text form, which nbval compares, holds the same cells.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        The rows; a named index becomes the first column, an unnamed one is dropped.
+    formats : dict, optional
+        Column name -> format spec (``".3f"``) or callable giving the cell's text. Real
+        columns without one get the decimals that give their smallest value 3 significant
+        digits. A text cell may be a ``(main, detail)`` pair: two lines in HTML, the detail
+        smaller, and ``main (detail)`` as plain text.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> t = Table(pd.DataFrame({"m (kg)": [30.0, 640.0], "overdamped": [True, False]}))
+    >>> print(repr(t))
+    m (kg) overdamped
+      30.0        yes
+     640.0         no
+    """
+
+    def __init__(self, frame, formats=None):
+        import pandas as pd
+
+        if frame.index.name is not None or any(name is not None for name in frame.index.names[1:]):
+            frame = frame.reset_index()
+        formats = dict(formats or {})
+        unknown = sorted(set(formats) - set(frame.columns))
+        if unknown:
+            raise ValueError(f"formats name columns the table does not have: {unknown}")
+        self.columns = [str(c) for c in frame.columns]
+        self.numeric = []
+        cells = {}
+        for name in frame.columns:
+            column = frame[name]
+            spec = formats.get(name)
+            is_bool = pd.api.types.is_bool_dtype(column)
+            is_real = pd.api.types.is_numeric_dtype(column) and not is_bool
+            if callable(spec):
+                text = [spec(v) for v in column]
+            elif is_bool:
+                text = ["yes" if v else "no" for v in column]
+            elif is_real:
+                spec = spec or f".{_decimals(column.astype(float))}f"
+                text = ["–" if pd.isna(v) else format(v, spec).replace("-", "−") for v in column]
+            else:
+                text = [_cell_text(v) for v in column]
+                mains = [v[0] if isinstance(v, tuple) else v for v in text]
+                is_real = all(_NUMBER.match(v) or v in ("", "–") for v in mains) and any(mains)
+            self.numeric.append(is_real)
+            cells[str(name)] = text
+        self.rows = [list(row) for row in zip(*cells.values(), strict=True)] if cells else []
+
+    def __repr__(self):
+        import pandas as pd
+
+        frame = pd.DataFrame(self.rows, columns=[typeset(c, html=False) for c in self.columns])
+        frame = frame.map(lambda v: typeset(f"{v[0]} ({v[1]})" if isinstance(v, tuple) else v, html=False))
+        return frame.to_string(index=False)
+
+    def _repr_html_(self):
+        def cell(tag, text, numeric):
+            style = ' style="text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap"'
+            if isinstance(text, tuple):
+                main, detail = (typeset(part) for part in text)
+                content = f'{main}<br><small style="opacity: 0.8">{detail}</small>'
+            else:
+                content = typeset(text)
+            return f"<{tag}{style if numeric else ''}>{content}</{tag}>"
+
+        head = "".join(cell("th", c, n) for c, n in zip(self.columns, self.numeric, strict=True))
+        body = "".join(
+            "<tr>" + "".join(cell("td", v, n) for v, n in zip(row, self.numeric, strict=True)) + "</tr>"
+            for row in self.rows
+        )
+        return (
+            # a minimum width per column: on a phone a wide table scrolls in its box, unsquashed
+            '<div class="pst-scrollable-table-container">'
+            f'<table class="table" style="min-width: {7 * len(self.columns)}em">'
+            f"<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table></div>"
+        )

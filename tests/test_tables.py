@@ -1,0 +1,139 @@
+"""The book's tables: suspension.report.Table, typeset, and the claims table as the reader sees it."""
+
+import re
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from suspension import claims, report
+
+
+def cells(html):
+    """The text of every body cell of a Table's HTML, row by row."""
+    body = html.split("<tbody>")[1]
+    return [re.findall(r"<td[^>]*>(.*?)</td>", row) for row in body.split("</tr>") if "<td" in row]
+
+
+def test_real_columns_share_their_decimals_so_the_points_line_up():
+    t = report.Table(pd.DataFrame({"a_w (m/s^2)": [0.0312, 1.5, 12.25]}))
+    column = [row[0] for row in cells(t._repr_html_())]
+    assert column == ["0.0312", "1.5000", "12.2500"]
+    assert {len(v.split(".")[1]) for v in column} == {4}
+
+
+def test_a_format_per_column_and_minus_signs():
+    t = report.Table(pd.DataFrame({"x": [-1.25, 2.0]}), formats={"x": ".1f"})
+    assert [row[0] for row in cells(t._repr_html_())] == ["−1.2", "2.0"]
+
+
+def test_numbers_are_right_aligned_and_text_left():
+    html = report.Table(pd.DataFrame({"mass": ["30 kg", "heavy"], "zeta": [1.15, 0.25]}))._repr_html_()
+    first = re.findall(r"<td([^>]*)>", html)[:2]
+    assert "text-align" not in first[0]  # 'heavy' is not a number: the column is text
+    assert "text-align: right" in first[1]
+
+
+def test_booleans_read_yes_and_no():
+    t = report.Table(pd.DataFrame({"within": [True, False]}))
+    assert [row[0] for row in cells(t._repr_html_())] == ["yes", "no"]
+    assert "True" not in repr(t)
+
+
+def test_a_named_index_becomes_a_column_and_an_unnamed_one_is_dropped():
+    named = report.Table(pd.DataFrame({"v": [1.0]}, index=pd.Index(["a"], name="mass")))
+    assert named.columns == ["mass", "v"]
+    unnamed = report.Table(pd.DataFrame({"v": [1.0]}, index=["a"]))
+    assert unnamed.columns == ["v"]
+    multi = report.Table(pd.DataFrame({"v": [1.0]}, index=pd.MultiIndex.from_tuples([("a", "B")], names=["m", "road"])))
+    assert multi.columns == ["m", "road", "v"]
+
+
+def test_the_table_scrolls_in_its_own_box():
+    html = report.Table(pd.DataFrame({"a": [1.0]}))._repr_html_()
+    assert html.startswith('<div class="pst-scrollable-table-container">')
+
+
+def test_text_is_escaped_and_typeset():
+    html = report.Table(pd.DataFrame({"omega_d (1/s)": ["<b>", "e^{-7t}"]}))._repr_html_()
+    assert "<th>ω<sub>d</sub> (1/s)</th>" in html
+    assert [row[0] for row in cells(html)] == ["&lt;b&gt;", "e<sup>−7t</sup>"]
+
+
+def test_two_line_cells():
+    t = report.Table(pd.DataFrame({"claim": [("m = 40 kg", "Sec. 3")]}))
+    assert cells(t._repr_html_())[0][0].startswith("m = 40 kg<br><small")
+    assert "m = 40 kg (Sec. 3)" in repr(t)
+    with pytest.raises(ValueError, match=r"a \(main, detail\) pair, got \('a', 'b', 'c'\)"):
+        report.Table(pd.DataFrame({"claim": [("a", "b", "c")]}))
+
+
+def test_unknown_format_columns_are_named():
+    with pytest.raises(ValueError, match=r"columns the table does not have: \['y'\]"):
+        report.Table(pd.DataFrame({"x": [1.0]}), formats={"y": ".1f"})
+
+
+def test_missing_values_show_a_dash():
+    t = report.Table(pd.DataFrame({"x": [1.0, np.nan], "s": ["a", None]}))
+    assert cells(t._repr_html_())[1] == ["–", "–"]
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("zeta = 0.25", "ζ = 0.25"),
+        ("lambda_1 and lambda_2", "λ₁ and λ₂"),
+        ("c = 2 sqrt(mk)", "c = 2 √(mk)"),
+        ("x = -5.84", "x = −5.84"),
+        ("a - b", "a − b"),
+        ("m/s^2", "m/s²"),
+        ("zeta >= 0.707", "ζ ≥ 0.707"),
+        ("roots-30 and 2-3", "roots-30 and 2-3"),  # a hyphen inside a word or range stays
+        ("zetas and lambdas", "zetas and lambdas"),  # only whole words
+    ],
+)
+def test_typeset_plain(text, expected):
+    assert report.typeset(text, html=False) == expected
+
+
+# --- the claims table as the book shows it -----------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def reading():
+    return claims.reading(claims.claims_table(claims.claims()))
+
+
+def test_every_row_of_the_claims_table_gives_its_verdict_and_a_reason(reading):
+    for verdict, reason in reading["Verdict and reason"]:
+        mark, word = verdict.split(" ", 1)
+        assert word in claims.VERDICTS
+        assert mark == claims.MARKS[word]
+        assert len(reason) > 20
+
+
+def test_the_marks_tell_every_verdict_apart():
+    assert len(set(claims.MARKS.values())) == len(claims.VERDICTS) == len(claims.MARKS)
+
+
+def test_the_reading_table_keeps_the_verdicts_of_the_claims():
+    table = claims.claims_table(claims.claims(k=3065 * 1.2))  # drifted k: some rows differ
+    shown = claims.reading(table)
+    assert [v.split(" ", 1)[1] for v, _ in shown["Verdict and reason"]] == list(table.verdict)
+    assert "differs" in set(table.verdict)
+
+
+def test_differences_and_tolerances_carry_units(reading):
+    main, detail = reading.loc["m_critical", "This book"]
+    assert main == "39.967 kg"
+    assert detail == "difference −0.033 kg; tolerance ±5 kg"
+    assert reading.loc["regime_30", "This book"].startswith("zeta = 1.154")
+
+
+def test_the_reading_table_has_no_index_for_the_reader(reading):
+    assert report.Table(reading).columns == [
+        "Statement of the paper",
+        "The paper prints",
+        "This book",
+        "Verdict and reason",
+    ]

@@ -33,7 +33,7 @@ sphinx:
     book_build: book/_ext      # re-execute what changed inputs feed; this project's code; no CDN thebe
   config:
     bibtex_reference_style: author_year   # citations in the text: "Rusianto (2023)"
-    bibtex_default_style: plain           # the list: numbered, sorted by author
+    bibtex_default_style: authoryear      # the list: "Rusianto 2023", sorted by author (book/_ext/citations.py)
     html_context:
       default_mode: light   # without it the theme logs "Got invalid theme mode" as a console error
     nb_mime_priority_overrides: [["html", "text/latex", 0]]   # sympy output as typeset LaTeX, not PNG

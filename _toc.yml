@@ -28,6 +28,7 @@ parts:
     chapters:
       - file: notebooks/claims
       - file: notebooks/errata
+      - file: book/discussion
       - file: book/data
       - file: book/status
       - file: notebooks/environment

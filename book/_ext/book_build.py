@@ -144,6 +144,8 @@ def _clean_scripts(app, pagename, templatename, context, doctree):
 
 
 def setup(app):
+    app.setup_extension("provenance")  # version, commit, date and licences in every page
+    app.setup_extension("citations")  # author and year, in the text and in the list
     app.connect("builder-inited", _check)
     app.connect("env-get-outdated", _outdated)
     app.connect("env-purge-doc", _purge)

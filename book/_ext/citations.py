@@ -1,0 +1,38 @@
+"""One citation style in the text and in the list: author and year.
+
+The text cites with sphinxcontrib-bibtex's ``author_year`` reference style ("Rusianto (2023)").
+Its list would otherwise carry numbers ([1]) from pybtex's ``plain`` style; this registers a
+pybtex label style that labels each entry by its first author's last name and year, and a
+formatting style ``authoryear`` (``plain`` with those labels), which ``_config.yml`` selects as
+``bibtex_default_style``.
+"""
+
+import pybtex.plugin
+from pybtex.style.formatting.plain import Style as Plain
+from pybtex.style.labels import BaseLabelStyle
+
+
+class AuthorYearLabels(BaseLabelStyle):
+    """'Rusianto 2023', 'Gillespie 1992', 'ISO 1997': last names of up to two authors, and the year."""
+
+    def format_labels(self, sorted_entries):
+        for entry in sorted_entries:
+            people = entry.persons.get("author") or entry.persons.get("editor") or []
+            names = [" ".join(p.last_names) or " ".join(p.first_names) for p in people[:3]]
+            if len(people) > 2:
+                who = f"{names[0]} et al."
+            else:
+                who = " and ".join(names) or entry.fields.get("institution", "Anonymous")
+            yield f"{who.strip('{}')} {entry.fields.get('year', 'n.d.')}"
+
+
+class AuthorYear(Plain):
+    default_label_style = "authoryear"
+
+
+pybtex.plugin.register_plugin("pybtex.style.labels", "authoryear", AuthorYearLabels)
+pybtex.plugin.register_plugin("pybtex.style.formatting", "authoryear", AuthorYear)
+
+
+def setup(app):
+    return {"parallel_read_safe": True, "parallel_write_safe": True}

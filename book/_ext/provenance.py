@@ -12,8 +12,8 @@ bold (class ``pasted-number``, ``static/provenance.css``); pasted sentences are 
 
 import datetime
 import os
-import re
 import pathlib
+import re
 import subprocess
 import tomllib
 

@@ -1,23 +1,48 @@
-"""The figures of the book, as functions of named data.
+"""The figures of the book, as functions of named data, in one style.
 
-Each function returns a :class:`matplotlib.figure.Figure` and draws nothing
-but what it is given (data frames, fits, parameters), so a notebook cell makes
-each figure from named inputs and the tests can read back what was plotted.
+Each function returns a :class:`BookFigure` (a :class:`matplotlib.figure.Figure` that Jupyter
+shows, and MyST-NB stores and the book shows, as SVG) and draws nothing but what it is given
+(data frames, fits, parameters), so a notebook cell makes each figure from named inputs and the
+tests can read back what was plotted.
+
+The style is the same in every figure:
+
+- each mass has one colour, :func:`mass_colour`, from the Okabe-Ito palette, which the common
+  colour-vision deficiencies can tell apart: the 30, 40 and 50 kg of the paper's Figure 4, the
+  critical mass, the mass of Figure 5 and the realistic mass per shock;
+- every other recurring role (the bench data, a least-squares line, the paper's printed value,
+  the decay envelope, the shaded bands) has one colour, :data:`ROLE_COLOURS` and
+  :data:`BAND_COLOURS`, none of them a mass's;
+- the paper's model is drawn solid, a model that goes beyond it (two damping coefficients, the
+  quarter car) dashed; a response computed with the paper's printed ``k`` and ``c`` is drawn as
+  open markers over the fitted one, so that curves that coincide can both be seen;
+- no figure has a title (the caption carries it); log axes are labelled with plain numbers;
+- the background is opaque white, so a figure reads the same in the light and the dark theme.
 """
+
+import io
+import zlib
 
 import matplotlib as mpl
 import numpy as np
+from matplotlib import ticker
 from matplotlib.figure import Figure
 
 from . import model
 
 __all__ = [
+    "BAND_COLOURS",
+    "MASS_COLOURS",
+    "OKABE_ITO",
+    "ROLE_COLOURS",
     "STYLE",
+    "BookFigure",
     "bilinear_figure",
     "damper_figure",
     "envelope_figure",
-    "response_figure",
+    "mass_colour",
     "quarter_car_gain_figure",
+    "response_figure",
     "ride_figure",
     "sag_frequency_figure",
     "schematic_figure",
@@ -25,28 +50,189 @@ __all__ = [
     "transmissibility_figure",
 ]
 
+#: The Okabe-Ito palette (Okabe and Ito, "Color Universal Design", 2008).
+OKABE_ITO = {
+    "black": "#000000",
+    "orange": "#E69F00",
+    "sky blue": "#56B4E9",
+    "bluish green": "#009E73",
+    "yellow": "#F0E442",
+    "blue": "#0072B2",
+    "vermillion": "#D55E00",
+    "reddish purple": "#CC79A7",
+}
+
+#: One colour per mass of the book, the same in every figure.
+MASS_COLOURS = {
+    "30 kg": OKABE_ITO["orange"],  # the paper's Figure 4
+    "40 kg": OKABE_ITO["sky blue"],  # the paper's Figure 4, its "critical" mass
+    "50 kg": OKABE_ITO["bluish green"],  # the paper's Figure 4
+    "critical": OKABE_ITO["black"],  # the exact critical mass c^2/4k
+    "Figure 5": OKABE_ITO["blue"],  # the mass of the damping ratio of Figure 5 (~640 kg)
+    "per shock": OKABE_ITO["reddish purple"],  # the realistic sprung mass per shock
+}
+
+#: Colours of masses that are none of the above (another build's inputs), from Paul Tol's
+#: "muted" scheme; which one a mass gets depends on its value only.
+OTHER_MASS_COLOURS = ("#332288", "#999933", "#44AA99", "#AA4499")
+
+#: One colour per recurring role other than a mass.
+ROLE_COLOURS = {
+    "data": "#000000",  # bench measurements, drawn as markers
+    "fit": OKABE_ITO["vermillion"],  # least-squares lines
+    "paper": "#6E6E6E",  # the paper's printed value, always dashed
+    "envelope": "#882255",  # decay envelope (Tol's wine)
+    "road": "#8C8C8C",  # road elevation
+    "wheel hop": "#332288",  # the wheel-hop frequency (Tol's indigo), dash-dotted
+    "threshold": "#6E6E6E",  # a derived frequency or level, dotted
+    "reference": "#B0B0B0",  # zero lines, T = 1 and other axes furniture
+    "model": "#3C3C3C",  # a curve over all masses, such as the static sag m g / k
+}
+
+#: One colour per shaded band (drawn with alpha 0.45 on the white background).
+BAND_COLOURS = {
+    "tested": "#BBBBBB",  # the deflection range of the spring test
+    "motion sickness": "#FFAABB",  # 0.1-0.5 Hz, ISO 2631-1
+    "car ride": "#EEDD88",  # 1-1.5 Hz, the ride of passenger cars
+    "road band": "#99DDFF",  # the ISO 8608 band at the speed
+}
+_BAND_ALPHA = 0.45
+
 #: rcParams used by every figure: fixed size and fonts so that the output is stable.
 STYLE = {
     "figure.figsize": (7.0, 5.2),
     "figure.dpi": 100,
-    "savefig.dpi": 100,
+    "figure.facecolor": "white",
+    "savefig.dpi": 200,  # rasterized parts of an SVG, at twice the size shown
+    "savefig.facecolor": "white",
+    "savefig.transparent": False,
     "font.size": 10,
     "axes.grid": True,
     "grid.alpha": 0.3,
     "axes.spines.top": False,
     "axes.spines.right": False,
+    "axes.titlesize": 10,
     "legend.frameon": False,
+    "legend.fontsize": 8,
+    "lines.linewidth": 1.6,
     "svg.hashsalt": "suspension",
+    "svg.fonttype": "path",
 }
+_SVG_METADATA = {"Date": None}  # no build date in the file: the same figure gives the same bytes
+#: Legend entry of the responses computed with the paper's printed values that have no label.
+PRINTED_LABEL = "open circles: the paper's printed k and c"
+_PAPER_MARKS = dict(linestyle="none", marker="o", markersize=4.5, markerfacecolor="none", markeredgewidth=1.0)
 
-_STROKE_COLOURS = {"rebound": "tab:blue", "compression": "tab:orange"}
+
+class BookFigure(Figure):
+    """A figure that Jupyter shows, and the book stores and shows, as SVG.
+
+    IPython asks an object for ``_repr_svg_``; MyST-NB stores that output as ``image/svg+xml``
+    (also when it is glued) and prefers it to PNG in HTML.
+    """
+
+    def to_svg(self):
+        """The figure as an SVG document (text), in :data:`STYLE`."""
+        buffer = io.StringIO()
+        with mpl.rc_context(STYLE):
+            if self.get_layout_engine() is not None:
+                # lay out once, then keep it: constrained layout placed again from its own
+                # result can move an axes by a fraction of a point, and the bytes would change
+                self.draw_without_rendering()
+                self.set_layout_engine("none")
+            self.savefig(buffer, format="svg", metadata=_SVG_METADATA)
+        return buffer.getvalue()
+
+    def _repr_svg_(self):
+        return self.to_svg()
+
+
+def mass_colour(mass):
+    """The colour of a mass, the same in every figure of the book.
+
+    Parameters
+    ----------
+    mass : float or str
+        A mass in kg (the masses of the paper's Figure 4, 30, 40 and 50 kg, by value), or the
+        name of a mass derived from the data: ``"critical"``, ``"Figure 5"``, ``"per shock"``.
+
+    Returns
+    -------
+    str
+        A hex colour from :data:`MASS_COLOURS`; a mass not named there gets one of
+        :data:`OTHER_MASS_COLOURS`, chosen by its value.
+
+    Raises
+    ------
+    ValueError
+        For a name that is not a key of :data:`MASS_COLOURS`, or a mass that is not positive.
+
+    Examples
+    --------
+    >>> mass_colour(40.0), mass_colour("per shock")
+    ('#56B4E9', '#CC79A7')
+    """
+    if isinstance(mass, str):
+        if mass not in MASS_COLOURS:
+            raise ValueError(f"mass must be a number or one of {sorted(MASS_COLOURS)}, got mass={mass!r}")
+        return MASS_COLOURS[mass]
+    value = float(mass)
+    if not value > 0:
+        raise ValueError(f"mass must be positive, got mass={mass!r} kg")
+    name = f"{value:g} kg"
+    if name in MASS_COLOURS:
+        return MASS_COLOURS[name]
+    return OTHER_MASS_COLOURS[zlib.crc32(name.encode()) % len(OTHER_MASS_COLOURS)]
+
+
+def _new_figure(figsize, rows=1, **kwargs):
+    with mpl.rc_context(STYLE):
+        fig = BookFigure(layout="constrained", figsize=figsize)
+        axes = fig.subplots(rows, 1, **kwargs)
+    return fig, axes
 
 
 def _two_panels():
-    with mpl.rc_context(STYLE):
-        fig = Figure(layout="constrained")
-        main, resid = fig.subplots(2, 1, sharex=True, height_ratios=(3, 1))
+    fig, (main, resid) = _new_figure((7.0, 5.2), 2, sharex=True, height_ratios=(3, 1))
     return fig, main, resid
+
+
+def _plain(value, _position=None):
+    """A log-axis tick as a plain number (0.01, 1, 300), or 10^n beyond 10^-3 to 10^4."""
+    if value <= 0:
+        return ""
+    exponent = np.log10(value)
+    if -3 <= exponent <= 4:
+        return f"{value:.0f}" if value >= 1 else f"{value:.6g}"
+    if np.isclose(exponent, round(exponent)):
+        return rf"$10^{{{round(exponent)}}}$"
+    return ""
+
+
+def _plain_log(axis, minor=None):
+    """Label a log axis with plain numbers.
+
+    ``minor`` labels 2 and 5 of each decade too; by default, when the axis spans less than two
+    decades, where the decades alone would leave one or two labels.
+    """
+    axis.set_major_formatter(ticker.FuncFormatter(_plain))
+    axis.set_minor_locator(ticker.LogLocator(base=10, subs=(2.0, 5.0)))
+
+    def label_minor(value, position=None):
+        lo, hi = sorted(axis.get_view_interval())
+        narrow = lo > 0 and np.log10(hi / lo) < 2
+        return _plain(value) if (minor if minor is not None else narrow) else ""
+
+    axis.set_minor_formatter(ticker.FuncFormatter(label_minor))
+
+
+def _reference_line(ax, horizontal=0.0):
+    ax.axhline(horizontal, color=ROLE_COLOURS["reference"], lw=0.8, zorder=1)
+
+
+def _band(ax, lo, hi, role, label=None, vertical=False):
+    span = ax.axvspan if vertical else ax.axhspan
+    return span(lo, hi, color=BAND_COLOURS[role], alpha=_BAND_ALPHA, lw=0, label=label, zorder=0)
 
 
 def spring_figure(spring_test, fit, source="data/spring_test.csv", paper_k=None):
@@ -66,7 +252,7 @@ def spring_figure(spring_test, fit, source="data/spring_test.csv", paper_k=None)
 
     Returns
     -------
-    matplotlib.figure.Figure
+    BookFigure
         Top: the data and the line; bottom: the residuals.
     """
     fig, main, resid = _two_panels()
@@ -74,24 +260,33 @@ def spring_figure(spring_test, fit, source="data/spring_test.csv", paper_k=None)
     force = spring_test["force_N"].to_numpy()
     line = np.array([0.0, x_mm.max() * 1.02])
     lo, hi = fit.slope_ci
-    main.plot(x_mm, force, "o", color="black", label=source)
+    main.plot(x_mm, force, "o", color=ROLE_COLOURS["data"], markersize=4, label=source, zorder=3)
     main.plot(
         line,
         fit.slope * line / 1e3 + fit.intercept,
         "-",
-        color="tab:red",
+        color=ROLE_COLOURS["fit"],
         label=f"least squares: k = {fit.slope:.1f} N/m (95 % CI {lo:.1f} to {hi:.1f})",
     )
     if paper_k is not None:
-        main.plot(line, paper_k * line / 1e3, "--", color="grey", label=f"the paper's printed k = {paper_k:g} N/m")
+        main.plot(
+            line,
+            paper_k * line / 1e3,
+            "--",
+            color=ROLE_COLOURS["paper"],
+            label=f"the paper's printed k = {paper_k:g} N/m",
+        )
     main.set_ylabel("load F (N)")
-    main.set_title("Spring load test: load against deflection")
     main.legend(loc="upper left")
-    resid.axhline(0, color="tab:red", lw=1)
-    resid.plot(x_mm, fit.residuals, "o", color="black")
+    resid.axhline(0, color=ROLE_COLOURS["fit"], lw=1)
+    resid.plot(x_mm, fit.residuals, "o", color=ROLE_COLOURS["data"], markersize=4)
     resid.set_xlabel("deflection x (mm)")
     resid.set_ylabel("residual (N)")
     return fig
+
+
+#: Markers of the two strokes of the absorber test (the data colour, told apart by shape).
+STROKE_MARKERS = {"rebound": dict(marker="o"), "compression": dict(marker="s", markerfacecolor="none")}
 
 
 def damper_figure(damper_test, fits, source="data/damper_test.csv", paper_c=None):
@@ -111,84 +306,110 @@ def damper_figure(damper_test, fits, source="data/damper_test.csv", paper_c=None
 
     Returns
     -------
-    matplotlib.figure.Figure
-        Top: the data and the lines; bottom: the residuals of each stroke.
+    BookFigure
+        Top: the data (filled circles: rebound, open squares: compression) and the lines;
+        bottom: the residuals of each stroke.
     """
     fig, main, resid = _two_panels()
     for stroke, fit in fits.items():
         rows = damper_test[damper_test["stroke"] == stroke]
         v, f = rows["velocity_m_per_s"].to_numpy(), rows["force_N"].to_numpy()
-        colour = _STROKE_COLOURS[stroke]
+        marks = dict(linestyle="none", color=ROLE_COLOURS["data"], markersize=4, **STROKE_MARKERS[stroke])
         span = np.array([0.0, v[np.argmax(np.abs(v))] * 1.03])
-        main.plot(v, f, "o", color=colour, label=f"{stroke} ({source})")
+        main.plot(v, f, label=f"{stroke} ({source})", zorder=3, **marks)
         main.plot(
             span,
             fit.slope * span + fit.intercept,
             "-",
-            color=colour,
+            color=ROLE_COLOURS["fit"],
             label=f"{stroke}: c = {fit.slope:.1f} N s/m (95 % CI {fit.slope_ci[0]:.1f} to {fit.slope_ci[1]:.1f})",
         )
-        resid.plot(v, fit.residuals, "o", color=colour)
+        resid.plot(v, fit.residuals, **marks)
         if stroke == "rebound" and paper_c is not None:
-            main.plot(span, paper_c * span, "--", color="grey", label=f"the paper's printed c = {paper_c:g} N s/m")
-    main.axhline(0, color="grey", lw=0.8)
-    main.axvline(0, color="grey", lw=0.8)
+            main.plot(
+                span,
+                paper_c * span,
+                "--",
+                color=ROLE_COLOURS["paper"],
+                label=f"the paper's printed c = {paper_c:g} N s/m",
+            )
+    main.axhline(0, color=ROLE_COLOURS["reference"], lw=0.8)
+    main.axvline(0, color=ROLE_COLOURS["reference"], lw=0.8)
     main.set_ylabel("damper force F (N)")
-    main.set_title("Absorber test: force against velocity (compression negative)")
-    main.legend(loc="upper left", fontsize=8)
-    resid.axhline(0, color="grey", lw=1)
+    main.legend(loc="upper left")
+    resid.axhline(0, color=ROLE_COLOURS["fit"], lw=1)
     resid.set_xlabel("piston velocity v (m/s)")
     resid.set_ylabel("residual (N)")
     return fig
 
 
-def response_figure(t, curves, title, reference=None):
+def _curve_style(curve, index, count, samples):
+    """Line keywords of a response: its mass's colour; open markers for the paper's k and c."""
+    colour = curve.get("color") or mass_colour(curve.get("mass", curve["m"]))
+    if curve.get("printed"):
+        step = max(1, samples // 24)
+        return dict(color=colour, markevery=(index * step // max(count, 1), step), zorder=4, **_PAPER_MARKS)
+    if curve.get("mass") == "critical":  # thin, on top: a curve it coincides with shows beneath
+        return dict(color=colour, lw=1.0, zorder=3)
+    return dict(color=colour, lw=curve.get("lw", 2.4), zorder=2)
+
+
+def response_figure(t, curves, title=None, reference=None):
     """x(t) of the free vibration for several parameter sets (Figure 4).
+
+    Each curve is drawn in the colour of its mass (:func:`mass_colour`): a wide solid line, or,
+    for the critical mass, a thin black one on top, so that a curve under it stays visible; a
+    curve computed with the paper's printed values (``printed``) is drawn as open markers.
 
     Parameters
     ----------
     t : ndarray
         Times (s).
     curves : sequence of dict
-        Each with keys ``m``, ``c``, ``k``, ``x0``, ``v0`` and optionally ``label`` (no
-        legend entry without it), ``style`` (a matplotlib format string) and ``color``.
-    title : str
+        Each with keys ``m``, ``c``, ``k``, ``x0``, ``v0`` and optionally ``label`` (no legend
+        entry without it), ``mass`` (the key of its colour for :func:`mass_colour`, by default
+        ``m``), ``printed`` (true: open markers) and ``color`` (overrides the mass's colour).
+    title : str, optional
+        Drawn above the figure if given; the book's figures have none (the caption is the title).
     reference : dict, optional
         A parameter set (keys as in ``curves``); if given, a lower panel shows
         each curve's difference from it.
 
     Returns
     -------
-    matplotlib.figure.Figure
+    BookFigure
     """
-    with mpl.rc_context(STYLE):
-        fig = Figure(layout="constrained", figsize=(7.0, 5.6 if reference else 4.2))
-        if reference:
-            ax, diff = fig.subplots(2, 1, sharex=True, height_ratios=(2, 1))
-        else:
-            ax, diff = fig.subplots(), None
     if reference:
+        fig, (ax, diff) = _new_figure((7.0, 5.6), 2, sharex=True, height_ratios=(2, 1))
         x_ref = model.free_response(t, reference["m"], reference["c"], reference["k"], reference["x0"], reference["v0"])
+    else:
+        fig, ax = _new_figure((7.0, 4.2))
+        diff = None
+    printed = [curve for curve in curves if curve.get("printed")]
     for curve in curves:
         x = model.free_response(t, curve["m"], curve["c"], curve["k"], curve["x0"], curve["v0"])
-        style, colour = curve.get("style", "-"), curve.get("color")
-        ax.plot(t, x * 1e3, style, color=colour, label=curve.get("label"))
+        index = printed.index(curve) if curve.get("printed") else 0
+        style = _curve_style(curve, index, len(printed), len(t))
+        ax.plot(t, x * 1e3, label=curve.get("label"), **style)
         if diff is not None:
-            diff.plot(t, (x - x_ref) * 1e3, style, color=colour)
-    ax.axhline(0, color="grey", lw=0.8)
+            diff.plot(t, (x - x_ref) * 1e3, **style)
+    _reference_line(ax)
     ax.set_ylabel("displacement x (mm)")
-    ax.set_title(title)
+    if title:
+        ax.set_title(title)
+    if any(not curve.get("label") for curve in printed):  # one legend entry for them all
+        ax.plot([], [], color=ROLE_COLOURS["data"], label=PRINTED_LABEL, **_PAPER_MARKS)
     ax.legend()
     bottom = ax
     if diff is not None:
-        diff.axhline(0, color="grey", lw=0.8)
+        _reference_line(diff)
         diff.set_ylabel("x - x_critical (mm)")
         bottom = diff
     bottom.set_xlabel("time t (s)")
     return fig
 
 
-def envelope_figure(t, m, c, k, x0, v0, label, title, extra=()):
+def envelope_figure(t, m, c, k, x0, v0, label, title=None, extra=(), mass="Figure 5"):
     """x(t) with its exponential decay envelope (Figure 5).
 
     Parameters
@@ -199,20 +420,22 @@ def envelope_figure(t, m, c, k, x0, v0, label, title, extra=()):
         The parameter set whose envelope is drawn.
     label : str
         Legend entry of that response.
-    title : str
+    title : str, optional
+        As in :func:`response_figure`.
     extra : sequence of dict
         Further responses, as in :func:`response_figure`.
+    mass : float or str
+        The key of the response's colour for :func:`mass_colour`.
 
     Returns
     -------
-    matplotlib.figure.Figure
+    BookFigure
     """
-    fig = response_figure(t, [dict(m=m, c=c, k=k, x0=x0, v0=v0, label=label, color="tab:blue"), *extra], title)
-    fig.axes[0].set_xlabel("time t (s)")
+    fig = response_figure(t, [dict(m=m, c=c, k=k, x0=x0, v0=v0, label=label, mass=mass), *extra], title)
     ax = fig.axes[0]
     env = model.decay_envelope(t, m, c, k, x0, v0) * 1e3
-    ax.plot(t, env, "--", color="tab:red", lw=1, label=r"envelope $\pm R\,e^{-ct/2m}$")
-    ax.plot(t, -env, "--", color="tab:red", lw=1)
+    ax.plot(t, env, "--", color=ROLE_COLOURS["envelope"], lw=1.2, label=r"envelope $\pm R\,e^{-ct/2m}$", zorder=5)
+    ax.plot(t, -env, "--", color=ROLE_COLOURS["envelope"], lw=1.2, zorder=5)
     ax.legend()
     return fig
 
@@ -222,16 +445,14 @@ def schematic_figure():
 
     Returns
     -------
-    matplotlib.figure.Figure
+    BookFigure
         The mass ``m`` on a spring ``k`` and a viscous damper ``c`` in
         parallel, with the displacement ``x`` measured upward from static
         equilibrium.
     """
     from matplotlib.patches import FancyArrowPatch, Rectangle
 
-    with mpl.rc_context(STYLE):
-        fig = Figure(layout="constrained", figsize=(4.2, 3.6))
-        ax = fig.subplots()
+    fig, ax = _new_figure((4.2, 3.6))
     ax.set_axis_off()
     ax.set_aspect("equal")
     ax.set_xlim(-0.2, 4.2)
@@ -263,30 +484,45 @@ def schematic_figure():
     return fig
 
 
+def _panel_label(ax, text, colour):
+    ax.text(0.99, 0.95, text, transform=ax.transAxes, ha="right", va="top", color=colour, fontsize=9)
+
+
 def bilinear_figure(t, cases):
     """The bilinear damper against the paper's single coefficient, one panel per mass.
+
+    In each panel the curves have the colour of its mass: solid, one coefficient (the paper's
+    model); dashed, the rebound and compression coefficients; dotted, the same with seal
+    friction, a dot where the mass sticks.
 
     Parameters
     ----------
     t : ndarray
         Times (s).
     cases : sequence of dict
-        Each with ``title`` and the curves ``linear`` and ``bilinear``, arrays of x(t) in m.
+        Each with ``label`` (named in the panel), the curves ``linear`` and ``bilinear``, arrays
+        of x(t) in m, and optionally ``mass`` (the key of the colour for :func:`mass_colour`;
+        without it, black), ``friction`` (x(t) in m with seal friction) and ``stuck``
+        (time in s and x in m where it sticks).
 
     Returns
     -------
-    matplotlib.figure.Figure
+    BookFigure
     """
-    with mpl.rc_context(STYLE):
-        fig = Figure(layout="constrained", figsize=(7.0, 2.4 * len(cases)))
-        axes = fig.subplots(len(cases), 1, sharex=True, squeeze=False)[:, 0]
+    fig, axes = _new_figure((7.0, 2.4 * len(cases)), len(cases), sharex=True, squeeze=False)
+    axes = axes[:, 0]
     for ax, case in zip(axes, cases, strict=True):
-        ax.plot(t, case["linear"] * 1e3, "-", color="tab:blue", label="one coefficient (the paper's model)")
-        ax.plot(t, case["bilinear"] * 1e3, "--", color="tab:red", label="rebound and compression coefficients")
-        ax.axhline(0, color="grey", lw=0.8)
-        ax.set_title(case["title"], fontsize=10)
+        colour = mass_colour(case["mass"]) if "mass" in case else "black"
+        ax.plot(t, case["linear"] * 1e3, "-", color=colour, lw=2.2, label="one coefficient (the paper's model)")
+        ax.plot(t, case["bilinear"] * 1e3, "--", color=colour, lw=1.4, label="rebound and compression coefficients")
+        if case.get("friction") is not None:
+            ax.plot(t, case["friction"] * 1e3, ":", color=colour, lw=1.4, label="with seal friction")
+            if case.get("stuck") is not None:
+                ax.plot(case["stuck"][0], case["stuck"][1] * 1e3, "o", color=colour, markersize=5)
+        _reference_line(ax)
+        _panel_label(ax, case["label"], colour)
         ax.set_ylabel("x (mm)")
-    axes[0].legend(fontsize=8)
+    axes[0].legend(loc="center right")
     axes[-1].set_xlabel("time t (s)")
     return fig
 
@@ -302,34 +538,46 @@ def sag_frequency_figure(masses, sag, tested, fn, marks):
         Static sag (m) and natural frequency (Hz) at those masses.
     tested : float
         Largest deflection of the spring test (m).
-    marks : sequence of (str, float, float, float)
-        Labelled points: name, mass (kg), sag (m), natural frequency (Hz).
+    marks : sequence of tuple
+        Labelled points: name, mass (kg), sag (m), natural frequency (Hz) and optionally the
+        key of the point's colour for :func:`mass_colour` (by default the mass).
 
     Returns
     -------
-    matplotlib.figure.Figure
+    BookFigure
     """
-    with mpl.rc_context(STYLE):
-        fig = Figure(layout="constrained", figsize=(7.0, 5.4))
-        top, bottom = fig.subplots(2, 1, sharex=True)
-    top.loglog(masses, sag * 1e3, color="black")
-    top.axhspan(0, tested * 1e3, color="tab:green", alpha=0.15, label="deflection range of the spring test")
-    bottom.semilogx(masses, fn, color="black")
-    bottom.axhspan(0.1, 0.5, color="tab:red", alpha=0.15, label="0.1-0.5 Hz: motion sickness (ISO 2631-1)")
-    bottom.axhspan(1.0, 1.5, color="tab:green", alpha=0.15, label="1-1.5 Hz: passenger cars (Gillespie 1992)")
-    for i, (name, m, s, f) in enumerate(marks):
-        top.plot(m, s * 1e3, "o", color="tab:blue")
-        offset = (6, -12) if i % 2 == 0 else (-10, 8)  # alternate, so that neighbours do not overlap
-        top.annotate(name, (m, s * 1e3), textcoords="offset points", xytext=offset, fontsize=8)
-        bottom.plot(m, f, "o", color="tab:blue")
+    fig, (top, bottom) = _new_figure((7.0, 5.4), 2, sharex=True)
+    top.loglog(masses, sag * 1e3, color=ROLE_COLOURS["model"])
+    _band(top, 0, tested * 1e3, "tested", "deflection range of the spring test")
+    bottom.semilogx(masses, fn, color=ROLE_COLOURS["model"])
+    _band(bottom, 0.1, 0.5, "motion sickness", "0.1-0.5 Hz: motion sickness (ISO 2631-1)")
+    _band(bottom, 1.0, 1.5, "car ride", "1-1.5 Hz: passenger cars (Gillespie 1992)")
+    dot = dict(marker="o", markersize=7, markeredgecolor="black", markeredgewidth=0.6, linestyle="none", zorder=4)
+    for name, m, s, f, *key in marks:  # named in the legend: neighbours' labels would overlap
+        colour = mass_colour(key[0] if key else m)
+        top.plot(m, s * 1e3, color=colour, label=name, **dot)
+        bottom.plot(m, f, color=colour, **dot)
     top.set_ylabel("static sag m g / k (mm)")
     top.set_ylim(sag.min() * 1e3 / 2, sag.max() * 1e3 * 2)
-    top.legend(loc="upper left", fontsize=8)
+    top.legend(loc="upper left", ncols=2)
+    _plain_log(top.yaxis)
     bottom.set_ylabel("natural frequency (Hz)")
     bottom.set_xlabel("mass m (kg)")
     bottom.set_ylim(0, max(2.0, float(fn.max()) * 1.05))
-    bottom.legend(loc="upper right", fontsize=8)
+    bottom.legend(loc="upper right")
+    _plain_log(bottom.xaxis, minor=True)
     return fig
+
+
+#: Line styles of the curves of the dimensionless chart, one per damping ratio (greys: no mass).
+_ZETA_STYLES = [
+    dict(color="#000000", ls="-"),
+    dict(color="#444444", ls="--"),
+    dict(color="#777777", ls="-."),
+    dict(color="#999999", ls=":"),
+    dict(color="#555555", ls=(0, (5, 1, 1, 1, 1, 1))),
+    dict(color="#888888", ls=(0, (8, 2))),
+]
 
 
 def transmissibility_figure(f, curves, r, zeta_curves):
@@ -339,8 +587,9 @@ def transmissibility_figure(f, curves, r, zeta_curves):
     ----------
     f : ndarray
         Frequencies (Hz).
-    curves : sequence of (str, ndarray, float, float)
-        Label, T(f), resonance frequency (Hz) and peak T.
+    curves : sequence of tuple
+        Label, T(f), resonance frequency (Hz), peak T and the key of the curve's colour for
+        :func:`mass_colour` (a mass in kg or the name of one).
     r : ndarray
         Frequency ratios.
     zeta_curves : sequence of (float, ndarray)
@@ -348,59 +597,71 @@ def transmissibility_figure(f, curves, r, zeta_curves):
 
     Returns
     -------
-    matplotlib.figure.Figure
+    BookFigure
     """
-    with mpl.rc_context(STYLE):
-        fig = Figure(layout="constrained", figsize=(7.0, 6.0))
-        top, bottom = fig.subplots(2, 1)
-    for label, tf, fp, tp in curves:
-        (line,) = top.loglog(f, tf, label=label)
-        top.plot(fp, tp, "o", color=line.get_color())
-    top.axhline(1, color="grey", lw=0.8)
+    fig, (top, bottom) = _new_figure((7.0, 6.0), 2)
+    for label, tf, fp, tp, mass in curves:
+        colour = mass_colour(mass)
+        top.loglog(f, tf, color=colour, label=label)
+        top.plot(fp, tp, "o", color=colour, markeredgecolor="black", markeredgewidth=0.6, zorder=4)
+    _reference_line(top, 1.0)
     top.set_xlabel("road excitation frequency f (Hz)")
     top.set_ylabel("transmissibility |X/Y|")
-    top.legend(fontsize=8)
-    for zeta, tr in zeta_curves:
-        bottom.semilogy(r, tr, label=rf"$\zeta$ = {zeta:g}")
-    bottom.axvline(np.sqrt(2), color="grey", lw=0.8, ls=":")
+    top.legend()
+    _plain_log(top.xaxis)
+    _plain_log(top.yaxis)
+    for i, (zeta, tr) in enumerate(zeta_curves):
+        bottom.semilogy(r, tr, label=rf"$\zeta$ = {zeta:g}", lw=1.4, **_ZETA_STYLES[i % len(_ZETA_STYLES)])
+    _reference_line(bottom, 1.0)
+    bottom.axvline(np.sqrt(2), color=ROLE_COLOURS["threshold"], lw=0.8, ls=":")
     bottom.set_xlabel(r"frequency ratio r = $\omega/\omega_n$")
     bottom.set_ylabel("transmissibility |X/Y|")
-    bottom.legend(fontsize=8)
+    bottom.legend()
+    _plain_log(bottom.yaxis)
     return fig
 
 
-def ride_figure(ride, title):
+def ride_figure(ride, title=None, mass="per shock"):
     """A ride over a random road: road elevation, and body acceleration unweighted and weighted.
 
     Parameters
     ----------
     ride : dict
         From :func:`suspension.comfort.simulate_ride`.
-    title : str
+    title : str, optional
+        As in :func:`response_figure`.
+    mass : float or str
+        The key of the body's colour for :func:`mass_colour`.
 
     Returns
     -------
-    matplotlib.figure.Figure
+    BookFigure
+        The long traces are rasterized (at twice the size shown) inside the SVG.
     """
-    with mpl.rc_context(STYLE):
-        fig = Figure(layout="constrained", figsize=(7.0, 4.8))
-        top, bottom = fig.subplots(2, 1, sharex=True)
-    t = ride["t"]
-    top.plot(t, ride["road"] * 1e3, color="grey", lw=0.8, label="road elevation")
-    top.plot(t, ride["x"] * 1e3, color="tab:blue", lw=1, label="body displacement")
+    fig, (top, bottom) = _new_figure((7.0, 4.8), 2, sharex=True)
+    t, colour = ride["t"], mass_colour(mass)
+    dense = dict(rasterized=len(t) > 2000)
+    top.plot(t, ride["road"] * 1e3, color=ROLE_COLOURS["road"], lw=0.8, label="road elevation", **dense)
+    top.plot(t, ride["x"] * 1e3, color=colour, lw=1.2, label="body displacement", **dense)
     top.set_ylabel("mm")
-    top.set_title(title, fontsize=10)
-    top.legend(fontsize=8)
-    bottom.plot(t, ride["acc"], color="grey", lw=0.6, label=f"body acceleration (r.m.s. {ride['rms']:.3f} m/s²)")
-    bottom.plot(t, ride["acc_w"], color="tab:red", lw=0.6, label=f"W_k weighted (r.m.s. {ride['rms_w']:.3f} m/s²)")
+    if title:
+        top.set_title(title)
+    top.legend(loc="upper right")
+    unweighted = f"body acceleration (r.m.s. {ride['rms']:.3f} m/s²)"
+    bottom.plot(t, ride["acc"], color=colour, alpha=0.45, lw=0.7, label=unweighted, **dense)
+    weighted = f"W_k weighted (r.m.s. {ride['rms_w']:.3f} m/s²)"
+    bottom.plot(t, ride["acc_w"], color=colour, lw=0.8, label=weighted, **dense)
     bottom.set_ylabel("m/s²")
     bottom.set_xlabel("time t (s)")
-    bottom.legend(fontsize=8)
+    bottom.legend(loc="upper right")
     return fig
 
 
-def quarter_car_gain_figure(f, one_mass, quarter, hop, band, title, parting=None):
+def quarter_car_gain_figure(f, one_mass, quarter, hop, band, title=None, parting=None, mass="per shock"):
     """Body-acceleration gain of the one-mass model and of the quarter car against frequency.
+
+    Both curves have the colour of the sprung mass: solid, the one-mass model (the paper's);
+    dashed, the quarter car.
 
     Parameters
     ----------
@@ -411,36 +672,42 @@ def quarter_car_gain_figure(f, one_mass, quarter, hop, band, title, parting=None
         (:func:`suspension.forced.acceleration_gain`) and of the quarter car
         (:func:`suspension.quarter_car.body_acceleration_gain`).
     hop : float
-        Wheel-hop frequency (Hz), marked by a vertical line
+        Wheel-hop frequency (Hz), marked by a dash-dotted line
         (:func:`suspension.quarter_car.wheel_hop_frequency`).
     band : tuple of float
         Lowest and highest frequency (Hz) of the road band at the speed, shaded.
-    title : str
-        Title of the top panel, shown as it is given.
+    title : str, optional
+        As in :func:`response_figure`.
     parting : float, optional
-        A frequency (Hz) from which the two curves differ (such as by 10 %), marked if given.
+        A frequency (Hz) from which the two curves differ (such as by 10 %), marked dotted if given.
+    mass : float or str
+        The key of the curves' colour for :func:`mass_colour`.
 
     Returns
     -------
-    matplotlib.figure.Figure
+    BookFigure
         Top: the two gains (log-log); bottom: the quarter car's gain over the one-mass gain.
     """
-    with mpl.rc_context(STYLE):
-        fig = Figure(layout="constrained", figsize=(7.0, 5.4))
-        top, bottom = fig.subplots(2, 1, sharex=True, height_ratios=(3, 2))
+    fig, (top, bottom) = _new_figure((7.0, 5.4), 2, sharex=True, height_ratios=(3, 2))
+    colour = mass_colour(mass)
     for ax in (top, bottom):
-        ax.axvspan(*band, color="tab:green", alpha=0.1, label="road band (ISO 8608) at this speed")
-        ax.axvline(hop, color="tab:red", lw=0.9, ls="--", label=f"wheel hop, {hop:.1f} Hz")
+        _band(ax, *band, "road band", "road band (ISO 8608) at this speed", vertical=True)
+        ax.axvline(hop, color=ROLE_COLOURS["wheel hop"], lw=1.0, ls="-.", label=f"wheel hop, {hop:.1f} Hz")
         if parting is not None:
-            ax.axvline(parting, color="grey", lw=0.9, ls=":", label=f"the curves part, {parting:.2g} Hz")
-    top.loglog(f, one_mass, color="black", label="one mass (the paper's model)")
-    top.loglog(f, quarter, color="tab:blue", label="quarter car")
+            ax.axvline(
+                parting, color=ROLE_COLOURS["threshold"], lw=1.0, ls=":", label=f"the curves part, {parting:.2g} Hz"
+            )
+    top.loglog(f, one_mass, "-", color=colour, lw=2.2, label="one mass (the paper's model)")
+    top.loglog(f, quarter, "--", color=colour, lw=1.4, label="quarter car")
     top.set_ylabel("body acceleration / road\n((m/s²)/m)")
-    top.set_title(title, fontsize=10)
-    top.legend(fontsize=8)
-    bottom.semilogx(f, quarter / one_mass, color="tab:blue")
-    bottom.axhline(1.0, color="black", lw=0.8)
+    if title:
+        top.set_title(title)
+    top.legend(loc="upper left")
+    bottom.semilogx(f, quarter / one_mass, "--", color=colour, lw=1.4)
+    _reference_line(bottom, 1.0)
     bottom.set_yscale("log")
     bottom.set_ylabel("quarter car / one mass")
     bottom.set_xlabel("frequency f (Hz)")
+    for axis in (top.xaxis, top.yaxis, bottom.xaxis, bottom.yaxis):
+        _plain_log(axis)
     return fig

@@ -1,6 +1,7 @@
 """The figures plot what they say: their line data against independent computations."""
 
 import pathlib
+import re
 
 import numpy as np
 import pytest
@@ -51,7 +52,7 @@ def test_figure_4_curves_are_the_exact_responses():
     t = np.linspace(0, 2, 81)
     curves = [dict(m=m, c=C, k=K, x0=0.1, v0=0.0, label=f"{m} kg") for m in (30.0, 40.0, 50.0)]
     reference = dict(m=C * C / (4 * K), c=C, k=K, x0=0.1, v0=0.0)
-    fig = plots.response_figure(t, curves, "test", reference=reference)
+    fig = plots.response_figure(t, curves, reference=reference)
     top, bottom = fig.axes
     x_ref = response(t, reference["m"], C, K, 0.1, 0.0)
     for m, line, diff in zip((30.0, 40.0, 50.0), top.get_lines(), bottom.get_lines(), strict=False):
@@ -62,7 +63,7 @@ def test_figure_4_curves_are_the_exact_responses():
 
 def test_figure_5_envelope_bounds_the_response_and_touches_it():
     t = np.linspace(0, 12, 4001)
-    fig = plots.envelope_figure(t, 640.0, C, K, 0.1, 0.0, label="640 kg", title="test")
+    fig = plots.envelope_figure(t, 640.0, C, K, 0.1, 0.0, label="640 kg")
     lines = _lines(fig.axes[0])
     x = lines["640 kg"].get_ydata()
     (env,) = [line for label, line in lines.items() if label.startswith("envelope")]
@@ -94,7 +95,7 @@ def test_figures_beyond_the_paper_plot_their_inputs():
     from suspension import comfort, forced, measures
 
     t = np.linspace(0, 1, 11)
-    fig = plots.bilinear_figure(t, [dict(title="a", linear=t * 0.1, bilinear=t * 0.2)])
+    fig = plots.bilinear_figure(t, [dict(label="a", linear=t * 0.1, bilinear=t * 0.2)])
     lin, bil = fig.axes[0].get_lines()[:2]
     np.testing.assert_allclose(lin.get_ydata(), t * 100, rtol=1e-15)
     np.testing.assert_allclose(bil.get_ydata(), t * 200, rtol=1e-15)
@@ -107,12 +108,12 @@ def test_figures_beyond_the_paper_plot_their_inputs():
 
     f = np.geomspace(0.1, 10, 50)
     _, h = signal.freqresp(signal.lti([C, K], [50.0, C, K]), w=2 * np.pi * f)
-    curve = ("50 kg", forced.transmissibility(f, 50.0, C, K), *forced.resonance(50.0, C, K))
+    curve = ("50 kg", forced.transmissibility(f, 50.0, C, K), *forced.resonance(50.0, C, K), 50.0)
     fig = plots.transmissibility_figure(f, [curve], np.linspace(0, 3, 5), [(0.25, np.ones(5))])
     np.testing.assert_allclose(fig.axes[0].get_lines()[0].get_ydata(), np.abs(h), rtol=1e-12)
 
     ride = comfort.simulate_ride(50.0, C, K, "A", duration=5.0)
-    fig = plots.ride_figure(ride, "test")
+    fig = plots.ride_figure(ride)
     np.testing.assert_array_equal(fig.axes[1].get_lines()[1].get_ydata(), ride["acc_w"])
 
 
@@ -123,7 +124,7 @@ def test_the_quarter_car_figure_plots_both_gains_and_their_ratio():
     one = forced.acceleration_gain(f, 43.5, 700.0, 3065.0)
     quarter = quarter_car.body_acceleration_gain(f, 43.5, 7.5, 3065.0, 700.0, 75e3)
     hop = float(quarter_car.wheel_hop_frequency(7.5, 3065.0, 75e3))
-    fig = plots.quarter_car_gain_figure(f, one, quarter, hop, (0.2, 40.0), "title", parting=2.0)
+    fig = plots.quarter_car_gain_figure(f, one, quarter, hop, (0.2, 40.0), parting=2.0)
     top, bottom = fig.axes
     curves = {line.get_label(): line.get_ydata() for line in top.get_lines()}
     np.testing.assert_array_equal(curves["one mass (the paper's model)"], one)
@@ -131,3 +132,310 @@ def test_the_quarter_car_figure_plots_both_gains_and_their_ratio():
     assert f"wheel hop, {hop:.1f} Hz" in curves
     (ratio,) = [line.get_ydata() for line in bottom.get_lines() if len(line.get_ydata()) == f.size]
     np.testing.assert_allclose(ratio, quarter / one, rtol=1e-15)
+
+
+# --- One figure style -------------------------------------------------------------------------
+
+#: The colour of each mass in every figure: the Okabe-Ito palette as published (Okabe and Ito,
+#: "Color Universal Design", 2008), typed here from the palette, not from suspension.plots.
+BOOK_MASSES = {
+    30.0: "#E69F00",  # orange
+    40.0: "#56B4E9",  # sky blue
+    50.0: "#009E73",  # bluish green
+    "critical": "#000000",
+    "Figure 5": "#0072B2",  # blue
+    "per shock": "#CC79A7",  # reddish purple
+}
+M_CRITICAL = C * C / (4 * K)
+M_FIG5 = C * C / (4 * K * 0.25**2)
+M_SHOCK = 43.5
+VALUE = {"critical": M_CRITICAL, "Figure 5": M_FIG5, "per shock": M_SHOCK}
+
+
+def _value(key):
+    return VALUE.get(key, key)
+
+
+def _hex(colour):
+    from matplotlib.colors import to_hex
+
+    return to_hex(colour).upper()
+
+
+def _book_figures():
+    """Every plotting function of suspension.plots, on the book's masses.
+
+    Returns (name, figure, {mass key: the lines that must have its colour}).
+    """
+    from suspension import comfort, forced, quarter_car
+
+    spring, damper = load_spring_test(DATA / "spring_test.csv"), load_damper_test(DATA / "damper_test.csv")
+    figures = [
+        ("schematic", plots.schematic_figure(), {}),
+        ("spring", plots.spring_figure(spring, spring_rate(spring), paper_k=K), {}),
+        ("damper", plots.damper_figure(damper, damping_coefficients(damper), paper_c=C), {}),
+    ]
+    t = np.linspace(0, 2, 401)
+    fig4 = [30.0, 40.0, 50.0]
+    curves = [dict(m=m, c=C, k=K, x0=0.1, v0=0.0, mass=m, label=f"{m:g} kg") for m in fig4]
+    curves += [dict(m=m, c=700.0, k=3065.0, x0=0.1, v0=0.0, mass=m, printed=True) for m in fig4]
+    critical = dict(m=M_CRITICAL, c=C, k=K, x0=0.1, v0=0.0)
+    curves.append(dict(critical, mass="critical", label="critical"))
+    fig = plots.response_figure(t, curves, reference=critical)
+    top, bottom = fig.axes
+    lines = {m: [top.get_lines()[i], top.get_lines()[i + 3], bottom.get_lines()[i]] for i, m in enumerate(fig4)}
+    lines["critical"] = [top.get_lines()[6]]
+    figures.append(("response", fig, lines))
+
+    fig = plots.envelope_figure(np.linspace(0, 12, 601), M_FIG5, C, K, 0.1, 0.0, label="Figure 5")
+    figures.append(("envelope", fig, {"Figure 5": [_lines(fig.axes[0])["Figure 5"]]}))
+
+    keys = [*fig4, "per shock", "Figure 5"]
+    masses = np.geomspace(10, 1000, 50)
+    marks = [(str(key), _value(key), _value(key) * 9.80665 / K, np.sqrt(K / _value(key)) / 6.283, key) for key in keys]
+    fig = plots.sag_frequency_figure(masses, masses * 9.80665 / K, 0.1, np.sqrt(K / masses) / 6.283, marks)
+    dots = [line for line in fig.axes[0].get_lines() if len(line.get_xdata()) == 1]
+    dots_below = [line for line in fig.axes[1].get_lines() if len(line.get_xdata()) == 1]
+    figures.append(("sag", fig, {key: [dots[i], dots_below[i]] for i, key in enumerate(keys)}))
+
+    f = np.geomspace(0.1, 20, 200)
+    curves = [
+        (str(key), forced.transmissibility(f, _value(key), C, K), *forced.resonance(_value(key), C, K), key)
+        for key in keys
+    ]
+    fig = plots.transmissibility_figure(f, curves, np.linspace(0, 3, 61), [(z, np.ones(61)) for z in (0.1, 0.25, 1.0)])
+    top = fig.axes[0].get_lines()
+    figures.append(("transmissibility", fig, {key: [top[2 * i], top[2 * i + 1]] for i, key in enumerate(keys)}))
+
+    x = np.linspace(0, 1, 11)
+    cases = [
+        dict(label=str(key), linear=x, bilinear=x, friction=x, stuck=(0.5, 0.0), mass=key)
+        for key in (50.0, "Figure 5", "per shock")
+    ]
+    fig = plots.bilinear_figure(x, cases)
+    figures.append(
+        ("bilinear", fig, {case["mass"]: ax.get_lines()[:4] for case, ax in zip(cases, fig.axes, strict=True)})
+    )
+
+    ride = comfort.simulate_ride(M_SHOCK, C, K, "A", duration=3.0)
+    fig = plots.ride_figure(ride)
+    figures.append(("ride", fig, {"per shock": [fig.axes[0].get_lines()[1], *fig.axes[1].get_lines()]}))
+
+    f = np.geomspace(0.1, 100.0, 200)
+    one = forced.acceleration_gain(f, M_SHOCK, C, K)
+    quarter = quarter_car.body_acceleration_gain(f, M_SHOCK, 7.5, K, C, 75e3)
+    hop = float(quarter_car.wheel_hop_frequency(7.5, K, 75e3))
+    fig = plots.quarter_car_gain_figure(f, one, quarter, hop, (0.2, 40.0), parting=2.0)
+    curves = [line for ax in fig.axes for line in ax.get_lines() if len(line.get_xdata()) == f.size]
+    figures.append(("quarter car", fig, {"per shock": curves}))
+    return figures
+
+
+FIGURES = _book_figures()
+FUNCTIONS = {name for name in plots.__all__ if name.endswith("_figure")}
+
+
+def test_every_plotting_function_is_rendered_here():
+    rendered = {type(fig).__name__ for _, fig, _ in FIGURES}
+    assert rendered == {"BookFigure"}
+    assert len(FIGURES) == len(FUNCTIONS), "a plotting function of suspension.plots has no rendering test"
+
+
+@pytest.mark.parametrize(("name", "fig", "lines"), FIGURES, ids=[name for name, *_ in FIGURES])
+def test_each_figure_is_svg_on_white_with_no_title(name, fig, lines):
+    import xml.etree.ElementTree as ET
+
+    from IPython.core.formatters import format_display_data
+
+    svg = fig._repr_svg_()
+    root = ET.fromstring(svg.encode())
+    assert root.tag == "{http://www.w3.org/2000/svg}svg"
+    assert float(root.get("width").removesuffix("pt")) > 200
+    assert svg == fig._repr_svg_(), "the same figure gives other bytes: a rebuilt notebook would differ"
+    assert "<dc:date>" not in svg
+    background = root.find(".//{http://www.w3.org/2000/svg}g[@id='patch_1']/{http://www.w3.org/2000/svg}path")
+    assert "fill: #ffffff" in background.get("style"), "the figure must be opaque white, for the dark theme"
+    bundle, _ = format_display_data(fig)
+    assert "image/svg+xml" in bundle, "Jupyter (and MyST-NB's glue) would not store the figure as SVG"
+    assert not fig._suptitle
+    assert all(not ax.get_title(loc) for ax in fig.axes for loc in ("left", "center", "right")), (
+        "the captions carry the titles: no figure has one"
+    )
+
+
+@pytest.mark.parametrize(("name", "fig", "lines"), [f for f in FIGURES if f[2]], ids=[f[0] for f in FIGURES if f[2]])
+def test_each_mass_has_its_colour_in_every_figure(name, fig, lines):
+    for key, drawn in lines.items():
+        for line in drawn:
+            assert _hex(line.get_color()) == BOOK_MASSES[key], f"{name}: {key} drawn in {line.get_color()}"
+
+
+def test_the_masses_of_the_book_and_their_colours():
+    for key, colour in BOOK_MASSES.items():
+        assert plots.mass_colour(key).upper() == colour
+    assert plots.mass_colour(40) == plots.mass_colour(40.0)
+    other = plots.mass_colour(75.0)  # an input of another build: a colour no book mass has
+    assert other == plots.mass_colour(75.0) and other not in BOOK_MASSES.values()
+    with pytest.raises(ValueError, match="mass must be a number or one of"):
+        plots.mass_colour("Figure 4")
+    with pytest.raises(ValueError, match=r"mass must be positive, got mass=-1\.0 kg"):
+        plots.mass_colour(-1.0)
+
+
+def _linear_rgb(colour):
+    from matplotlib.colors import to_rgb
+
+    rgb = np.array(to_rgb(colour))
+    return np.where(rgb <= 0.04045, rgb / 12.92, ((rgb + 0.055) / 1.055) ** 2.4)
+
+
+def _lab(linear):
+    # sRGB (D65) to CIE L*a*b*
+    xyz = np.array([[0.4124, 0.3576, 0.1805], [0.2126, 0.7152, 0.0722], [0.0193, 0.1192, 0.9505]]) @ linear
+    xyz = xyz / np.array([0.95047, 1.0, 1.08883])
+    f = np.where(xyz > (6 / 29) ** 3, np.cbrt(xyz), xyz / (3 * (6 / 29) ** 2) + 4 / 29)
+    return np.array([116 * f[1] - 16, 500 * (f[0] - f[1]), 200 * (f[1] - f[2])])
+
+
+#: Machado, Oliveira and Fernandes (2009), severity 1.0, on linear RGB.
+DEFICIENCIES = {
+    "none": np.eye(3),
+    "protanopia": np.array(
+        [[0.152286, 1.052583, -0.204868], [0.114503, 0.786281, 0.099216], [-0.003882, -0.048116, 1.051998]]
+    ),
+    "deuteranopia": np.array(
+        [[0.367322, 0.860646, -0.227968], [0.280085, 0.672501, 0.047413], [-0.011820, 0.042940, 0.968881]]
+    ),
+    "tritanopia": np.array(
+        [[1.255528, -0.076749, -0.178779], [-0.078411, 0.930809, 0.147602], [0.004733, 0.691367, 0.303900]]
+    ),
+}
+
+
+@pytest.mark.parametrize("deficiency", DEFICIENCIES)
+def test_the_mass_colours_stay_apart_for_colour_blind_readers(deficiency):
+    matrix = DEFICIENCIES[deficiency]
+    names = list(plots.MASS_COLOURS)
+    lab = {name: _lab(np.clip(matrix @ _linear_rgb(plots.MASS_COLOURS[name]), 0, 1)) for name in names}
+    for i, a in enumerate(names):
+        for b in names[i + 1 :]:
+            distance = np.linalg.norm(lab[a] - lab[b])
+            assert distance > 12, f"{a} and {b} differ by Delta E {distance:.1f} under {deficiency}"
+
+
+def test_roles_and_bands_have_colours_no_mass_has():
+    masses = {c.upper() for c in plots.MASS_COLOURS.values()}
+    roles = {role: c.upper() for role, c in plots.ROLE_COLOURS.items() if role != "data"}  # data: black markers
+    assert not masses & set(roles.values()), roles
+    bands = [c.upper() for c in plots.BAND_COLOURS.values()]
+    assert len(set(bands)) == len(bands) and not masses & set(bands)
+    assert plots.ROLE_COLOURS["fit"] != plots.ROLE_COLOURS["paper"] != plots.ROLE_COLOURS["envelope"]
+
+
+def test_a_curve_under_the_critical_one_stays_visible():
+    _, fig, lines = next(f for f in FIGURES if f[0] == "response")
+    critical = lines["critical"][0]
+    under = lines[40.0][0]  # the paper's 40 kg, within 0.1 % of the critical mass
+    assert critical.get_linewidth() < under.get_linewidth() / 2 and critical.get_zorder() > under.get_zorder()
+    printed = lines[40.0][1]  # the paper's k and c: open markers, no line
+    assert printed.get_linestyle() == "None" and printed.get_marker() == "o"
+    assert printed.get_markerfacecolor() == "none"
+    marked = [
+        line.get_markevery()[0]
+        for line in fig.axes[0].get_lines()
+        if line.get_marker() == "o" and len(line.get_xdata())
+    ]
+    legend = [text.get_text() for text in fig.axes[0].get_legend().get_texts()]
+    assert legend.count(plots.PRINTED_LABEL) == 1, "one legend entry for the paper's k and c"
+    assert len(set(marked)) == len(marked), "markers of the printed curves would stack on each other"
+
+
+def test_the_sag_band_colours_are_not_reused():
+    _, fig, _ = next(f for f in FIGURES if f[0] == "sag")
+    fills = [_hex(patch.get_facecolor()) for ax in fig.axes for patch in ax.patches]
+    assert len(fills) == 3 and len(set(fills)) == 3
+
+
+@pytest.mark.parametrize("name", ["sag", "transmissibility", "quarter car"])
+def test_log_axes_read_as_plain_numbers(name):
+    _, fig, _ = next(f for f in FIGURES if f[0] == name)
+    fig.draw_without_rendering()
+    labels = []
+    for ax in fig.axes:
+        for axis, ticks in ((ax.xaxis, ax.get_xticklabels()), (ax.yaxis, ax.get_yticklabels())):
+            if axis.get_scale() == "log":
+                labels += [(tick.get_position(), tick.get_text()) for tick in ticks if tick.get_text()]
+    assert labels
+    for position, text in labels:
+        value = position[0] or position[1]
+        if 1e-3 <= value <= 1e4:
+            assert "10^" not in text and "e" not in text.lower(), text
+            assert float(text) == pytest.approx(value), text
+
+
+def test_legends_round_as_the_prose():
+    df = load_spring_test(DATA / "spring_test.csv")
+    fit = spring_rate(df)
+    labels = [line.get_label() for line in plots.spring_figure(df, fit, paper_k=K).axes[0].get_lines()]
+    assert any(f"k = {fit.slope:.1f} N/m" in label for label in labels)  # the prose: k_fit:.1f
+    assert not any(f"k = {fit.slope:.0f} N/m" in label for label in labels)
+
+
+# --- The built book ---------------------------------------------------------------------------
+
+HTML = pathlib.Path(__file__).resolve().parents[1] / "_build" / "html"
+BOOK_FIGURES = {
+    "fig-schematic",
+    "fig-spring",
+    "fig-damper",
+    "fig-response",
+    "fig-zeta",
+    "fig-sag",
+    "fig-transmissibility",
+    "fig-bilinear",
+    "fig-quarter-car",
+    "fig-ride",
+}
+
+
+def _built_figures():
+    from bs4 import BeautifulSoup
+
+    for page in sorted(HTML.rglob("*.html")):
+        if page.relative_to(HTML).parts[0] in ("_static", "_sources"):
+            continue
+        soup = BeautifulSoup(page.read_text(encoding="utf-8"), "html.parser")
+        for figure in soup.select("main figure"):
+            yield page.relative_to(HTML), figure
+
+
+def _words(text):
+    return [word for word in re.findall(r"[A-Za-z]+", text) if len(word) > 1]
+
+
+@pytest.mark.skipif(not (HTML / "index.html").exists(), reason="the book is not built: run `make book` first")
+def test_every_figure_of_the_book_is_svg_with_its_caption_as_alt_text():
+    found = set()
+    for page, figure in _built_figures():
+        caption = figure.select_one("figcaption .caption-text")
+        if caption is None:
+            continue
+        found.add(figure.get("id"))
+        (image,) = figure.find_all("img")
+        where = f"{page}#{figure.get('id')}"
+        assert image["src"].endswith(".svg"), f"{where}: {image['src']}"
+        alt = image.get("alt", "")
+        assert alt.endswith("."), f"{where}: alt text {alt!r} is not a sentence"
+        assert not any(mark in alt for mark in ("$", "\\", "{", "}")), f"{where}: LaTeX in the alt text {alt!r}"
+        text = caption.get_text(" ")
+        # MathJax leaves the caption's math as LaTeX source (\dot x), the alt text has it as
+        # plain text (ẋ): compare the words of two letters or more, LaTeX commands left out
+        alt_words = _words(alt)
+        prose = _words(re.sub(r"\\[A-Za-z]+", " ", text))
+        assert len(alt_words) >= 5, f"{where}: alt text {alt!r}"
+        assert prose[: len(alt_words)] == alt_words, f"{where}: alt {alt!r} is not the start of the caption"
+        sentences = re.split(r"(?<=[a-z)\]])\.\s+(?=[A-Z])", text.strip())
+        assert len(sentences) == 1 or len(alt_words) <= len(_words(sentences[0])), (
+            f"{where}: the alt text {alt!r} runs past the caption's first sentence"
+        )
+    assert BOOK_FIGURES <= found, f"figures not found in the built book: {sorted(BOOK_FIGURES - found)}"

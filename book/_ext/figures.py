@@ -1,0 +1,97 @@
+"""The book's figures: each image's alt text is the first sentence of its figure's caption.
+
+MyST-NB writes a glued figure (``{glue:figure}``) as an image named by the hash of its bytes and
+gives it no alt text, so the HTML would say the hash to a reader who cannot see the image. Once
+every reference and glued value in the captions is resolved (``doctree-resolved``), this
+extension sets the alt text of every image in a captioned figure to the caption's first sentence,
+with its mathematics written as plain text (``$\\zeta$`` as ζ).
+"""
+
+import re
+
+from docutils import nodes
+
+#: LaTeX in captions, as plain text for the alt attribute (applied in order).
+_LATEX = [
+    (r"\\dot\s*\{?x\}?", "ẋ"),
+    (r"\\sqrt\s*\{([^{}]*)\}", r"√(\1)"),
+    (r"\\sqrt\s*(\w)", r"√\1"),
+    (r"\\mathrm\{([^{}]*)\}", r"\1"),
+    (r"\\zeta", "ζ"),
+    (r"\\omega", "ω"),
+    (r"\\pi", "π"),
+    (r"\\lambda", "λ"),
+    (r"\\pm", "±"),
+    (r"\\,|\\;|\\ ", " "),
+    (r"\^\{?2\}?", "²"),
+    (r"\\([A-Za-z]+)", r"\1"),
+    (r"[{}$]", ""),
+]
+#: Words after which a full stop does not end a sentence.
+_ABBREVIATIONS = ("e.g.", "i.e.", "Fig.", "Eq.", "eq.", "cf.", "vs.", "et al.", "No.")
+
+
+def plain_math(latex):
+    """LaTeX of a caption as plain text.
+
+    >>> plain_math(r"\\dot x(0) = 0") , plain_math(r"r = \\sqrt 2"), plain_math(r"\\zeta = 0.25")
+    ('ẋ(0) = 0', 'r = √2', 'ζ = 0.25')
+    """
+    text = latex
+    for pattern, replacement in _LATEX:
+        text = re.sub(pattern, replacement, text)
+    return re.sub(r"\s+", " ", text).strip()
+
+
+def caption_text(caption):
+    """The text of a caption node, its math nodes as plain text."""
+    parts = []
+    for node in caption.findall(lambda n: isinstance(n, (nodes.Text, nodes.math))):
+        if isinstance(node, nodes.math):
+            parts.append(plain_math(node.astext()))
+        elif not isinstance(node.parent, nodes.math):
+            parts.append(node.astext())
+    return re.sub(r"\s+", " ", "".join(parts)).strip()
+
+
+def first_sentence(text):
+    """The first sentence of ``text``: up to the first full stop that ends a sentence.
+
+    A full stop inside parentheses, after an abbreviation, or not followed by a space and a
+    capital letter (a decimal point, "0.1 m") does not end it.
+
+    >>> first_sentence("Free response x(t) (top, e.g. 30 kg). Solid: fitted.")
+    'Free response x(t) (top, e.g. 30 kg).'
+    >>> first_sentence("No full stop here")
+    'No full stop here'
+    """
+    depth = 0
+    for i, char in enumerate(text):
+        if char in "([":
+            depth += 1
+        elif char in ")]":
+            depth = max(depth - 1, 0)
+        elif char in ".!?" and depth == 0:
+            rest = text[i + 1 :]
+            if not re.match(r"\s+[A-Z(\"“]", rest) and rest.strip():
+                continue
+            if any(text[: i + 1].endswith(word) for word in _ABBREVIATIONS):
+                continue
+            return text[: i + 1]
+    return text
+
+
+def set_alt_text(app, doctree, docname):
+    """Give every image of a captioned figure the caption's first sentence as alt text."""
+    for figure in doctree.findall(nodes.figure):
+        captions = [child for child in figure.children if isinstance(child, nodes.caption)]
+        if not captions:
+            continue
+        alt = first_sentence(caption_text(captions[0]))
+        for image in figure.findall(nodes.image):
+            image["alt"] = alt
+
+
+def setup(app):
+    app.connect("doctree-resolved", set_alt_text)
+    return {"version": "1", "parallel_read_safe": True, "parallel_write_safe": True}

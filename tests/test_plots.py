@@ -439,3 +439,37 @@ def test_every_figure_of_the_book_is_svg_with_its_caption_as_alt_text():
             f"{where}: the alt text {alt!r} runs past the caption's first sentence"
         )
     assert BOOK_FIGURES <= found, f"figures not found in the built book: {sorted(BOOK_FIGURES - found)}"
+
+
+def _figures_extension():
+    import importlib.util
+
+    path = pathlib.Path(__file__).resolve().parents[1] / "book" / "_ext" / "figures.py"
+    spec = importlib.util.spec_from_file_location("figures", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_alt_text_is_the_captions_first_sentence_with_its_math_as_text():
+    from docutils import nodes
+
+    figures = _figures_extension()
+    caption = nodes.caption(
+        "",
+        nodes.Text("Free response from "),
+        nodes.math("", r"\dot x(0) = 0"),
+        nodes.Text(" m/s at 0.1 m (top, e.g. 30 kg). Dotted: "),
+        nodes.math("", r"r = \sqrt 2"),
+        nodes.Text("."),
+    )
+    image = nodes.image(uri="_images/0123abcd.svg")
+    figure = nodes.figure("", nodes.container("", image), caption)
+    uncaptioned = nodes.image(uri="_images/logo.svg", alt="logo")
+    doctree = nodes.document(None, None)
+    doctree += [figure, nodes.figure("", uncaptioned)]
+    figures.set_alt_text(None, doctree, "page")
+    assert image["alt"] == "Free response from ẋ(0) = 0 m/s at 0.1 m (top, e.g. 30 kg)."
+    assert uncaptioned["alt"] == "logo"
+    assert figures.first_sentence("Fig. 2 shows it. Then more.") == "Fig. 2 shows it."
+    assert figures.plain_math(r"\mathrm{MSDV}_z, \zeta = 0.25, \omega_d") == "MSDV_z, ζ = 0.25, ω_d"

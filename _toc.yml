@@ -30,7 +30,6 @@ parts:
       - file: notebooks/errata
       - file: book/discussion
       - file: book/data
-      - file: book/status
       - file: notebooks/environment
   - caption: References
     chapters:

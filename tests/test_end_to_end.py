@@ -46,6 +46,8 @@ DATA_PAGES = [
     "book/results",
     "book/conclusion",
     "book/method",
+    "book/data",
+    "book/discussion",
 ]
 FIGURE_PAGES = DATA_PAGES[:7]
 # Sentences that are true of the committed reconstruction and false of the second data set.
@@ -239,7 +241,7 @@ def test_a_killed_build_is_followed_by_a_complete_one(switched):
     for name in [p.removesuffix(".html") for p in pages if p.startswith(("book/", "notebooks/"))]:
         before, after = page(HTML, name), page(html_dir, name)
         assert after.images == before.images, name
-        if name != "book/status":  # the execution table gives times
+        if name != "notebooks/environment":  # the execution table gives times
             assert after.pasted == before.pasted, name
         for image in after.images:
             assert (html_dir / "_images" / image).is_file(), f"{name}: {image} missing"

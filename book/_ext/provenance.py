@@ -85,8 +85,20 @@ def _mark_numbers(app, doctree, docname):
             node["classes"].append("pasted-number")
 
 
+def _titles_for_docnames(app, doctree, docname):
+    """Links that show a bare docname (MyST-NB's execution table) show the page's title."""
+    from docutils import nodes
+
+    titles = app.env.titles
+    for node in list(doctree.findall(nodes.inline)):
+        text = node.astext()
+        if "doc" in node["classes"] and text in titles and isinstance(node.parent, nodes.reference):
+            node.children = [nodes.Text(titles[text].astext())]
+
+
 def setup(app):
     app.connect("config-inited", _config_inited, priority=900)
     app.connect("doctree-resolved", _mark_numbers)
+    app.connect("doctree-resolved", _titles_for_docnames, priority=900)
     app.add_css_file("provenance.css")  # numbers pasted in by the build, in bold
     return {"parallel_read_safe": True, "parallel_write_safe": True}

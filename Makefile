@@ -19,7 +19,7 @@ export PYTHONPATH := $(CURDIR)$(if $(PYTHONPATH),:$(PYTHONPATH))
 # writes "findfont" warnings to stderr, which fail the notebook checks.
 export MPLCONFIGDIR := $(abspath $(VENV))/mplconfig
 
-.PHONY: book test lint bench notebooks clean
+.PHONY: book pdf test lint bench notebooks clean
 
 # The pinned environment, rebuilt when the pins change.
 $(STAMP): requirements.txt pyproject.toml
@@ -35,6 +35,15 @@ book: $(STAMP)  ## Build the HTML book in _build/html (executes the notebooks wh
 	@mkdir -p $(BUILD) && touch $(UNFINISHED)
 	$(BIN)/jupyter-book build . --path-output $(OUT) -W -n --keep-going
 	@rm -f $(UNFINISHED)
+
+# The whole book as one PDF: the same build environment and executed notebooks as the HTML
+# (nothing is executed again) on a single page, printed by Debian's chromium (book/_ext/pdf_book.py).
+pdf: book  ## The whole book as one PDF in _build/pdf/book.pdf, also linked from the HTML book.
+	@touch $(UNFINISHED)
+	$(BIN)/jupyter-book build . --path-output $(OUT) --builder singlehtml -W -n --keep-going
+	@rm -f $(UNFINISHED)
+	$(BIN)/python book/_ext/pdf_print.py $(BUILD)/singlehtml/book.html $(BUILD)/pdf/book.pdf
+	cp $(BUILD)/pdf/book.pdf $(BUILD)/html/book.pdf
 
 test: $(STAMP) lint book  ## The whole suite: lint, strict book build, pytest (browser included), nbval.
 	$(BIN)/python -m pytest

@@ -1,0 +1,163 @@
+"""Print the single-page book (``_build/singlehtml/book.html``) to a PDF with Debian's Chromium.
+
+Usage: ``python book/_ext/pdf_print.py _build/singlehtml/book.html _build/pdf/book.pdf``
+(``make pdf`` runs it after the single-page build; see ``pdf_book.py``).
+
+The page is opened from disk with every request that is not a ``file://`` URL refused, so the PDF
+is what an offline reader's browser shows. Before printing, in print media, the script waits
+until MathJax has typeset every formula and the web fonts are loaded, and stops with a message if
+an image did not load, a formula is left as TeX, or the page shows something that a PDF cannot
+hold (a form control, an iframe, a Bokeh root: see the hook in ``pdf_book.py``). Chromium's PDF
+keeps the text as text, so the PDF is searchable; its outline (bookmarks) follows the headings.
+"""
+
+import argparse
+import os
+import pathlib
+import shutil
+import sys
+
+# Flags for a root, offline, headless run (as tests/test_browser.py): without the
+# background-networking ones Chromium tries to reach its own services at start-up.
+FLAGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--proxy-server=127.0.0.1:9",  # any request that escaped the router would fail, not leave
+]
+
+# What a PDF cannot hold: form controls, embedded pages, Bokeh roots.
+INTERACTIVE = "input, select, textarea, button, iframe, embed, object, .bk-root, [data-root-id]"
+
+# What the page looks like once MathJax is done, in print media (called with INTERACTIVE).
+STATE = """
+async (interactive) => {
+  if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
+  await document.fonts.ready;
+  const shown = el => el.getClientRects().length > 0 && getComputedStyle(el).visibility !== 'hidden';
+  const describe = el => el.tagName.toLowerCase() + (el.id ? '#' + el.id : '') +
+      (el.className && typeof el.className === 'string' ? '.' + el.className.trim().split(/\\s+/).join('.') : '');
+  const math = [...document.querySelectorAll('.math')];
+  const text = document.body.innerText;
+  return {
+    math: math.length,
+    raw: math.filter(el => !el.querySelector('mjx-container')).map(el => el.textContent.slice(0, 80)),
+    broken: [...document.images].filter(img => !(img.complete && img.naturalWidth > 0)).map(img => img.src),
+    images: [...document.images].filter(shown).length,
+    interactive: [...document.querySelectorAll(interactive)].filter(shown).map(describe),
+    leftover: (text.match(/\\\\\\(|\\\\\\)|\\\\\\[|\\\\\\]|\\$/g) || []).length,
+  };
+}
+"""
+
+FOOTER = (
+    '<div style="font-size: 8px; width: 100%; text-align: center; color: #555;">'
+    '<span class="pageNumber"></span> / <span class="totalPages"></span></div>'
+)
+
+
+class PrintError(RuntimeError):
+    """The page cannot be printed as it is; the message says what is wrong."""
+
+
+def chromium():
+    path = os.environ.get("CHROMIUM") or shutil.which("chromium") or "/usr/bin/chromium"
+    if not pathlib.Path(path).exists():
+        raise PrintError(f"no Chromium at {path}: install Debian's package (apt-get install chromium)")
+    return path
+
+
+def problems(state):
+    """What prevents printing, from the page state returned by ``STATE``."""
+    found = []
+    if state["broken"]:
+        found.append(f"images that did not load: {state['broken']}")
+    if state["raw"]:
+        found.append(f"math left as raw TeX (did MathJax load?): {state['raw'][:5]}")
+    if state["interactive"]:
+        found.append(
+            "interactive content the PDF cannot hold: "
+            + ", ".join(state["interactive"][:10])
+            + " (put it in an ```{only} not pdf``` block with a static figure in ```{only} pdf```, "
+            "or tag its cell pdf-hide: see book/_ext/pdf_book.py)"
+        )
+    return found
+
+
+def print_pdf(page_path, pdf_path):
+    """Print the HTML file ``page_path`` to ``pdf_path``; returns the page state."""
+    from playwright.sync_api import sync_playwright
+
+    page_path, pdf_path = pathlib.Path(page_path).resolve(), pathlib.Path(pdf_path)
+    if not page_path.exists():
+        raise PrintError(f"{page_path} does not exist: build it first (make pdf)")
+    outside, failed, errors = [], [], []
+
+    def route(request_route):
+        url = request_route.request.url
+        if url.startswith(("file://", "data:", "blob:", "about:")):
+            request_route.continue_()
+        else:
+            outside.append(url)
+            request_route.abort()
+
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=chromium(), args=FLAGS)
+        try:
+            context = browser.new_context(service_workers="block")
+            context.route("**/*", route)
+            page = context.new_page()
+            page.on("pageerror", lambda err: errors.append(str(err)))
+            page.on("requestfailed", lambda req: failed.append(req.url) if req.url.startswith("file://") else None)
+            page.emulate_media(media="print")
+            page.goto(page_path.as_uri(), wait_until="load")
+            page.wait_for_load_state("networkidle")
+            state = page.evaluate(STATE, INTERACTIVE)
+            found = problems(state)
+            if outside:
+                found.append(f"requests outside file:// (refused): {outside[:5]}")
+            if failed:
+                found.append(f"files that failed to load: {failed[:5]}")
+            if errors:
+                found.append(f"page errors: {errors[:5]}")
+            if found:
+                raise PrintError(f"{page_path}: " + "; ".join(found))
+            pdf_path.parent.mkdir(parents=True, exist_ok=True)
+            partial = pdf_path.with_suffix(".partial.pdf")
+            page.pdf(
+                path=partial,
+                format="A4",
+                margin={"top": "18mm", "bottom": "18mm", "left": "20mm", "right": "20mm"},
+                print_background=True,
+                display_header_footer=True,
+                header_template="<span></span>",
+                footer_template=FOOTER,
+                outline=True,
+                tagged=True,
+            )
+            partial.replace(pdf_path)  # a killed run leaves no half-written book.pdf
+        finally:
+            browser.close()
+    return state
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("page", help="the single-page book, _build/singlehtml/book.html")
+    parser.add_argument("pdf", help="the PDF to write, _build/pdf/book.pdf")
+    args = parser.parse_args(argv)
+    try:
+        state = print_pdf(args.page, args.pdf)
+    except PrintError as err:
+        sys.exit(f"pdf_print: {err}")
+    print(f"{args.pdf}: {state['images']} images, {state['math']} formulas typeset")
+    if state["leftover"]:  # a defect of a page, not of the printing: tests/test_pdf.py fails on it
+        print(f"pdf_print: warning: {state['leftover']} TeX delimiters or dollar signs left in the text")
+
+
+if __name__ == "__main__":
+    main()

@@ -45,7 +45,7 @@ pdf: book  ## The whole book as one PDF in _build/pdf/book.pdf, also linked from
 	$(BIN)/python book/_ext/pdf_print.py $(BUILD)/singlehtml/book.html $(BUILD)/pdf/book.pdf
 	cp $(BUILD)/pdf/book.pdf $(BUILD)/html/book.pdf
 
-test: $(STAMP) lint book  ## The whole suite: lint, strict book build, pytest (browser included), nbval.
+test: $(STAMP) lint pdf  ## The whole suite: lint, strict book and PDF builds, pytest (browser included), nbval.
 	$(BIN)/python -m pytest
 	$(BIN)/python -m pytest --nbval --nbval-current-env -p no:cacheprovider notebooks
 

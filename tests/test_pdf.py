@@ -1,0 +1,389 @@
+"""The PDF of the whole book (``make pdf``): every figure, the key numbers, typeset maths, no code.
+
+Needs ``make pdf`` first (``make test`` runs it) and poppler-utils (``pdftotext``, ``pdfimages``;
+``.ci/run`` installs them). The PDF is compared with the HTML book of the same build: the same
+figures (pixel for pixel), the same figure and equation numbers, the same bibliography; its key
+numbers are computed here again from the bench files with numpy, without the ``suspension``
+package. The hook for interactive content and the guards of the printer are tried on small pages
+and a small book built in a temporary folder.
+"""
+
+import collections
+import hashlib
+import html.parser
+import os
+import pathlib
+import posixpath
+import re
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+BUILD = ROOT / "_build"
+PDF = BUILD / "pdf" / "book.pdf"
+HTML = BUILD / "html"
+JB = pathlib.Path(sys.executable).with_name("jupyter-book")
+sys.path.insert(0, str(ROOT / "book" / "_ext"))
+import pdf_print  # noqa: E402  (the printer, book/_ext/pdf_print.py)
+
+STANDARD_GRAVITY = 9.80665  # m/s^2, by definition
+PAPER_K, PAPER_C = 3065.0, 700.0  # the paper's printed spring rate (N/m) and rebound damping (N s/m)
+
+
+def _tool(name):
+    path = shutil.which(name)
+    if path is None:
+        pytest.fail(f"{name} not found: install Debian's poppler-utils (apt-get install poppler-utils)")
+    return path
+
+
+def _run(*args):
+    return subprocess.run(args, check=True, capture_output=True, text=True).stdout
+
+
+def squash(text):
+    """Text without spaces, hyphens and soft breaks: pdftotext joins and splits lines its own way."""
+    return re.sub(r"[\s\-\u00ad\u2010\u2011]+", "", text)
+
+
+@pytest.fixture(scope="module")
+def pdf_text():
+    if not PDF.exists():
+        pytest.fail(f"no {PDF.relative_to(ROOT)}: build it first (make pdf)")
+    return _run(_tool("pdftotext"), "-enc", "UTF-8", str(PDF), "-")
+
+
+class _Page(html.parser.HTMLParser):
+    """The article of an HTML page: its text (without code inputs), images, captions, equation numbers."""
+
+    def __init__(self):
+        super().__init__(convert_charrefs=True)
+        self.stack, self.images, self.captions, self.equations, self.h1 = [], [], [], [], []
+        self.pdf_links, self._caption, self._eqno, self._h1 = [], None, None, None
+        self.citations, self._citation = [], None
+
+    VOID = frozenset(("area", "base", "br", "col", "embed", "hr", "img", "input", "link", "meta", "source", "wbr"))
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        classes = (attrs.get("class") or "").split()
+        if tag in self.VOID:
+            if tag == "img" and self._inside("article"):
+                self.images.append(attrs["src"])
+            return
+        self.stack.append((tag, classes))
+        if tag == "a" and "btn-download-book-pdf-button" in classes:
+            self.pdf_links.append(attrs["href"])
+        if tag == "span" and "caption-number" in classes:
+            self._caption = ""
+        if tag == "span" and "eqno" in classes:
+            self._eqno = ""
+        if tag == "h1" and self._inside("article") and self._h1 is None and not self.h1:
+            self._h1 = ""
+        if tag == "div" and "citation" in classes:
+            self._citation = ""
+
+    def _inside(self, tag):
+        return any(t == tag for t, _ in self.stack)
+
+    def handle_startendtag(self, tag, attrs):
+        self.handle_starttag(tag, attrs)
+        if tag not in self.VOID:
+            self.handle_endtag(tag)
+
+    def handle_endtag(self, tag):
+        if not self._inside(tag):
+            return
+        while self.stack:
+            top, classes = self.stack.pop()
+            if top == "figcaption" and self._caption is not None:
+                self.captions.append(" ".join(self._caption.split()))
+                self._caption = None
+            if top == "span" and "eqno" in classes and self._eqno is not None:
+                self.equations.append(self._eqno.strip())
+                self._eqno = None
+            if top == "h1" and self._h1 is not None:
+                self.h1.append(" ".join(self._h1.split()))
+                self._h1 = None
+            if top == "div" and "citation" in classes and self._citation is not None:
+                self.citations.append(" ".join(self._citation.split()))
+                self._citation = None
+            if top == tag:
+                break
+
+    def handle_data(self, data):
+        if any("headerlink" in classes for _, classes in self.stack):
+            return  # the "#" of a permalink
+        if self._caption is not None:
+            self._caption += data
+        if self._eqno is not None:
+            self._eqno += data
+        if self._h1 is not None:
+            self._h1 += data
+        if self._citation is not None:
+            self._citation += data
+
+
+def page(docname):
+    parser = _Page()
+    parser.feed((HTML / f"{docname}.html").read_text())
+    return parser
+
+
+def toc():
+    """The book's pages in reading order, as (docname, depth): chapters 1, their sections 2."""
+    spec = yaml.safe_load((ROOT / "_toc.yml").read_text())
+    order = [(spec["root"], 0)]
+    for part in spec["parts"]:
+        for chapter in part["chapters"]:
+            order.append((chapter["file"], 1))
+            order.extend((section["file"], 2) for section in chapter.get("sections", []))
+    return order
+
+
+@pytest.fixture(scope="module")
+def pages():
+    if not (HTML / "book" / "index.html").exists():
+        pytest.fail("no HTML book: build it first (make pdf)")
+    return {docname: page(docname) for docname, _ in toc()}
+
+
+def test_the_pdf_is_built_and_copied_into_the_html_book():
+    assert PDF.exists(), "build it first: make pdf"
+    assert PDF.read_bytes()[:5] == b"%PDF-"
+    copy = HTML / "book.pdf"
+    assert copy.exists() and copy.read_bytes() == PDF.read_bytes(), "make pdf copies the PDF into _build/html"
+    info = _run(_tool("pdfinfo"), str(PDF))
+    assert int(re.search(r"Pages:\s+(\d+)", info).group(1)) >= 20
+
+
+def test_every_html_page_links_the_pdf(pages):
+    for docname, parsed in pages.items():
+        assert parsed.pdf_links, f"{docname}.html has no link to the PDF in its download menu"
+        for href in parsed.pdf_links:
+            target = posixpath.normpath(posixpath.join(posixpath.dirname(docname), href))
+            assert (HTML / target).resolve() == (HTML / "book.pdf").resolve(), f"{docname}: {href}"
+
+
+def _rgb_digest(image):
+    from PIL import Image
+
+    with Image.open(image) as im:
+        return hashlib.sha256(im.convert("RGB").tobytes()).hexdigest()
+
+
+def test_every_figure_of_the_html_book_is_in_the_pdf_pixel_for_pixel(pages, tmp_path):
+    html_images = []
+    for docname, parsed in pages.items():
+        for src in parsed.images:
+            html_images.append((docname, src, _rgb_digest(HTML / posixpath.dirname(docname) / src)))
+    assert len(html_images) >= 10, f"only {len(html_images)} images in the HTML book"
+    _run(_tool("pdfimages"), "-png", str(PDF), str(tmp_path / "image"))
+    in_pdf = collections.Counter(_rgb_digest(p) for p in tmp_path.glob("image-*.png"))
+    wanted = collections.Counter(digest for _, _, digest in html_images)
+    missing = [(d, s) for d, s, digest in html_images if in_pdf[digest] < wanted[digest]]
+    assert missing == [], f"figures of the HTML book missing from the PDF: {missing}"
+
+
+def test_figures_and_equations_are_numbered_as_in_the_html(pages, pdf_text):
+    captions = [c for parsed in pages.values() for c in parsed.captions]
+    equations = [e for parsed in pages.values() for e in parsed.equations]
+    assert captions and equations
+    numbers = [int(re.match(r"Fig\. (\d+)", c).group(1)) for c in captions]
+    assert numbers == list(range(1, len(numbers) + 1)), f"the HTML figure numbers: {numbers}"
+    text = squash(pdf_text)
+    position = 0
+    for caption in captions:
+        # the number and the first words of the caption (up to its first formula, which the HTML
+        # holds as TeX), in the order of the HTML book
+        words = caption.split("\\(")[0][:60]
+        found = text.find(squash(words), position)
+        assert found >= 0, f"not in the PDF after the previous figure: {words!r}"
+        position = found
+    pdf_equations = re.findall(r"^\((\d+)\)$", pdf_text, flags=re.M)
+    assert pdf_equations == [e.strip("()") for e in equations]
+
+
+def _fit_slope(x, y):
+    return np.polyfit(np.asarray(x, float), np.asarray(y, float), 1)[0]
+
+
+def test_the_key_numbers_are_stated(pdf_text):
+    """The abstract's numbers, computed again here from the bench files the book read."""
+    spring = pd.read_csv(os.environ.get("SUSPENSION_SPRING_CSV", ROOT / "data" / "spring_test.csv"))
+    damper = pd.read_csv(os.environ.get("SUSPENSION_DAMPER_CSV", ROOT / "data" / "damper_test.csv"))
+    k = _fit_slope(spring["displacement_m"], spring["force_N"])
+    rebound = damper[damper["stroke"] == "rebound"]
+    c = _fit_slope(rebound["velocity_m_per_s"], rebound["force_N"])
+    zeta = 0.25  # the paper's Figure 5
+    numbers = {
+        "fitted spring rate (N/m)": f"{k:.1f}",
+        "fitted rebound damping (N s/m)": f"{c:.1f}",
+        "zeta at 40 kg, paper's k and c": f"{PAPER_C / (2 * np.sqrt(40 * PAPER_K)):.5f}",
+        "static sag at 640 kg, paper's k (m)": f"{640 * STANDARD_GRAVITY / PAPER_K:.2f}",
+        "natural frequency at 640 kg (Hz)": f"{np.sqrt(PAPER_K / 640) / (2 * np.pi):.3f}",
+        "mass for zeta = 0.25, fitted (kg)": f"{c**2 / (4 * k * zeta**2):.1f}",
+    }
+    words = set(re.findall(r"\d+(?:\.\d+)?", pdf_text))
+    missing = {name: value for name, value in numbers.items() if value not in words}
+    assert missing == {}, f"numbers not stated in the PDF: {missing}"
+
+
+def test_no_raw_latex_or_dollar_signs(pdf_text):
+    raw = [
+        pdf_text[max(0, m.start() - 60) : m.end() + 20].replace("\n", " ")
+        for m in re.finditer(r"\$|\\[A-Za-z]+|\\[()\[\]{}]|\^\{|_\{", pdf_text)
+    ]
+    assert raw == [], f"raw LaTeX or $ in the PDF text: {raw[:6]}"
+
+
+def test_the_title_the_authors_and_the_abstract_open_the_pdf(pages):
+    first = _run(_tool("pdftotext"), "-enc", "UTF-8", "-f", "1", "-l", "1", str(PDF), "-")
+    config = yaml.safe_load((ROOT / "_config.yml").read_text())
+    (title,) = pages["book/index"].h1
+    assert squash(title) in squash(first.split("\n\n")[0]), "the book's title is not the first line of the PDF"
+    assert config["author"] in first
+    assert "Abstract" in first.splitlines()
+
+
+def test_chapters_and_sections_are_numbered_in_the_order_of_the_toc(pages, pdf_text):
+    lines = [" ".join(line.split()) for line in pdf_text.splitlines()]
+    chapter = 0
+    for docname, depth in toc()[1:]:
+        (title,) = pages[docname].h1
+        if docname == "book/references":
+            assert title in lines, "the bibliography has no heading"
+            continue
+        if depth == 1:
+            chapter += 1
+            assert f"{chapter} {title}" in lines, f"no heading {chapter} {title!r} in the PDF"
+        else:  # a section of the chapter, after the sections of the chapter's own page
+            heading = re.compile(rf"{chapter}\.\d+ {re.escape(title)}")
+            assert any(heading.fullmatch(line) for line in lines), f"no heading {chapter}.n {title!r} in the PDF"
+
+
+def test_the_bibliography_is_that_of_the_html_book(pages, pdf_text):
+    entries = pages["book/references"].citations
+    assert len(entries) >= 5
+    references = squash(pdf_text[pdf_text.rindex("References") :])
+    for entry in entries:
+        entry = re.sub(r"^\[\d+\]\s*", "", entry)
+        assert squash(entry[:80]) in references, f"not in the PDF's bibliography: {entry[:80]!r}"
+    bib = (ROOT / "book" / "references.bib").read_text()
+    title = re.search(r"@article\{rusianto2023,.*?title\s*=\s*\{(.+?)\},", bib, flags=re.S).group(1)
+    assert squash(title.replace("{", "").replace("}", "")).lower() in references.lower()
+
+
+def test_the_code_of_the_notebooks_is_hidden(pdf_text):
+    import nbformat
+
+    text = squash(pdf_text)
+    shown = []
+    for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        for cell in nbformat.read(path, as_version=4).cells:
+            if cell.cell_type != "code":
+                continue
+            for line in cell.source.splitlines():
+                line = line.strip()
+                if len(line) >= 30 and not line.startswith("#") and squash(line) in text:
+                    shown.append(f"{path.name}: {line}")
+    assert shown == [], f"code inputs printed in the PDF: {shown[:5]}"
+
+
+def _make_recipe(target):
+    """The commands of a Makefile target, with the Makefile's variables for this folder."""
+    makefile = (ROOT / "Makefile").read_text()
+    recipe = re.search(rf"^{target}:.*\n((?:\t.*\n)+)", makefile, flags=re.M)
+    assert recipe, f"the Makefile has no {target} target"
+    return [line.strip().lstrip("@") for line in recipe.group(1).splitlines()]
+
+
+def test_the_single_page_build_executes_no_notebook():
+    """The PDF reuses make book's executed notebooks: a second single-page build reads no page."""
+    (command,) = [line for line in _make_recipe("pdf") if "jupyter-book build" in line]
+    assert "--builder singlehtml" in command
+    args = command.replace("$(BIN)/jupyter-book", str(JB)).replace("$(OUT)", ".").split()
+    done = subprocess.run(args, cwd=ROOT, capture_output=True, text=True)
+    assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+    assert "0 added, 0 changed, 0 removed" in done.stdout
+    assert "Executing notebook" not in done.stdout + done.stderr
+
+
+# The printer's guards and the hook for interactive content, on small pages.
+
+CSS = ROOT / "book" / "_ext" / "pdf_static" / "pdf_book.css"
+
+
+def _print(tmp_path, body, name="page"):
+    page = tmp_path / f"{name}.html"
+    page.write_text(
+        f'<!DOCTYPE html><html><head><meta charset="utf-8"><title>t</title>'
+        f'<link rel="stylesheet" href="{CSS.as_uri()}"></head><body>{body}</body></html>'
+    )
+    out = tmp_path / f"{name}.pdf"
+    pdf_print.print_pdf(page, out)
+    return _run(_tool("pdftotext"), str(out), "-")
+
+
+@pytest.mark.browser
+def test_the_printer_refuses_interactive_content_and_prints_it_hidden(tmp_path):
+    slider = '<p>Before the explorer.</p><input type="range" id="mass">'
+    with pytest.raises(pdf_print.PrintError, match=r"interactive content.*input#mass.*pdf-hide"):
+        _print(tmp_path, slider)
+    with pytest.raises(pdf_print.PrintError, match=r"iframe"):
+        _print(tmp_path, '<iframe src="about:blank"></iframe>')
+    text = _print(tmp_path, f'<div class="pdf-hide">{slider}</div><p>A static figure instead.</p>')
+    assert "A static figure instead." in text and "Before the explorer" not in text
+    text = _print(tmp_path, f'<div class="cell tag_pdf-hide">{slider}</div><p>After.</p>')
+    assert "After." in text and "Before the explorer" not in text
+
+
+@pytest.mark.browser
+def test_the_printer_refuses_a_missing_image_and_untypeset_maths(tmp_path):
+    with pytest.raises(pdf_print.PrintError, match="images that did not load"):
+        _print(tmp_path, '<img src="no-such-figure.png">')
+    with pytest.raises(pdf_print.PrintError, match="raw TeX"):
+        _print(tmp_path, '<span class="math">\\(m \\ddot x\\)</span>')
+    assert "fine" in _print(tmp_path, "<p>fine</p>")
+
+
+def test_the_single_page_build_keeps_only_pdf_blocks_and_links_its_images(tmp_path):
+    """A small book whose root is in a folder (like book/index): the html and singlehtml builds."""
+    book = tmp_path / "small"
+    (book / "pages").mkdir(parents=True)
+    shutil.copy(HTML / "_images" / next(p.name for p in (HTML / "_images").glob("*.png")), book / "pages" / "f.png")
+    (book / "_config.yml").write_text(
+        "title: Small\nauthor: A. Author\nexecute:\n  execute_notebooks: 'off'\n"
+        f"sphinx:\n  local_extensions:\n    pdf_book: {ROOT / 'book' / '_ext'}\n"
+    )
+    (book / "_toc.yml").write_text(
+        "format: jb-book\nroot: pages/index\nparts:\n  - caption: First part\n    chapters:\n      - file: pages/one\n"
+    )
+    (book / "pages" / "index.md").write_text("# Small\n\nSubtitle.\n\n## Abstract\n\nShort.\n")
+    (book / "pages" / "one.md").write_text(
+        "# One\n\n```{figure} f.png\nA figure.\n```\n\n"
+        "```{only} not pdf\nINTERACTIVE-ONLY\n```\n\n```{only} pdf\nSTATIC-FALLBACK\n```\n"
+    )
+    for builder in ("html", "singlehtml"):
+        done = subprocess.run([JB, "build", book, "--builder", builder, "-W", "-n"], capture_output=True, text=True)
+        assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+    one = (book / "_build" / "html" / "pages" / "one.html").read_text()
+    assert "INTERACTIVE-ONLY" in one and "STATIC-FALLBACK" not in one
+    assert 'href="../book.pdf"' in one
+    single = (book / "_build" / "singlehtml" / "book.html").read_text()
+    assert "STATIC-FALLBACK" in single and "INTERACTIVE-ONLY" not in single
+    assert "A. Author" in single and "First part" in single
+    # what a browser loads: images, scripts, style sheets
+    sources = re.findall(r'<(?:img|script)[^>]+src="([^"#?]+)', single)
+    sources += re.findall(r'<link[^>]+rel="stylesheet"[^>]+href="([^"#?]+)', single)
+    sources += re.findall(r'<link[^>]+href="([^"#?]+)"[^>]+rel="stylesheet"', single)
+    local = [s for s in sources if not s.startswith(("http:", "https:", "data:"))]
+    assert any(s.endswith(".png") for s in local) and "_static/pdf_book.css" in local
+    missing = [s for s in local if not (book / "_build" / "singlehtml" / s).exists()]
+    assert missing == [], f"files the single page links that are not in the build: {missing}"

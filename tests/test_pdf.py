@@ -189,6 +189,8 @@ def test_every_figure_of_the_html_book_is_in_the_pdf_pixel_for_pixel(pages, tmp_
     wanted = collections.Counter(digest for _, _, digest in html_images)
     missing = [(d, s) for d, s, digest in html_images if in_pdf[digest] < wanted[digest]]
     assert missing == [], f"figures of the HTML book missing from the PDF: {missing}"
+    # and nothing else printed as a raster image (a shadow, a screenshot of a widget)
+    assert sum(in_pdf.values()) == len(html_images), f"{sum(in_pdf.values())} images in the PDF"
 
 
 def test_figures_and_equations_are_numbered_as_in_the_html(pages, pdf_text):
@@ -320,37 +322,51 @@ def test_the_single_page_build_executes_no_notebook():
 CSS = ROOT / "book" / "_ext" / "pdf_static" / "pdf_book.css"
 
 
-def _print(tmp_path, body, name="page"):
+@pytest.fixture(scope="module")
+def browser():
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        instance = pdf_print.launch(p)
+        yield instance
+        instance.close()
+
+
+def _print(browser, tmp_path, body, name="page"):
     page = tmp_path / f"{name}.html"
     page.write_text(
         f'<!DOCTYPE html><html><head><meta charset="utf-8"><title>t</title>'
         f'<link rel="stylesheet" href="{CSS.as_uri()}"></head><body>{body}</body></html>'
     )
     out = tmp_path / f"{name}.pdf"
-    pdf_print.print_pdf(page, out)
+    pdf_print.print_pdf(page, out, browser)
     return _run(_tool("pdftotext"), str(out), "-")
 
 
 @pytest.mark.browser
-def test_the_printer_refuses_interactive_content_and_prints_it_hidden(tmp_path):
+def test_the_printer_refuses_interactive_content_and_prints_it_hidden(browser, tmp_path):
     slider = '<p>Before the explorer.</p><input type="range" id="mass">'
     with pytest.raises(pdf_print.PrintError, match=r"interactive content.*input#mass.*pdf-hide"):
-        _print(tmp_path, slider)
+        _print(browser, tmp_path, slider)
     with pytest.raises(pdf_print.PrintError, match=r"iframe"):
-        _print(tmp_path, '<iframe src="about:blank"></iframe>')
-    text = _print(tmp_path, f'<div class="pdf-hide">{slider}</div><p>A static figure instead.</p>')
+        _print(browser, tmp_path, '<iframe src="about:blank"></iframe>')
+    bokeh = '<div data-root-id="p1001" style="display: contents;"><div>a plot</div></div>'  # as Bokeh 3 embeds
+    with pytest.raises(pdf_print.PrintError, match=r"div\[data-root-id\]"):
+        _print(browser, tmp_path, bokeh)
+    assert "a plot" not in _print(browser, tmp_path, f'<div class="pdf-hide">{bokeh}</div>')
+    text = _print(browser, tmp_path, f'<div class="pdf-hide">{slider}</div><p>A static figure instead.</p>')
     assert "A static figure instead." in text and "Before the explorer" not in text
-    text = _print(tmp_path, f'<div class="cell tag_pdf-hide">{slider}</div><p>After.</p>')
+    text = _print(browser, tmp_path, f'<div class="cell tag_pdf-hide">{slider}</div><p>After.</p>')
     assert "After." in text and "Before the explorer" not in text
 
 
 @pytest.mark.browser
-def test_the_printer_refuses_a_missing_image_and_untypeset_maths(tmp_path):
+def test_the_printer_refuses_a_missing_image_and_untypeset_maths(browser, tmp_path):
     with pytest.raises(pdf_print.PrintError, match="images that did not load"):
-        _print(tmp_path, '<img src="no-such-figure.png">')
+        _print(browser, tmp_path, '<img src="no-such-figure.png">')
     with pytest.raises(pdf_print.PrintError, match="raw TeX"):
-        _print(tmp_path, '<span class="math">\\(m \\ddot x\\)</span>')
-    assert "fine" in _print(tmp_path, "<p>fine</p>")
+        _print(browser, tmp_path, '<span class="math">\\(m \\ddot x\\)</span>')
+    assert "fine" in _print(browser, tmp_path, "<p>fine</p>")
 
 
 def test_the_single_page_build_keeps_only_pdf_blocks_and_links_its_images(tmp_path):

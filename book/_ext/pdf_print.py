@@ -38,8 +38,11 @@ STATE = """
 async (interactive) => {
   if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
   await document.fonts.ready;
-  const shown = el => el.getClientRects().length > 0 && getComputedStyle(el).visibility !== 'hidden';
+  // an element is shown if it has a box, or its children do (Bokeh roots are display: contents)
+  const shown = el => getComputedStyle(el).visibility !== 'hidden' &&
+      (el.getClientRects().length > 0 || [...el.children].some(shown));
   const describe = el => el.tagName.toLowerCase() + (el.id ? '#' + el.id : '') +
+      (el.hasAttribute('data-root-id') ? '[data-root-id]' : '') +
       (el.className && typeof el.className === 'string' ? '.' + el.className.trim().split(/\\s+/).join('.') : '');
   const math = [...document.querySelectorAll('.math')];
   const text = document.body.innerText;
@@ -88,9 +91,25 @@ def problems(state):
     return found
 
 
-def print_pdf(page_path, pdf_path):
-    """Print the HTML file ``page_path`` to ``pdf_path``; returns the page state."""
-    from playwright.sync_api import sync_playwright
+def launch(playwright):
+    """Debian's Chromium, headless and offline."""
+    return playwright.chromium.launch(executable_path=chromium(), args=FLAGS)
+
+
+def print_pdf(page_path, pdf_path, browser=None):
+    """Print the HTML file ``page_path`` to ``pdf_path``; returns the page state.
+
+    ``browser``: a playwright Chromium to print with (one is launched, and closed, without it).
+    """
+    if browser is None:
+        from playwright.sync_api import sync_playwright
+
+        with sync_playwright() as p:
+            browser = launch(p)
+            try:
+                return print_pdf(page_path, pdf_path, browser)
+            finally:
+                browser.close()
 
     page_path, pdf_path = pathlib.Path(page_path).resolve(), pathlib.Path(pdf_path)
     if not page_path.exists():
@@ -105,43 +124,41 @@ def print_pdf(page_path, pdf_path):
             outside.append(url)
             request_route.abort()
 
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=chromium(), args=FLAGS)
-        try:
-            context = browser.new_context(service_workers="block")
-            context.route("**/*", route)
-            page = context.new_page()
-            page.on("pageerror", lambda err: errors.append(str(err)))
-            page.on("requestfailed", lambda req: failed.append(req.url) if req.url.startswith("file://") else None)
-            page.emulate_media(media="print")
-            page.goto(page_path.as_uri(), wait_until="load")
-            page.wait_for_load_state("networkidle")
-            state = page.evaluate(STATE, INTERACTIVE)
-            found = problems(state)
-            if outside:
-                found.append(f"requests outside file:// (refused): {outside[:5]}")
-            if failed:
-                found.append(f"files that failed to load: {failed[:5]}")
-            if errors:
-                found.append(f"page errors: {errors[:5]}")
-            if found:
-                raise PrintError(f"{page_path}: " + "; ".join(found))
-            pdf_path.parent.mkdir(parents=True, exist_ok=True)
-            partial = pdf_path.with_suffix(".partial.pdf")
-            page.pdf(
-                path=partial,
-                format="A4",
-                margin={"top": "18mm", "bottom": "18mm", "left": "20mm", "right": "20mm"},
-                print_background=True,
-                display_header_footer=True,
-                header_template="<span></span>",
-                footer_template=FOOTER,
-                outline=True,
-                tagged=True,
-            )
-            partial.replace(pdf_path)  # a killed run leaves no half-written book.pdf
-        finally:
-            browser.close()
+    context = browser.new_context(service_workers="block")
+    try:
+        context.route("**/*", route)
+        page = context.new_page()
+        page.on("pageerror", lambda err: errors.append(str(err)))
+        page.on("requestfailed", lambda req: failed.append(req.url) if req.url.startswith("file://") else None)
+        page.emulate_media(media="print")
+        page.goto(page_path.as_uri(), wait_until="load")
+        page.wait_for_load_state("networkidle")
+        state = page.evaluate(STATE, INTERACTIVE)
+        found = problems(state)
+        if outside:
+            found.append(f"requests outside file:// (refused): {outside[:5]}")
+        if failed:
+            found.append(f"files that failed to load: {failed[:5]}")
+        if errors:
+            found.append(f"page errors: {errors[:5]}")
+        if found:
+            raise PrintError(f"{page_path}: " + "; ".join(found))
+        pdf_path.parent.mkdir(parents=True, exist_ok=True)
+        partial = pdf_path.with_suffix(".partial.pdf")
+        page.pdf(
+            path=partial,
+            format="A4",
+            margin={"top": "18mm", "bottom": "18mm", "left": "20mm", "right": "20mm"},
+            print_background=True,
+            display_header_footer=True,
+            header_template="<span></span>",
+            footer_template=FOOTER,
+            outline=True,
+            tagged=True,
+        )
+        partial.replace(pdf_path)  # a killed run leaves no half-written book.pdf
+    finally:
+        context.close()
     return state
 
 

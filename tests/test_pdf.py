@@ -308,6 +308,8 @@ def _make_recipe(target):
 
 def test_the_single_page_build_executes_no_notebook():
     """The PDF reuses make book's executed notebooks: a second single-page build reads no page."""
+    if not (BUILD / ".doctrees" / "environment.pickle").exists():
+        pytest.fail("no build environment: build the book first (make pdf)")
     (command,) = [line for line in _make_recipe("pdf") if "jupyter-book build" in line]
     assert "--builder singlehtml" in command
     args = command.replace("$(BIN)/jupyter-book", str(JB)).replace("$(OUT)", ".").split()

@@ -32,6 +32,7 @@ sphinx:
   local_extensions:
     book_build: book/_ext      # re-execute what changed inputs feed; this project's code; no CDN thebe
     figures: book/_ext         # alt text of every figure: the first sentence of its caption
+    pdf_book: book/_ext        # make pdf: the book on one page, printed by Chromium (book/_ext/pdf_book.py)
   config:
     bibtex_reference_style: author_year   # citations in the text: "Rusianto (2023)"
     bibtex_default_style: authoryear      # the list: "Rusianto 2023", sorted by author (book/_ext/citations.py)

@@ -92,6 +92,24 @@ def set_alt_text(app, doctree, docname):
             image["alt"] = alt
 
 
+def copy_pasted_images(app, exception):
+    """Copy the images that a page pastes from a notebook ({glue} with :doc:, the home page's
+    thumbnails). Sphinx links them to ``_images/`` but copies only the images of the pages it
+    collected them from, and a notebook page that shows the SVG of a figure leaves out its PNG."""
+    import pathlib
+    import shutil
+
+    if exception is not None or not hasattr(app.builder, "imagedir"):
+        return
+    target = pathlib.Path(app.outdir) / app.builder.imagedir
+    for src, (_, name) in app.env.images.items():
+        source, dest = pathlib.Path(app.srcdir) / src, target / name
+        if source.is_file() and not dest.exists():
+            dest.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(source, dest)
+
+
 def setup(app):
     app.connect("doctree-resolved", set_alt_text)
+    app.connect("build-finished", copy_pasted_images)
     return {"version": "1", "parallel_read_safe": True, "parallel_write_safe": True}

@@ -24,6 +24,7 @@ parts:
           - file: notebooks/forced_response
           - file: notebooks/quarter_car
           - file: notebooks/ride_comfort
+          - file: notebooks/explorer
   - caption: Reproduction report
     chapters:
       - file: notebooks/claims

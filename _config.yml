@@ -31,6 +31,7 @@ sphinx:
     - sphinx-mathjax-offline   # MathJax served from the build, no CDN
   local_extensions:
     book_build: book/_ext      # re-execute what changed inputs feed; this project's code; no CDN thebe
+    archive: book/_ext         # the runnable project as a zip in the build, linked from every page
   config:
     bibtex_reference_style: author_year   # citations in the text: "Rusianto (2023)"
     bibtex_default_style: plain           # the list: numbered, sorted by author

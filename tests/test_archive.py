@@ -158,3 +158,35 @@ def test_the_built_book_offers_the_archive():
     for page in sorted((HTML / "notebooks").glob("*.html")):
         html = page.read_text()
         assert f'href="../{archive.FILENAME}"' in html and "btn-download-archive-button" in html, page.name
+
+
+class _Builder:
+    def __init__(self, name, format):
+        self.name, self.format = name, format
+
+
+class _App:
+    def __init__(self, name, format):
+        self.builder = _Builder(name, format)
+
+
+@pytest.mark.parametrize(
+    ("builder", "docname", "expected"),
+    [
+        (("html", "html"), "book/index", f"../{archive.FILENAME}"),
+        (("html", "html"), "index", archive.FILENAME),
+        (("singlehtml", "html"), "book/index", archive.FILENAME),  # one page, at the root
+        (("latex", "latex"), "book/index", None),  # a PDF names the archive, it cannot link it
+    ],
+)
+def test_the_role_links_the_archive_from_where_the_page_is(builder, docname, expected):
+    from docutils import nodes
+
+    doctree = nodes.paragraph()
+    doctree += archive.archive_role("archive", "", "the archive", 1, None)[0][0]
+    archive._resolve_links(_App(*builder), doctree, docname)
+    links = list(doctree.findall(nodes.reference))
+    if expected is None:
+        assert links == [] and doctree.astext() == "the archive (in the HTML book)"
+    else:
+        assert [link["refuri"] for link in links] == [expected] and doctree.astext() == "the archive"

@@ -68,6 +68,7 @@ def test_holds_the_project_and_nothing_built(made):
     for part in (".venv/", "_build/", "__pycache__/", ".git/", ".pytest_cache/", ".egg-info/"):
         assert not any(part in f"/{name}" for name in inside), part
     assert made.stat().st_size < LIMIT, f"{made.stat().st_size / 1e6:.2f} MB"
+    assert made.stat().st_mode & 0o777 == 0o644  # readable by whoever serves the book
 
 
 def test_holds_no_path_of_this_machine(made):

@@ -145,6 +145,7 @@ def write(root, target):
                 info.create_system = 3  # Unix, so that unzip applies the permissions
                 info.compress_type = zipfile.ZIP_DEFLATED
                 archive.writestr(info, path.read_bytes(), compress_type=zipfile.ZIP_DEFLATED, compresslevel=9)
+        os.chmod(tmp, 0o644)  # mkstemp makes it private; a web server must be able to read it
         os.replace(tmp, target)
     finally:
         if os.path.exists(tmp):

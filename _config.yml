@@ -33,6 +33,7 @@ sphinx:
     book_build: book/_ext      # re-execute what changed inputs feed; this project's code; no CDN thebe
     figures: book/_ext         # alt text of every figure: the first sentence of its caption
     pdf_book: book/_ext        # make pdf: the book on one page, printed by Chromium (book/_ext/pdf_book.py)
+    archive: book/_ext         # the runnable project as a zip in the build, linked from every page
   config:
     bibtex_reference_style: author_year   # citations in the text: "Rusianto (2023)"
     bibtex_default_style: authoryear      # the list: "Rusianto 2023", sorted by author (book/_ext/citations.py)

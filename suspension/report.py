@@ -299,8 +299,9 @@ class Table:
             for row in self.rows
         )
         return (
-            # a minimum width per column: on a phone a wide table scrolls in its box, unsquashed
+            # a minimum width per column, at most the width of the text column at 1280 px: on a
+            # phone a wide table scrolls in its box rather than squash its columns
             '<div class="pst-scrollable-table-container">'
-            f'<table class="table" style="min-width: {7 * len(self.columns)}em">'
+            f'<table class="table" style="min-width: {min(7 * len(self.columns), 40)}em">'
             f"<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table></div>"
         )

@@ -27,11 +27,20 @@ bibtex_bibfiles:
   - book/references.bib
 
 sphinx:
+  recursive_update: true   # the config below is merged into Jupyter Book's, not substituted for it
   extra_extensions:
     - sphinx-mathjax-offline   # MathJax served from the build, no CDN
   local_extensions:
     book_build: book/_ext      # re-execute what changed inputs feed; this project's code; no CDN thebe
   config:
+    html_theme_options:
+      # pydata-sphinx-theme 0.17 puts a search field in a top header bar unless this is given;
+      # sphinx-book-theme has no top bar (search and the sidebar buttons are in the article
+      # header), and the extra bar's hidden .primary-toggle/.secondary-toggle, first in the page,
+      # take the click handlers from the visible buttons.
+      navbar_persistent: []
+    html_sidebars:   # the search page is its own search field: none in its sidebar
+      search: [navbar-logo.html, icon-links.html, sbt-sidebar-nav.html]
     bibtex_reference_style: author_year   # citations in the text: "Rusianto (2023)"
     bibtex_default_style: plain           # the list: numbered, sorted by author
     html_context:

@@ -41,6 +41,8 @@ sphinx:
       navbar_persistent: []
     html_sidebars:   # the search page is its own search field: none in its sidebar
       search: [navbar-logo.html, icon-links.html, sbt-sidebar-nav.html]
+    html_static_path: [book/_static]
+    html_css_files: [layout.css]   # book/_static/layout.css: what the theme has no option for
     bibtex_reference_style: author_year   # citations in the text: "Rusianto (2023)"
     bibtex_default_style: plain           # the list: numbered, sorted by author
     html_context:

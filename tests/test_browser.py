@@ -1,11 +1,20 @@
-"""The built book in a real browser, offline: math typeset, images loaded, no errors, no requests out.
+"""The built book in a real browser, offline: it renders, it can be navigated, and it fits the screen.
 
 Needs the book built first (`make test` does it) and Debian's chromium (`.ci/run` installs it).
 Every page of ``_build/html`` is opened from disk in headless Chromium with every request that is
-not a ``file://`` URL blocked and recorded. A screenshot of each page is saved under
+not a ``file://`` URL blocked and recorded, and checked for:
+
+- rendering: math typeset, images loaded, no console or page errors, no request out;
+- navigation: one header bar, one search entry point, and at phone width (400 px) the menu and
+  contents buttons open their panels on screen;
+- width: at 400 px no page scrolls sideways (a wide table scrolls inside its own box); at 1280 px
+  no line of code or printed output is cut off, folded code cells opened.
+
+Screenshots of every page at 400 px and 1280 px, in the light and the dark theme, are saved under
 ``_build/screenshots/`` for a person to look at.
 """
 
+import contextlib
 import os
 import pathlib
 import shutil
@@ -22,6 +31,27 @@ PAGES = (
     if HTML.exists()
     else []
 )
+IDS = [str(p.relative_to(HTML)) for p in PAGES]
+PHONE, DESKTOP = 400, 1280
+
+# Lines of code wider than the text column at 1280 px that this test lets pass: where each is, and
+# why. The notebook ones are in folded figure and table cells whose code is being rewritten for the
+# finished tables and figures (issue 12, items 4 and 6); the data/README.md ones are in the
+# developer notes that the data page includes as they are, until it is written for readers (item
+# 8). Those rewrites wrap them, and then they leave this list (a line that is gone fails
+# test_allowed_long_lines_are_where_they_are_said_to_be). A new long line anywhere else fails.
+FIGURE, TABLE, README = "folded figure cell", "folded table cell", "data/README.md"
+ALLOWED_LONG_LINES = {
+    '"One damping coefficient, the rebound one (no compression stroke in the file)",': FIGURE,
+    '"Free response: fitted k and c (solid), the paper\'s printed k and c (dotted)",': FIGURE,
+    'label=rf"{paper.FIG5_MASS:g} kg, the paper\'s k and c ($\\zeta$ = {zeta_paper_640:.4f})",': FIGURE,
+    "# the paper's printed values, for comparison: its 640 kg, its k and c and its 300 N test": TABLE,
+    '"accel. gain at 5 Hz ((m/s^2)/m)": f"{float(forced.acceleration_gain(5.0, m, c, k)):.1f}",': TABLE,
+    '"a_w one mass (m/s^2)": f"{comfort.weighted_rms(m, c, k, road, SPEED):.3f}",': TABLE,
+    '"a_wf one mass (m/s^2)": f"{comfort.weighted_rms(m, c, k, road, SPEED, weighting=\'f\'):.4f}",': TABLE,
+    ".venv/bin/python data/generate.py            # refuses to overwrite the committed files": README,
+    ".venv/bin/python data/generate.py --force    # overwrites; then update the hashes in datapackage.json": README,
+}
 
 pytestmark = pytest.mark.browser
 
@@ -48,14 +78,94 @@ async () => {
   return {
     mathjax: Boolean(window.MathJax && MathJax.version), math: math.length, raw: raw, broken: images,
     images: document.images.length, leftover: (text.match(/\\\\\\(|\\\\\\[|\\$\\$/g) || []).length,
+    theme: document.documentElement.dataset.theme,
   };
 }
 """
 
+# Shared by the scripts below: is an element drawn (not hidden, not in a closed dialog)?
+SHOWN = """
+const shown = el => {
+  if (!el || el.closest('dialog:not([open])')) return false;
+  const r = el.getBoundingClientRect(), s = getComputedStyle(el);
+  return r.width > 0 && r.height > 0 && s.visibility !== 'hidden' && s.display !== 'none';
+};
+"""
 
-def test_the_book_is_built():
-    assert (HTML / "index.html").exists(), "build the book first: make book"
-    assert len(PAGES) >= 10
+# The header bars drawn and the search entry points a reader can see.
+CHROME = (
+    "() => {"
+    + SHOWN
+    + """
+  const search = [...document.querySelectorAll(
+    '.search-button-field, .search-button, form.bd-search, #searchbox, form[action$="search.html"]')]
+    .filter(shown).map(el => el.className || el.tagName);
+  const bars = [...document.querySelectorAll('#pst-header, .bd-header-article')]
+    .filter(el => shown(el) && el.getBoundingClientRect().height > 1)
+    .map(el => el.id === 'pst-header' ? 'top bar' : 'article header');
+  return {search, bars};
+}
+"""
+)
+
+# A panel is open when it is drawn inside the viewport, wide enough to read, and its links are
+# on screen.
+PANEL = (
+    "(selector) => {"
+    + SHOWN
+    + """
+  const panel = document.querySelector(selector);
+  if (!shown(panel)) return {open: false, why: 'not drawn'};
+  const r = panel.getBoundingClientRect();
+  const links = [...panel.querySelectorAll('a')].filter(shown);
+  const onScreen = links.filter(a => {
+    const q = a.getBoundingClientRect();
+    return q.left >= 0 && q.right <= window.innerWidth + 1 && q.top >= 0 && q.top < window.innerHeight;
+  });
+  return {
+    open: r.left >= -1 && r.right <= window.innerWidth + 1 && r.width >= 200 && onScreen.length > 0,
+    why: `panel at ${Math.round(r.left)}..${Math.round(r.right)} px, ${onScreen.length} links on screen`,
+  };
+}
+"""
+)
+
+# What sticks out to the right of the viewport without a scrolling box around it.
+SIDEWAYS = """
+() => {
+  const vw = document.documentElement.clientWidth, out = [];
+  for (const el of document.querySelectorAll('body *')) {
+    const r = el.getBoundingClientRect();
+    if (r.width === 0 || r.right <= vw + 1) continue;
+    let p = el.parentElement, boxed = false;
+    for (; p && p !== document.body; p = p.parentElement) {
+      if (['auto', 'scroll', 'hidden', 'clip'].includes(getComputedStyle(p).overflowX)) { boxed = true; break; }
+    }
+    if (!boxed) out.push(`${el.tagName.toLowerCase()}.${el.className} to ${Math.round(r.right)} px`);
+  }
+  return {width: document.documentElement.scrollWidth, viewport: vw, out: out.slice(0, 5)};
+}
+"""
+
+# Every block of code or printed output, folded cells opened: is any line wider than its box?
+CUT_OFF = """
+() => {
+  document.querySelectorAll('details').forEach(d => { d.open = true; });
+  const out = [];
+  for (const pre of document.querySelectorAll('.bd-article pre')) {
+    if (pre.scrollWidth <= pre.clientWidth) continue;
+    const s = getComputedStyle(pre);
+    const probe = document.createElement('span');
+    probe.textContent = 'x'.repeat(100);
+    pre.appendChild(probe);
+    const char = probe.getBoundingClientRect().width / 100;
+    probe.remove();
+    const room = (pre.clientWidth - parseFloat(s.paddingLeft) - parseFloat(s.paddingRight)) / char;
+    out.push({fits: Math.floor(room), text: pre.textContent, where: pre.closest('.cell_output') ? 'output' : 'code'});
+  }
+  return out;
+}
+"""
 
 
 @pytest.fixture(scope="module")
@@ -70,41 +180,182 @@ def browser():
         instance.close()
 
 
-@pytest.mark.parametrize("page_path", PAGES, ids=[str(p.relative_to(HTML)) for p in PAGES])
-def test_page_renders_offline(browser, page_path):
-    context = browser.new_context(viewport={"width": 1280, "height": 900}, service_workers="block")
-    outside, console_errors, page_errors, failed = [], [], [], []
+@pytest.fixture(scope="module")
+def shots():
+    """_build/screenshots, emptied: the screenshots there are this run's, of pages that exist."""
+    shutil.rmtree(SHOTS, ignore_errors=True)
+    SHOTS.mkdir(parents=True)
+    return SHOTS
+
+
+@contextlib.contextmanager
+def opened(browser, page_path, width, mode="light"):
+    """The page at a viewport width in a colour mode; yields (page, problems seen while loading)."""
+    context = browser.new_context(viewport={"width": width, "height": 900}, service_workers="block")
+    problems = {"outside": [], "console": [], "page": [], "failed": []}
 
     def route(request_route):
         url = request_route.request.url
         if url.startswith(("file://", "data:", "blob:", "about:")):
             request_route.continue_()
         else:
-            outside.append(url)
+            problems["outside"].append(url)
             request_route.abort()
 
     context.route("**/*", route)
+    # the reader's choice of the theme's colour mode, as its switch stores it
+    context.add_init_script(f"localStorage.setItem('mode', '{mode}'); localStorage.setItem('theme', '{mode}');")
     page = context.new_page()
-    page.on("console", lambda msg: console_errors.append(msg.text) if msg.type == "error" else None)
-    page.on("pageerror", lambda err: page_errors.append(str(err)))
-    page.on("requestfailed", lambda req: failed.append(req.url) if req.url.startswith("file://") else None)
+    page.on("console", lambda msg: problems["console"].append(msg.text) if msg.type == "error" else None)
+    page.on("pageerror", lambda err: problems["page"].append(str(err)))
+    page.on("requestfailed", lambda req: problems["failed"].append(req.url) if req.url.startswith("file://") else None)
     page.goto(page_path.as_uri(), wait_until="load")
-    page.wait_for_load_state("networkidle")  # index.html redirects to book/index.html: wait for it
-    state = page.evaluate(WAIT_FOR_MATHJAX)
-    SHOTS.mkdir(parents=True, exist_ok=True)
-    name = str(page_path.relative_to(HTML)).replace("/", "_").removesuffix(".html")
-    page.screenshot(path=SHOTS / f"{name}.png", full_page=True)
-    context.close()
+    if page_path == HTML / "index.html":  # it redirects to book/index.html: wait for that page
+        page.wait_for_url("**/book/index.html", wait_until="load")
+    try:
+        yield page, problems
+    finally:
+        context.close()
 
-    assert outside == [], f"requests outside file://: {outside}"
-    assert failed == [], f"files that failed to load: {failed}"
-    assert console_errors == [], f"console errors: {console_errors}"
-    assert page_errors == [], f"page errors: {page_errors}"
+
+def shot_name(page_path, width, mode):
+    return f"{str(page_path.relative_to(HTML)).replace('/', '_').removesuffix('.html')}-{width}-{mode}.png"
+
+
+def test_the_book_is_built():
+    assert (HTML / "index.html").exists(), "build the book first: make book"
+    assert len(PAGES) >= 10
+
+
+# Each page is opened five times: at 1280 px (rendering, then the code widths), at 400 px and at
+# 800 px in the light theme, at 400 and 1280 px in the dark one. Each test collects what is wrong
+# and reports it all at once.
+
+
+@pytest.mark.parametrize("page_path", PAGES, ids=IDS)
+def test_page_renders_offline(browser, shots, page_path):
+    with opened(browser, page_path, DESKTOP) as (page, problems):
+        state = page.evaluate(WAIT_FOR_MATHJAX)
+        page.screenshot(path=shots / shot_name(page_path, DESKTOP, "light"), full_page=True)
+
+    assert problems["outside"] == [], f"requests outside file://: {problems['outside']}"
+    assert problems["failed"] == [], f"files that failed to load: {problems['failed']}"
+    assert problems["console"] == [], f"console errors: {problems['console']}"
+    assert problems["page"] == [], f"page errors: {problems['page']}"
     assert state["broken"] == [], f"images that did not load: {state['broken']}"
     if state["math"]:
         assert state["mathjax"], "the page has math but MathJax did not load"
         assert state["raw"] == [], f"math left as raw TeX: {state['raw']}"
     assert state["leftover"] == 0, "TeX delimiters left in the page text"
+
+
+@pytest.mark.parametrize("width", [PHONE, DESKTOP])
+@pytest.mark.parametrize("page_path", PAGES, ids=IDS)
+def test_dark_theme(browser, shots, page_path, width):
+    """The page in the dark theme, for a person to look at: the theme is applied, nothing fails."""
+    with opened(browser, page_path, width, "dark") as (page, problems):
+        state = page.evaluate(WAIT_FOR_MATHJAX)
+        page.screenshot(path=shots / shot_name(page_path, width, "dark"), full_page=True)
+    assert state["theme"] == "dark"
+    assert problems["console"] == [] and problems["page"] == [], problems
+
+
+def header_and_search(page):
+    """What is wrong with the page's header: more than one bar, or not one search entry point."""
+    chrome = page.evaluate(CHROME)
+    wrong = []
+    if chrome["bars"] != ["article header"]:
+        wrong.append(f"header bars drawn: {chrome['bars']}")
+    if len(chrome["search"]) != 1:
+        wrong.append(f"{len(chrome['search'])} search entry points shown: {chrome['search']}")
+    return wrong
+
+
+def click_opens(page, button, panel):
+    """Click the visible `button`: what is wrong if `panel` does not open on screen, or stays open."""
+    buttons = [b for b in page.query_selector_all(button) if b.is_visible()]
+    if len(buttons) != 1:
+        return [f"{len(buttons)} visible {button} buttons"]
+    buttons[0].click()
+    page.wait_for_timeout(400)  # the dialog's opening transition
+    state = page.evaluate(PANEL, panel)
+    if not state["open"]:
+        return [f"{button} did not open {panel}: {state['why']}"]
+    page.keyboard.press("Escape")
+    page.wait_for_timeout(300)
+    return [f"{panel} did not close on Escape"] if page.evaluate(PANEL, panel)["open"] else []
+
+
+def panels(page):
+    """Below the desktop layout the sidebars are panels: their buttons open them, Escape closes them."""
+    wrong = click_opens(page, ".primary-toggle", "#pst-primary-sidebar-modal")
+    if page.query_selector(".bd-sidebar-secondary .page-toc"):  # a page with sections
+        wrong += click_opens(page, ".secondary-toggle", "#pst-secondary-sidebar-modal")
+    elif any(b.is_visible() for b in page.query_selector_all(".secondary-toggle")):
+        wrong.append("a contents button on a page without sections")
+    return wrong
+
+
+@pytest.mark.parametrize("page_path", PAGES, ids=IDS)
+def test_on_a_phone(browser, shots, page_path):
+    """At 400 px: nothing scrolls sideways, one header, one search, and the menu and contents open."""
+    with opened(browser, page_path, PHONE) as (page, _):
+        page.evaluate(WAIT_FOR_MATHJAX)
+        page.screenshot(path=shots / shot_name(page_path, PHONE, "light"), full_page=True)
+        wide = page.evaluate(SIDEWAYS)
+        wrong = [] if wide["width"] <= wide["viewport"] else [f"page {wide['width']} px wide: {wide['out']}"]
+        wrong += header_and_search(page) + panels(page)
+    assert wrong == [], "\n".join(wrong)
+
+
+@pytest.mark.parametrize("page_path", PAGES, ids=IDS)
+def test_on_a_tablet(browser, page_path):
+    """At 800 px, still without the sidebars: one header, one search, the menu and contents open."""
+    with opened(browser, page_path, 800) as (page, _):
+        wrong = header_and_search(page) + panels(page)
+    assert wrong == [], "\n".join(wrong)
+
+
+@pytest.mark.parametrize("page_path", PAGES, ids=IDS)
+def test_on_the_desktop(browser, page_path):
+    """At 1280 px: one header, one search, and no line of code or output cut off (folded cells opened)."""
+    with opened(browser, page_path, DESKTOP) as (page, _):
+        wrong = header_and_search(page)
+        blocks = page.evaluate(CUT_OFF)
+    wrong += [
+        f"{block['where']} cut off, {len(line)} > {block['fits']} characters: {line.strip()}"
+        for block in blocks
+        for line in block["text"].split("\n")
+        if len(line) > block["fits"] and line.strip() not in ALLOWED_LONG_LINES
+    ]
+    assert wrong == [], "\n".join(wrong)
+
+
+def test_menu_button_hides_and_shows_the_sidebar_on_the_desktop(browser):
+    with opened(browser, HTML / "notebooks" / "free_response.html", DESKTOP) as (page, _):
+        sidebar = "#pst-primary-sidebar"
+        assert page.evaluate(PANEL, sidebar)["open"], "the sidebar is not shown on the desktop"
+        assert page.evaluate(PANEL, ".bd-sidebar-secondary")["open"], "the contents are not shown"
+        page.locator(".primary-toggle").first.click()
+        page.wait_for_timeout(400)
+        assert not page.evaluate(PANEL, sidebar)["open"], "the menu button did not hide the sidebar"
+        page.locator(".primary-toggle").first.click()
+        page.wait_for_timeout(400)
+        assert page.evaluate(PANEL, sidebar)["open"], "the menu button did not show the sidebar again"
+
+
+def test_allowed_long_lines_are_where_they_are_said_to_be():
+    """The allowance covers folded notebook cells and the included README only, and no line that is gone."""
+    import nbformat
+
+    found = {README: [line.strip() for line in (ROOT / "data" / "README.md").read_text().split("\n")]}
+    found[FIGURE] = found[TABLE] = []
+    for path in (ROOT / "notebooks").glob("*.ipynb"):
+        for cell in nbformat.read(path, as_version=4).cells:
+            if cell.cell_type == "code" and "hide-input" in cell.metadata.get("tags", []):
+                found[FIGURE] += [line.strip() for line in cell.source.split("\n")]
+    elsewhere = [line for line, where in ALLOWED_LONG_LINES.items() if line not in found[where]]
+    assert elsewhere == [], f"allowed long lines not where the allowance says (or gone: remove them): {elsewhere}"
 
 
 def test_pages_with_math_and_figures_have_them(browser):

@@ -32,6 +32,8 @@ sphinx:
     - sphinx-mathjax-offline   # MathJax served from the build, no CDN
   local_extensions:
     book_build: book/_ext      # re-execute what changed inputs feed; this project's code; no CDN thebe
+    figures: book/_ext         # alt text of every figure: the first sentence of its caption
+    pdf_book: book/_ext        # make pdf: the book on one page, printed by Chromium (book/_ext/pdf_book.py)
   config:
     html_theme_options:
       # pydata-sphinx-theme 0.17 puts a search field in a top header bar unless this is given;
@@ -44,7 +46,7 @@ sphinx:
     html_static_path: [book/_static]
     html_css_files: [layout.css]   # book/_static/layout.css: what the theme has no option for
     bibtex_reference_style: author_year   # citations in the text: "Rusianto (2023)"
-    bibtex_default_style: plain           # the list: numbered, sorted by author
+    bibtex_default_style: authoryear      # the list: "Rusianto 2023", sorted by author (book/_ext/citations.py)
     html_context:
       default_mode: light   # without it the theme logs "Got invalid theme mode" as a console error
     nb_mime_priority_overrides: [["html", "text/latex", 0]]   # sympy output as typeset LaTeX, not PNG

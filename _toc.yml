@@ -28,8 +28,8 @@ parts:
     chapters:
       - file: notebooks/claims
       - file: notebooks/errata
+      - file: book/discussion
       - file: book/data
-      - file: book/status
       - file: notebooks/environment
   - caption: References
     chapters:

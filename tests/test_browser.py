@@ -42,8 +42,6 @@ PHONE, DESKTOP = 400, 1280
 # test_allowed_long_lines_are_where_they_are_said_to_be). A new long line anywhere else fails.
 FIGURE, TABLE, README = "folded figure cell", "folded table cell", "data/README.md"
 ALLOWED_LONG_LINES = {
-    '"One damping coefficient, the rebound one (no compression stroke in the file)",': FIGURE,
-    '"Free response: fitted k and c (solid), the paper\'s printed k and c (dotted)",': FIGURE,
     'label=rf"{paper.FIG5_MASS:g} kg, the paper\'s k and c ($\\zeta$ = {zeta_paper_640:.4f})",': FIGURE,
     "# the paper's printed values, for comparison: its 640 kg, its k and c and its 300 N test": TABLE,
     '"accel. gain at 5 Hz ((m/s^2)/m)": f"{float(forced.acceleration_gain(5.0, m, c, k)):.1f}",': TABLE,

@@ -5,8 +5,9 @@ Every page of ``_build/html`` is opened from disk in headless Chromium with ever
 not a ``file://`` URL blocked and recorded, and checked for:
 
 - rendering: math typeset, images loaded, no console or page errors, no request out;
-- navigation: one header bar, one search entry point, and at phone width (400 px) the menu and
-  contents buttons open their panels on screen;
+- navigation: one header bar and one search entry point at 400, 800 and 1280 px; at 400 and 800 px
+  the menu and contents buttons open their panels on screen, at 1280 px the menu button hides and
+  shows the sidebar;
 - width: at 400 px no page scrolls sideways (a wide table scrolls inside its own box); at 1280 px
   no line of code or printed output is cut off, folded code cells opened.
 
@@ -35,11 +36,10 @@ IDS = [str(p.relative_to(HTML)) for p in PAGES]
 PHONE, DESKTOP = 400, 1280
 
 # Lines of code wider than the text column at 1280 px that this test lets pass: where each is, and
-# why. The notebook ones are in folded figure and table cells whose code is being rewritten for the
-# finished tables and figures (issue 12, items 4 and 6); the data/README.md ones are in the
-# developer notes that the data page includes as they are, until it is written for readers (item
-# 8). Those rewrites wrap them, and then they leave this list (a line that is gone fails
-# test_allowed_long_lines_are_where_they_are_said_to_be). A new long line anywhere else fails.
+# why. The notebook ones are in folded figure and table cells, whose code belongs to the figure and
+# table work (issue 12, items 4 and 6); the data/README.md ones are in the developer notes that the
+# data page includes as they are. Wrapping a line there takes it off this list (a line that is gone
+# fails test_allowed_long_lines_are_where_they_are_said_to_be). A new long line anywhere else fails.
 FIGURE, TABLE, README = "folded figure cell", "folded table cell", "data/README.md"
 ALLOWED_LONG_LINES = {
     'label=rf"{paper.FIG5_MASS:g} kg, the paper\'s k and c ($\\zeta$ = {zeta_paper_640:.4f})",': FIGURE,

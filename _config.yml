@@ -34,6 +34,7 @@ sphinx:
     book_build: book/_ext      # re-execute what changed inputs feed; this project's code; no CDN thebe
     figures: book/_ext         # alt text of every figure: the first sentence of its caption
     pdf_book: book/_ext        # make pdf: the book on one page, printed by Chromium (book/_ext/pdf_book.py)
+    archive: book/_ext         # the runnable project as a zip in the build, linked from every page
   config:
     html_theme_options:
       # pydata-sphinx-theme 0.17 puts a search field in a top header bar unless this is given;

@@ -27,6 +27,7 @@ bibtex_bibfiles:
   - book/references.bib
 
 sphinx:
+  recursive_update: true   # the config below is merged into Jupyter Book's, not substituted for it
   extra_extensions:
     - sphinx-mathjax-offline   # MathJax served from the build, no CDN
   local_extensions:
@@ -35,6 +36,16 @@ sphinx:
     pdf_book: book/_ext        # make pdf: the book on one page, printed by Chromium (book/_ext/pdf_book.py)
     archive: book/_ext         # the runnable project as a zip in the build, linked from every page
   config:
+    html_theme_options:
+      # pydata-sphinx-theme 0.17 puts a search field in a top header bar unless this is given;
+      # sphinx-book-theme has no top bar (search and the sidebar buttons are in the article
+      # header), and the extra bar's hidden .primary-toggle/.secondary-toggle, first in the page,
+      # take the click handlers from the visible buttons.
+      navbar_persistent: []
+    html_sidebars:   # the search page is its own search field: none in its sidebar
+      search: [navbar-logo.html, icon-links.html, sbt-sidebar-nav.html]
+    html_static_path: [book/_static]
+    html_css_files: [layout.css]   # book/_static/layout.css: what the theme has no option for
     bibtex_reference_style: author_year   # citations in the text: "Rusianto (2023)"
     bibtex_default_style: authoryear      # the list: "Rusianto 2023", sorted by author (book/_ext/citations.py)
     html_context:

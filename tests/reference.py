@@ -51,6 +51,51 @@ def response(t, m, c, k, x0, v0, velocity=False):
         return np.array([float(v) for v in out]).reshape(np.shape(t))
 
 
+def local_scale(t, m, c, k, x0, v0, velocity=False):
+    """A bound on the solution at each time, its local scale: the error is measured against it.
+
+    With a = c/2m, D = a^2 - k/m and the slow decay rate sigma = a - sqrt(D) (overdamped) or a
+    (otherwise), every regime obeys e^{-at} |C(t)| <= e^{-sigma t} and
+    e^{-at} |S(t)| <= e^{-sigma t} min(t, 1/sqrt|D|) (C = cos, 1, cosh; S = sin(wt)/w, t,
+    sinh(st)/s), so
+
+        |x(t)| <= e^{-sigma t} (|x0| + (|v0| + a |x0|) min(t, 1/sqrt|D|))
+        |x'(t)| <= e^{-sigma t} (|v0| + (a |v0| + k/m |x0|) min(t, 1/sqrt|D|)),
+
+    bounds that the oscillation touches at its peaks and that decay as the solution does, so an
+    error in the tail counts as much as one at the start. Evaluated with mpmath, as float64.
+    """
+    with mpmath.workdps(DIGITS):
+        m, c, k, x0, v0 = (_exact(v) for v in (m, c, k, x0, v0))
+        a = c / (2 * m)
+        wn2 = k / m
+        disc = a * a - wn2
+        root = mpmath.sqrt(abs(disc))
+        sigma = wn2 / (a + root) if disc > 0 else a
+        if velocity:
+            p, q = abs(v0), a * abs(v0) + wn2 * abs(x0)
+        else:
+            p, q = abs(x0), abs(v0) + a * abs(x0)
+        out = []
+        for ti in np.ravel(t):
+            ti = _exact(ti)
+            reach = ti if root == 0 else min(ti, 1 / root)
+            out.append(float(mpmath.exp(-sigma * ti) * (p + q * reach)))
+        return np.array(out).reshape(np.shape(t))
+
+
+def pointwise_error(value, reference, scale):
+    """max_i |value_i - reference_i| / scale_i, the error at each time against the local scale.
+
+    The scale is floored at 1e-30 of its maximum, for the instants where it vanishes (the velocity
+    at t = 0 after a release from rest); the tails of the tests' cases, 40 time constants long,
+    stay above e^-40 = 4e-18 of the maximum, far above the floor.
+    """
+    value, reference, scale = (np.asarray(v, float) for v in (value, reference, scale))
+    scale = np.maximum(scale, 1e-30 * np.max(scale))
+    return float(np.max(np.abs(value - reference) / scale))
+
+
 def relative_error(value, reference):
     """max |value - reference| / max |reference|, the accuracy measure of the tests."""
     value, reference = np.asarray(value, float), np.asarray(reference, float)

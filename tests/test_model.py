@@ -1,5 +1,6 @@
 """Tests of suspension.model against independent references and physical properties."""
 
+import mpmath
 import numpy as np
 import pytest
 import sympy as sp
@@ -10,9 +11,25 @@ from scipy.integrate import solve_ivp
 from suspension import model
 
 from .cases import C, K, hard_cases
-from .reference import relative_error, response
+from .reference import local_scale, pointwise_error, relative_error, response
 
-TOL = 1e-12
+#: Pointwise tolerance of each class of cases (tests/cases.py): the largest error at any time,
+#: against the local scale of the solution (tests/reference.py: local_scale), measured over all
+#: cases of the class and both x and x', times 1.5, rounded up to one significant digit.
+#: Measured maxima (numpy 2.4.6, x86-64): paper 1.73e-12 (at the critical mass in double
+#: precision), near-critical 2.64e-12, critical 1.64e-14, light 6.66e-11 (zeta = 1e-4: the phase
+#: w_d t reaches 4e5 rad and carries its rounding), sweep 1.85e-12 (zeta = 1), scales 4.54e-13,
+#: states 8.79e-13, undamped 6.11e-14.
+TOL = {
+    "paper": 3e-12,
+    "near-critical": 4e-12,
+    "critical": 3e-14,
+    "light": 1e-10,
+    "sweep": 3e-12,
+    "scales": 7e-13,
+    "states": 2e-12,
+    "undamped": 1e-13,
+}
 CASES = hard_cases()
 
 
@@ -29,11 +46,37 @@ def _strict_floating_point():
 @pytest.mark.parametrize("velocity", [False, True], ids=["x", "v"])
 @pytest.mark.parametrize("case", CASES, ids=[c[0] for c in CASES])
 def test_matches_high_precision_reference(case, velocity):
-    _, m, c, k, x0, v0, t = case
+    """At every time, to the tolerance of the case's class, against the local scale: tails count."""
+    _, kind, m, c, k, x0, v0, t = case
     f = model.free_velocity if velocity else model.free_response
     got = f(t, m, c, k, x0, v0)
     assert np.all(np.isfinite(got))
-    assert relative_error(got, response(t, m, c, k, x0, v0, velocity=velocity)) <= TOL
+    ref = response(t, m, c, k, x0, v0, velocity=velocity)
+    scale = local_scale(t, m, c, k, x0, v0, velocity=velocity)
+    assert pointwise_error(got, ref, scale) <= TOL[kind]
+
+
+def test_local_scale_bounds_the_reference():
+    """The scale is a bound of the solution (so an error against it is never flattered) and is
+    tight: at the extremes of a light oscillation (zeta = 0.01) it exceeds |x| by a/w_d = 1 % at most."""
+    for _, _, m, c, k, x0, v0, t in CASES[::7]:
+        for velocity in (False, True):
+            ref = response(t, m, c, k, x0, v0, velocity=velocity)
+            assert np.all(np.abs(ref) <= local_scale(t, m, c, k, x0, v0, velocity=velocity) * (1 + 1e-12))
+    m, c, k = 40.0, 0.01 * 2 * np.sqrt(40.0 * K), K
+    t = np.pi / np.sqrt(K / m - (c / (2 * m)) ** 2) * np.arange(0, 20)  # the extremes, released from rest
+    ratio = local_scale(t, m, c, k, 0.1, 0.0) / np.abs(response(t, m, c, k, 0.1, 0.0))
+    assert np.all((ratio >= 1 - 1e-12) & (ratio <= 1.0101))
+
+
+def test_pointwise_error_sees_a_wrong_tail():
+    """The error measure of these tests fails a response zeroed after 34 time constants, which the
+    maximum-normalised error of the earlier tests let pass."""
+    _, _, m, c, k, x0, v0, t = next(case for case in CASES if case[0] == "paper m=640 kg")
+    ref = response(t, m, c, k, x0, v0)
+    wrong = np.where(t > 34 / (c / (2 * m)), 0.0, model.free_response(t, m, c, k, x0, v0))
+    assert relative_error(wrong, ref) <= 1e-12
+    assert pointwise_error(wrong, ref, local_scale(t, m, c, k, x0, v0)) > 0.5
 
 
 @pytest.mark.parametrize("side", [0.25, 0.99, 1.01, 4.0])
@@ -47,7 +90,8 @@ def test_near_critical_seam_of_the_evaluation(side, delta):
     t = np.linspace(0, tmax, 50)
     for velocity, f in ((False, model.free_response), (True, model.free_velocity)):
         ref = response(t, m, c, K, 0.1, -1.0, velocity=velocity)
-        assert relative_error(f(t, m, c, K, 0.1, -1.0), ref) <= TOL
+        scale = local_scale(t, m, c, K, 0.1, -1.0, velocity=velocity)
+        assert pointwise_error(f(t, m, c, K, 0.1, -1.0), ref, scale) <= TOL["near-critical"]
 
 
 def test_paper_masses_match_sympy_dsolve():
@@ -61,10 +105,12 @@ def test_paper_masses_match_sympy_dsolve():
         sol = sp.dsolve(ode, x(t), ics=ics).rhs
         exact = sp.lambdify(t, sol, "mpmath")
         dexact = sp.lambdify(t, sol.diff(t), "mpmath")
-        ref = np.array([float(sp.re(exact(ti))) for ti in times])
-        dref = np.array([float(sp.re(dexact(ti))) for ti in times])
-        assert relative_error(model.free_response(times, m, 700, 3065), ref) <= TOL
-        assert relative_error(model.free_velocity(times, m, 700, 3065), dref) <= TOL
+        with mpmath.workdps(50):  # the reference to 50 digits, not to mpmath's default 15
+            ref = np.array([float(mpmath.re(exact(mpmath.mpf(ti)))) for ti in times])
+            dref = np.array([float(mpmath.re(dexact(mpmath.mpf(ti)))) for ti in times])
+        x_scale, v_scale = (local_scale(times, m, 700, 3065, 0.1, 0.0, velocity=v) for v in (False, True))
+        assert pointwise_error(model.free_response(times, m, 700, 3065), ref, x_scale) <= TOL["paper"]
+        assert pointwise_error(model.free_velocity(times, m, 700, 3065), dref, v_scale) <= TOL["paper"]
 
 
 @pytest.mark.parametrize("m", [30.0, 40.0, 50.0, 640.0, 5.0])

@@ -34,7 +34,7 @@ def _scalar_parameters(m, c, k):
 
 def _zeta(m, c, k):
     m, c, k = _scalar_parameters(m, c, k)
-    return c / (2 * np.sqrt(m) * np.sqrt(k))
+    return float(c / (2 * np.sqrt(m) * np.sqrt(k)))  # a float: error messages show zeta=0.5, not np.float64(0.5)
 
 
 def _underdamped(m, c, k, what):
@@ -46,6 +46,20 @@ def _underdamped(m, c, k, what):
 
 def damped_period(m, c, k):
     """Damped period :math:`T_d = 2\\pi/\\omega_d` (s) of an underdamped system.
+
+    Parameters
+    ----------
+    m : float
+        Mass (kg), positive.
+    c : float
+        Damping coefficient (N s/m), non-negative.
+    k : float
+        Stiffness (N/m), positive.
+
+    Returns
+    -------
+    float
+        :math:`T_d` in s.
 
     Raises
     ------
@@ -65,6 +79,20 @@ def damped_period(m, c, k):
 def log_decrement(m, c, k):
     """Logarithmic decrement :math:`2\\pi\\zeta/\\sqrt{1-\\zeta^2}` of an underdamped system.
 
+    Parameters
+    ----------
+    m : float
+        Mass (kg), positive.
+    c : float
+        Damping coefficient (N s/m), non-negative.
+    k : float
+        Stiffness (N/m), positive.
+
+    Returns
+    -------
+    float
+        :math:`\\delta`, the natural logarithm of the ratio of two maxima one period apart.
+
     Raises
     ------
     ValueError
@@ -83,8 +111,25 @@ def log_decrement(m, c, k):
 def overshoot(m, c, k):
     """First overshoot past equilibrium, as a fraction of x0, after a release from rest.
 
-    Zero for a critically damped or overdamped system. Raises ValueError if a parameter is not a
-    single number in its physical range.
+    Parameters
+    ----------
+    m : float
+        Mass (kg), positive.
+    c : float
+        Damping coefficient (N s/m), non-negative.
+    k : float
+        Stiffness (N/m), positive.
+
+    Returns
+    -------
+    float
+        :math:`e^{-\\zeta\\pi/\\sqrt{1-\\zeta^2}}`; zero for a critically damped or overdamped
+        system.
+
+    Raises
+    ------
+    ValueError
+        If a parameter is not a single number in its physical range.
 
     Examples
     --------
@@ -161,6 +206,18 @@ def settling_time(m, c, k, x0=0.1, v0=0.0, band=0.02):
 
 def static_sag(m, k):
     """Static deflection :math:`m g / k` (m) of the spring under the weight of ``m``.
+
+    Parameters
+    ----------
+    m : array_like
+        Mass (kg), positive.
+    k : array_like
+        Stiffness (N/m), positive.
+
+    Returns
+    -------
+    ndarray
+        The sag in m, of the broadcast shape of ``m`` and ``k``.
 
     Raises
     ------

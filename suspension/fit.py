@@ -25,7 +25,7 @@ ALPHA = 0.05
 
 
 @dataclass(frozen=True)
-class LineFit:
+class LineFit:  # numpydoc ignore=EX01
     """An ordinary least-squares line ``y = slope * x + intercept`` and its uncertainty.
 
     Attributes
@@ -58,7 +58,7 @@ class LineFit:
     n: int
 
     @property
-    def dof(self):
+    def dof(self):  # numpydoc ignore=RT01,EX01
         """Residual degrees of freedom, n - 2."""
         return self.n - 2
 
@@ -88,6 +88,7 @@ def line_fit(x, y, level=0.95):
     Returns
     -------
     LineFit
+        The estimates, their standard errors and intervals, the residuals.
 
     Raises
     ------
@@ -109,7 +110,7 @@ def line_fit(x, y, level=0.95):
     if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
         raise ValueError("x and y must be finite")
     if np.all(x == x[0]):
-        raise ValueError(f"x is constant ({x[0]!r}): the slope is undetermined")
+        raise ValueError(f"x is constant ({float(x[0])!r}): the slope is undetermined")
     if not 0 < level < 1:
         raise ValueError(f"level must be in (0, 1), got level={level!r}")
     res = stats.linregress(x, y)
@@ -144,6 +145,14 @@ def spring_rate(spring_test, level=0.95):
     -------
     LineFit
         ``slope`` is k in N/m, ``intercept`` the force at zero deflection in N.
+
+    Examples
+    --------
+    >>> from suspension.data import load_spring_test
+    >>> from suspension.inputs import ROOT
+    >>> fit = spring_rate(load_spring_test(ROOT / "data" / "spring_test.csv"))
+    >>> fit.n, bool(fit.slope_ci[0] < fit.slope < fit.slope_ci[1])
+    (13, True)
     """
     return line_fit(spring_test["displacement_m"], spring_test["force_N"], level)
 
@@ -165,6 +174,14 @@ def damping_coefficients(damper_test, level=0.95):
         coefficient in N s/m, each ``intercept`` the force extrapolated to zero
         velocity (friction) in N. The paper's c is the rebound slope. A stroke
         without rows (a rebound-only test) has no entry.
+
+    Examples
+    --------
+    >>> from suspension.data import load_damper_test
+    >>> from suspension.inputs import ROOT
+    >>> fits = damping_coefficients(load_damper_test(ROOT / "data" / "damper_test.csv"))
+    >>> sorted(fits)
+    ['compression', 'rebound']
     """
     out = {}
     for stroke in STROKES:
@@ -175,8 +192,8 @@ def damping_coefficients(damper_test, level=0.95):
 
 
 @dataclass(frozen=True)
-class Curvature:
-    """The t-test of the quadratic term of ``y = b0 + b1 x + q x^2``: is a line enough?
+class Curvature:  # numpydoc ignore=EX01
+    """The t-test of the quadratic term of ``y = b0 + b1 x + q x^2``, which asks if a line is enough.
 
     Attributes
     ----------
@@ -197,7 +214,7 @@ class Curvature:
     dof: int
 
     @property
-    def significant(self):
+    def significant(self):  # numpydoc ignore=RT01,EX01
         """True when ``p_value < ALPHA``: the data bend away from a straight line."""
         return self.p_value < ALPHA
 
@@ -217,6 +234,8 @@ def curvature(x, y):
     Returns
     -------
     Curvature
+        The estimate of ``q``, its standard error, t statistic, two-sided p-value and degrees of
+        freedom.
 
     Raises
     ------

@@ -38,7 +38,8 @@ def test_bilinear_switches_at_the_exact_half_cycles(m):
     times, extremes = half_cycles(m, C, C_COMP, K, 0.1, 6)
     t = np.linspace(0, times[-1] * 0.999, 4001)
     x, _, switches = damper.bilinear_response(t, m, C, C_COMP, K, 0.1, 0.0)
-    n = min(len(switches), 5)
+    n = 5  # the grid ends inside the sixth half cycle: five switches, no more, no fewer
+    assert len(switches) == n
     np.testing.assert_allclose(switches[:n], times[1 : n + 1], rtol=1e-9)
     # between switches the motion is the linear free response from the last extreme
     for i in range(n):
@@ -225,10 +226,12 @@ def test_digital_wk_filter_follows_the_analogue_one():
 
 
 def test_road_profile_has_the_iso_8608_mean_square():
+    """ISO 8608: G_d(n) = G_d(n0) (n/n0)^-2, n0 = 0.1 cycles/m, G_d(n0) = 64e-6 m^3 for class B
+    (the standard's table), summed over the lines n = i/L of the band 0.011 to 2.83 cycles/m."""
     x, z, slope = comfort.road_profile(1000.0, 0.005, "B", seed=3)
     n = np.arange(1, 20000) / 1000.0
     inside = (n >= 0.011) & (n <= 2.83)
-    expected = np.sum(comfort.road_psd(n[inside], "B") * (1 / 1000.0))
+    expected = np.sum(64e-6 * (n[inside] / 0.1) ** -2 * (1 / 1000.0))
     assert np.mean(z**2) == pytest.approx(expected, rel=1e-10)
     # the slope is the derivative of the elevation (central differences, 70 samples per shortest wave)
     np.testing.assert_allclose(np.gradient(z, x)[1:-1], slope[1:-1], atol=0.01 * np.std(slope))

@@ -145,3 +145,28 @@ def test_an_unknown_verdict_is_refused():
     bad = claims_mod.Claim("x", "Sec. 1", "a statement", "1", ("1",), (1.0,), "", "cited", "")
     with pytest.raises(ValueError, match="verdict 'cited' is not one of"):
         claims_mod.claims_table([bad])
+
+
+def test_the_30_kg_solution_is_an_erratum_by_an_independent_computation(table):
+    """The paper's x(t) = A(e^{l1 t} + e^{l2 t}) with one constant A: sympy finds no A that meets
+    x(0) = 0.1 m and x'(0) = 0, and the velocity left over with A = x0/2 is far beyond any rounding
+    of the printed roots -- so the statement is wrong whatever the rounding: an erratum."""
+    a_sym, t = sp.symbols("A t")
+    l1, l2 = (sp.nsimplify(r) for r in sp.solve(30 * lam**2 + c * lam + k, lam))
+    x = a_sym * (sp.exp(l1 * t) + sp.exp(l2 * t))
+    assert sp.solve([x.subs(t, 0) - sp.Rational(1, 10), sp.diff(x, t).subs(t, 0)], a_sym, dict=True) == []
+    left_over = float(sp.diff(x, t).subs({t: 0, a_sym: sp.Rational(1, 20)}))
+    # the printed roots -5.84 and -17.49 are off by 0.005 at most: x'(0) by 0.05 * 0.01 m/s at most
+    assert abs(left_over) > 100 * 0.05 * 0.01
+    row = table.loc["x_30"]
+    assert row.reproduced == pytest.approx((left_over,), rel=1e-12)
+    assert row.verdict == "erratum"
+
+
+def test_claims_table_names_the_item_that_is_not_a_claim():
+    good = claims_mod.claims()[0]
+    with pytest.raises(TypeError, match="claims_table takes Claim items, got dict"):
+        claims_mod.claims_table([good, {"key": "x"}])
+    bad = claims_mod.Claim("x_bad", "Sec. 1", "a statement", "1", ("1",), (1.0,), "", "cited", "")
+    with pytest.raises(ValueError, match=r"claim 'x_bad': verdict 'cited'"):
+        claims_mod.claims_table([good, bad])

@@ -173,6 +173,19 @@ def test_comfort_edges_are_those_of_annex_c():
     assert comfort.COMFORT_EDGES == tuple(EDGES)
 
 
+def test_comfort_bands_are_those_of_annex_c():
+    """ISO 2631-1:1997 Annex C, the likely reactions to a_w in public transport (m/s^2)."""
+    annex_c = (
+        (NOT, 0.0, 0.315),
+        (LITTLE, 0.315, 0.63),
+        (FAIRLY, 0.5, 1.0),
+        (UNC, 0.8, 1.6),
+        (VERY, 1.25, 2.5),
+        (EXTREME, 2.0, np.inf),
+    )
+    assert comfort.COMFORT_BANDS == annex_c
+
+
 @pytest.mark.parametrize("edge", EDGES)
 @pytest.mark.parametrize("delta", [-1e-3, -1e-6, 0.0, 1e-6, 1e-3])
 def test_comfort_margin_on_both_sides_of_every_band_edge(edge, delta):

@@ -19,7 +19,7 @@ export PYTHONPATH := $(CURDIR)$(if $(PYTHONPATH),:$(PYTHONPATH))
 # writes "findfont" warnings to stderr, which fail the notebook checks.
 export MPLCONFIGDIR := $(abspath $(VENV))/mplconfig
 
-.PHONY: book test lint bench notebooks clean
+.PHONY: book test lint bench notebooks mutation clean
 
 # The pinned environment, rebuilt when the pins change.
 $(STAMP): requirements.txt pyproject.toml
@@ -40,9 +40,15 @@ test: $(STAMP) lint book  ## The whole suite: lint, strict book build, pytest (b
 	$(BIN)/python -m pytest
 	$(BIN)/python -m pytest --nbval --nbval-current-env -p no:cacheprovider notebooks
 
-lint: $(STAMP)  ## ruff lint and format check.
+lint: $(STAMP)  ## ruff lint and format check; numpydoc validation of the package's docstrings.
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
+	$(BIN)/python -m numpydoc lint suspension/*.py
+
+# Not part of `make test`. MUTATION_ARGS=--every 1 runs every mutant (about 6 times longer).
+MUTATION_ARGS ?= --every 6
+mutation: $(STAMP)  ## Mutation testing of suspension/ against the fast tier; prints the kill rate and every survivor.
+	nice $(BIN)/python tests/mutation.py --jobs 2 $(MUTATION_ARGS)
 
 bench: $(STAMP)  ## Time free_response, the loaders on 10^6 rows, and the quarter-car a_w.
 	$(BIN)/python benchmarks/bench_free_response.py

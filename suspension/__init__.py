@@ -1,7 +1,9 @@
 """Numerics for the reproduction of Rusianto (2023), a damped motorcycle suspension.
 
-Modules
--------
+Notes
+-----
+The modules:
+
 model
     The free vibration m x'' + c x' + k x = 0: roots, damping ratio, exact response.
 data, fit

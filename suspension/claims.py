@@ -41,6 +41,16 @@ def printed_tolerance(text):
     printed to 0.01 and tolerates 0.005; "3065" tolerates 0.5; "40" and "640", like any number
     rounded to its tens, tolerate 5: 39.967 kg prints as 40 and 639.48 kg as 640 alike.
 
+    Parameters
+    ----------
+    text : str
+        A number as printed, such as ``"-17.49"`` or ``"640"``.
+
+    Returns
+    -------
+    float
+        Half a unit in its last significant digit.
+
     Examples
     --------
     >>> printed_tolerance("5.84"), printed_tolerance("3065"), printed_tolerance("-17.49")
@@ -56,7 +66,7 @@ def printed_tolerance(text):
 
 
 @dataclass(frozen=True)
-class Claim:
+class Claim:  # numpydoc ignore=EX01
     """One statement of the paper and its check.
 
     Attributes
@@ -89,17 +99,17 @@ class Claim:
     fitted: bool = False
 
     @property
-    def paper(self):
+    def paper(self):  # numpydoc ignore=RT01,EX01
         """The printed values as numbers."""
         return tuple(float(v) for v in self.values)
 
     @property
-    def tolerance(self):
+    def tolerance(self):  # numpydoc ignore=RT01,EX01
         """The tolerance of each printed value (:func:`printed_tolerance`)."""
         return tuple(printed_tolerance(v) for v in self.values)
 
     @property
-    def difference(self):
+    def difference(self):  # numpydoc ignore=RT01,EX01
         """Reproduced minus printed, for each value."""
         return tuple(r - p for r, p in zip(self.reproduced, self.paper, strict=True))
 
@@ -150,6 +160,13 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed
     Returns
     -------
     list of Claim
+        One per statement, with the printed and the reproduced values and a verdict.
+
+    Examples
+    --------
+    >>> rows = claims()
+    >>> len(rows), rows[0].key, rows[0].verdict
+    (11, 'm_critical', 'reproduced')
     """
     out = []
     if k_fit is not None:
@@ -346,6 +363,30 @@ def claims_table(items):
     """The claims as a pandas DataFrame, one row each, in the paper's order.
 
     Numeric columns hold tuples, one entry per checked value of the row.
+
+    Parameters
+    ----------
+    items : iterable of Claim
+        As returned by :func:`claims`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Indexed by the claims' keys; columns ``claim``, ``where``, ``paper``, ``values``,
+        ``reproduced``, ``difference``, ``tolerance``, ``unit``, ``verdict`` and ``note``.
+
+    Raises
+    ------
+    TypeError
+        If an item is not a :class:`Claim`.
+    ValueError
+        If a claim's verdict is not one of :data:`VERDICTS`; the message names the claim.
+
+    Examples
+    --------
+    >>> table = claims_table(claims())
+    >>> table.loc["roots_30", "paper"], table.loc["roots_30", "verdict"]
+    ('-5.84, -17.49', 'reproduced')
     """
     rows = []
     for item in items:
@@ -373,6 +414,16 @@ def claims_table(items):
 def tally(table):
     """The number of claims of each verdict, every verdict of :data:`VERDICTS` included.
 
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        As returned by :func:`claims_table`.
+
+    Returns
+    -------
+    dict of str to int
+        The count of each verdict, in the order of :data:`VERDICTS`.
+
     Examples
     --------
     >>> tally(claims_table(claims()))["erratum"]
@@ -385,11 +436,23 @@ def tally(table):
 def formatted(table, digits=5):
     """The claims table for reading: numbers as text to ``digits`` significant digits, units attached.
 
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        As returned by :func:`claims_table`.
+    digits : int, optional
+        Significant digits of the numbers.
+
     Returns
     -------
     pandas.DataFrame
         Columns ``claim`` (with where it is in the paper), ``paper``,
         ``reproduced``, ``difference``, ``tolerance``, ``verdict`` and ``note``.
+
+    Examples
+    --------
+    >>> formatted(claims_table(claims())).loc["m_critical", "reproduced"]
+    '39.967 kg'
     """
 
     def fmt(values, unit=""):

@@ -179,8 +179,10 @@ def road_band(speed):
 
     Returns
     -------
-    lo, hi : float
-        :math:`f = n V` at the band's edges :data:`N_BAND` (cycles/m).
+    lo : float
+        :math:`f = n V` at the lower edge of :data:`N_BAND` (Hz).
+    hi : float
+        :math:`f = n V` at the upper edge of :data:`N_BAND` (Hz).
 
     Raises
     ------
@@ -357,8 +359,10 @@ def wk_coefficients():
 
     Returns
     -------
-    num, den : ndarray
-        Coefficients for ``scipy.signal`` (s in rad/s): degree 5 over degree 8.
+    num : ndarray
+        Coefficients of the numerator for ``scipy.signal`` (s in rad/s), degree 5.
+    den : ndarray
+        Coefficients of the denominator, degree 8.
 
     Examples
     --------
@@ -377,8 +381,10 @@ def wf_coefficients():
 
     Returns
     -------
-    num, den : ndarray
-        Coefficients for ``scipy.signal`` (s in rad/s): degree 4 over degree 8.
+    num : ndarray
+        Coefficients of the numerator for ``scipy.signal`` (s in rad/s), degree 4.
+    den : ndarray
+        Coefficients of the denominator, degree 8.
 
     Examples
     --------
@@ -653,7 +659,7 @@ def comfort_reactions(a_w):
     return [name for name, lo, hi in COMFORT_BANDS if lo <= a_w < hi]
 
 
-class ComfortMargin(NamedTuple):
+class ComfortMargin(NamedTuple):  # numpydoc ignore=EX01
     """How far a weighted acceleration lies from the nearest edge of the Annex C bands."""
 
     #: The nearest edge (m/s^2), one of :data:`COMFORT_EDGES`.

@@ -26,7 +26,7 @@ from ._validate import check_finite, check_increasing, check_nonnegative, check_
 __all__ = ["BilinearResponse", "bilinear_response", "count_reversals"]
 
 
-class BilinearResponse(tuple):
+class BilinearResponse(tuple):  # numpydoc ignore=EX01
     """The result of :func:`bilinear_response`: the tuple ``(x, v, switches)``, and more.
 
     It unpacks as the three-tuple the function always returned, ``x, v, switches = ...``.
@@ -58,19 +58,22 @@ class BilinearResponse(tuple):
         return self
 
     @property
-    def x(self):
+    def x(self):  # numpydoc ignore=RT01,EX01
+        """Displacement (m) at the times asked for."""
         return self[0]
 
     @property
-    def v(self):
+    def v(self):  # numpydoc ignore=RT01,EX01
+        """Velocity (m/s) at the times asked for."""
         return self[1]
 
     @property
-    def switches(self):
+    def switches(self):  # numpydoc ignore=RT01,EX01
+        """The times (s) at which the velocity reverses and the damper changes coefficient."""
         return self[2]
 
     @property
-    def swings(self):
+    def swings(self):  # numpydoc ignore=RT01,EX01
         """The swing of each half cycle that ends in a reversal: |change of x| over it (m)."""
         return np.abs(np.diff(np.concatenate([[self.x0], self.turning_points])))
 
@@ -244,6 +247,7 @@ def count_reversals(response, threshold):
     Returns
     -------
     int
+        The number of reversals counted.
 
     Raises
     ------

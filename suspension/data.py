@@ -151,7 +151,7 @@ _SIGN_RULES = {
 }
 
 
-class DataError(ValueError):
+class DataError(ValueError):  # numpydoc ignore=EX01
     """A bench-data file is missing, malformed or physically inconsistent."""
 
 

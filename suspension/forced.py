@@ -54,6 +54,22 @@ def transfer_function(m, c, k):
 
     Base excitation: the road displacement to the displacement of the mass.
 
+    Parameters
+    ----------
+    m : float
+        Mass (kg), positive.
+    c : float
+        Damping coefficient (N s/m), non-negative.
+    k : float
+        Stiffness (N/m), positive.
+
+    Returns
+    -------
+    num : list of float
+        ``[c, k]``.
+    den : list of float
+        ``[m, c, k]``.
+
     Raises
     ------
     ValueError
@@ -106,6 +122,22 @@ def acceleration_gain(f, m, c, k):
     """Body acceleration per unit road displacement, :math:`(2\\pi f)^2 T` ((m/s^2)/m).
 
     Base excitation, as :func:`transmissibility`.
+
+    Parameters
+    ----------
+    f : array_like
+        Frequency (Hz), non-negative.
+    m : float
+        Mass (kg), positive.
+    c : float
+        Damping coefficient (N s/m), non-negative.
+    k : float
+        Stiffness (N/m), positive.
+
+    Returns
+    -------
+    ndarray
+        The gain in (m/s^2)/m, the shape of ``f``.
 
     Examples
     --------

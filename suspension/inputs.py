@@ -71,7 +71,7 @@ DATAPACKAGE = ROOT / "data" / "datapackage.json"
 ROAD_CLASSES = tuple(comfort.ROAD_CLASSES)
 
 
-class InputError(ValueError):
+class InputError(ValueError):  # numpydoc ignore=EX01
     """An input of the book (an environment variable or its configured value) is unusable."""
 
 
@@ -130,7 +130,7 @@ def _roads(text, variable):
 
 
 @dataclasses.dataclass(frozen=True)
-class Setting:
+class Setting:  # numpydoc ignore=EX01
     """One input: its name, its environment variable, its configured value and its parser."""
 
     name: str
@@ -139,8 +139,24 @@ class Setting:
     parse: object
     doc: str
 
-    def resolve(self, environ=None):
-        """The value in force: the environment variable if it is set, else the configured value."""
+    def resolve(self, environ=None):  # numpydoc ignore=EX01
+        """The value in force: the environment variable if it is set, else the configured value.
+
+        Parameters
+        ----------
+        environ : mapping, optional
+            The environment to read (default :data:`os.environ`).
+
+        Returns
+        -------
+        object
+            The parsed value.
+
+        Raises
+        ------
+        InputError
+            If the variable is set but empty or holds a bad value.
+        """
         environ = os.environ if environ is None else environ
         text = environ.get(self.variable)
         if text is None:
@@ -236,13 +252,26 @@ def _log(record):
             log.write(json.dumps(record, sort_keys=True) + "\n")
 
 
-def record_file(path, digest):
-    """Record that a bench file was read, with the SHA-256 of its bytes (see the module notes)."""
+def record_file(path, digest):  # numpydoc ignore=EX01
+    """Record that a bench file was read, with the SHA-256 of its bytes (see the module notes).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The file read.
+    digest : str
+        The SHA-256 of its bytes, as hex.
+    """
     _log({"file": str(pathlib.Path(path).resolve()), "sha256": digest})
 
 
-def warn(message):
+def warn(message):  # numpydoc ignore=EX01
     """Record a warning about the data, for the build log; the notebook shows it in the book too.
+
+    Parameters
+    ----------
+    message : str
+        The warning.
 
     Returns
     -------
@@ -254,15 +283,36 @@ def warn(message):
 
 
 def sha256(path):
-    """The SHA-256 of a file's bytes, as hex."""
+    """The SHA-256 of a file's bytes, as hex.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The file.
+
+    Returns
+    -------
+    str
+        64 hexadecimal digits.
+
+    Examples
+    --------
+    >>> len(sha256(ROOT / "data" / "spring_test.csv"))
+    64
+    """
     return hashlib.sha256(pathlib.Path(path).read_bytes()).hexdigest()
 
 
-class Inputs:
+class Inputs:  # numpydoc ignore=EX01
     """The inputs in force, read as attributes (``inputs.current().spring_csv``).
 
     Each attribute read is recorded (see the module notes), so that the book knows which
     notebook uses which input. ``mass_per_shock`` and ``speed`` are derived from the scenario.
+
+    Parameters
+    ----------
+    values : mapping
+        Each input's name and its value in force.
     """
 
     def __init__(self, values):
@@ -280,22 +330,22 @@ class Inputs:
         return "Inputs(" + ", ".join(f"{k}={v!r}" for k, v in self._values.items()) + ")"
 
     @property
-    def speed(self):
+    def speed(self):  # numpydoc ignore=RT01,EX01
         """The riding speed in m/s."""
         return self.speed_kmh / 3.6
 
     @property
-    def unsprung_mass_per_shock(self):
+    def unsprung_mass_per_shock(self):  # numpydoc ignore=RT01,EX01
         """The unsprung mass that one rear shock's quarter car carries (kg): the rear unsprung mass, shared."""
         return self.unsprung_mass / self.rear_shocks
 
     @property
-    def tyre_stiffness_per_shock(self):
+    def tyre_stiffness_per_shock(self):  # numpydoc ignore=RT01,EX01
         """The share of the rear tyre's radial stiffness under one shock (N/m)."""
         return self.tyre_stiffness / self.rear_shocks
 
     @property
-    def mass_per_shock(self):
+    def mass_per_shock(self):  # numpydoc ignore=RT01,EX01
         """Sprung mass carried by one rear shock (kg): the rear weight less the unsprung mass, shared."""
         total = (self.machine_mass + self.rider_mass) * self.rear_share - self.unsprung_mass
         if not total > 0:
@@ -307,12 +357,40 @@ class Inputs:
 
 
 def resolve(name, environ=None):
-    """The value in force of one input (see the table of the module notes)."""
+    """The value in force of one input (see the table of the module notes).
+
+    Parameters
+    ----------
+    name : str
+        The input's name, such as ``"spring_csv"``.
+    environ : mapping, optional
+        The environment to read (default :data:`os.environ`).
+
+    Returns
+    -------
+    object
+        The parsed value.
+
+    Examples
+    --------
+    >>> resolve("masses", {})
+    (30.0, 40.0, 50.0)
+    """
     return _BY_NAME[name].resolve(environ)
 
 
 def current(environ=None):
     """Every input in force, the environment over the configuration.
+
+    Parameters
+    ----------
+    environ : mapping, optional
+        The environment to read (default :data:`os.environ`).
+
+    Returns
+    -------
+    Inputs
+        The inputs, read as attributes.
 
     Raises
     ------
@@ -339,11 +417,18 @@ def changed(records, environ=None):
     ----------
     records : iterable of dict
         Records as written to the log (see the module notes).
+    environ : mapping, optional
+        The environment to read (default :data:`os.environ`).
 
     Returns
     -------
     list of str
         One reason per record that no longer holds; empty if every input is as recorded.
+
+    Examples
+    --------
+    >>> changed([], {})
+    []
     """
     reasons = []
     for record in records:
@@ -363,7 +448,7 @@ def changed(records, environ=None):
 
 
 @dataclasses.dataclass(frozen=True)
-class Source:
+class Source:  # numpydoc ignore=EX01
     """Where a bench file comes from: the committed reconstruction, or other data.
 
     Attributes
@@ -383,7 +468,7 @@ class Source:
     name: str
 
     @property
-    def label(self):
+    def label(self):  # numpydoc ignore=RT01,EX01
         """A phrase naming the file for captions and legends (Markdown)."""
         if self.reconstruction:
             return f"`{self.name}`, a reconstruction, not the paper's measurements"
@@ -395,6 +480,16 @@ def describe(path):
 
     The decision is by checksum: a file is the reconstruction when its SHA-256 equals the hash
     that ``data/datapackage.json`` records for one of its resources, wherever the file lies.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The bench file.
+
+    Returns
+    -------
+    Source
+        Its path, SHA-256, whether it is the reconstruction, and its name relative to the project.
 
     Examples
     --------
@@ -421,9 +516,11 @@ def bench_files(spring, damper):
 
     Returns
     -------
-    phrase, sentence : str
-        The phrase names the files, for captions; the sentence says where the data come from,
-        and calls them a reconstruction only when both files are the committed ones.
+    phrase : str
+        Names the files, for captions.
+    sentence : str
+        Says where the data come from, and calls them a reconstruction only when both files are
+        the committed ones.
 
     Examples
     --------

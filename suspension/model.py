@@ -270,7 +270,7 @@ def damped_frequency(m, c, k):
 
 
 def characteristic_roots(m, c, k):
-    r"""Roots of the characteristic equation :math:`m\lambda^2 + c\lambda + k = 0`, eq. (8).
+    r"""Compute the roots of the characteristic equation :math:`m\lambda^2 + c\lambda + k = 0`, eq. (8).
 
     .. math:: \lambda_{1,2} = \frac{-c \mp \sqrt{c^2 - 4mk}}{2m}
 
@@ -291,8 +291,10 @@ def characteristic_roots(m, c, k):
 
     Returns
     -------
-    l1, l2 : ndarray of complex
-        The two roots, in 1/s.
+    l1 : ndarray of complex
+        The first root (the fast one when both are real), in 1/s.
+    l2 : ndarray of complex
+        The second root, in 1/s.
 
     Raises
     ------

@@ -93,9 +93,11 @@ def frequency_response(f, m_s, m_u, k_s, c_s, k_t):
 
     Returns
     -------
-    H_s, H_u : ndarray of complex
-        :math:`X_s/Y` and :math:`X_u/Y` at :math:`s = 2\\pi i f`, dimensionless, of the broadcast
-        shape of the arguments.
+    H_s : ndarray of complex
+        :math:`X_s/Y` at :math:`s = 2\\pi i f`, dimensionless, of the broadcast shape of the
+        arguments.
+    H_u : ndarray of complex
+        :math:`X_u/Y`, likewise.
 
     Raises
     ------

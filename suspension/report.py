@@ -19,6 +19,18 @@ DIGITS = 12
 def stable(value, digits=DIGITS):
     """Round a real number to ``digits`` significant digits (other values pass through).
 
+    Parameters
+    ----------
+    value : object
+        A real number, or anything else.
+    digits : int, optional
+        Significant digits kept.
+
+    Returns
+    -------
+    object
+        ``value`` rounded, as a float, if it is a real number (booleans excepted); else ``value``.
+
     Examples
     --------
     >>> stable(3065.7971432448894)
@@ -34,11 +46,20 @@ def stable(value, digits=DIGITS):
     return float(f"{value:.{digits - 1}e}")
 
 
-def glue(name, value, digits=DIGITS):
+def glue(name, value, digits=DIGITS):  # numpydoc ignore=EX01
     """Glue ``value`` under ``name`` for ``{glue:text}`` in the book, without displaying it.
 
     Real numbers are rounded with :func:`stable`; anything else (text, a
     figure, a table) is glued as it is.
+
+    Parameters
+    ----------
+    name : str
+        The key of ``{glue:text}`name``` in the book.
+    value : object
+        The value glued.
+    digits : int, optional
+        Significant digits of a real number.
     """
     from myst_nb import glue as _glue
 
@@ -64,8 +85,16 @@ class Prose(str):
         return re.sub(r"[`*]", "", str(self))
 
 
-def glue_prose(name, text):
-    """Glue a computed sentence (Markdown) under ``name``, without displaying it."""
+def glue_prose(name, text):  # numpydoc ignore=EX01
+    """Glue a computed sentence (Markdown) under ``name``, without displaying it.
+
+    Parameters
+    ----------
+    name : str
+        The key in the book.
+    text : str
+        The sentence, in Markdown.
+    """
     from myst_nb import glue as _glue
 
     _glue(name, Prose(text), display=False)
@@ -73,6 +102,20 @@ def glue_prose(name, text):
 
 def count(n, singular, plural=None):
     """``n`` and the noun that agrees with it.
+
+    Parameters
+    ----------
+    n : int
+        The count.
+    singular : str
+        The noun for one.
+    plural : str, optional
+        The noun for other counts (default: ``singular`` + "s").
+
+    Returns
+    -------
+    str
+        Such as ``"3 claims"``.
 
     Examples
     --------
@@ -84,6 +127,16 @@ def count(n, singular, plural=None):
 
 def p_value(p):
     """A p-value as the book prints it, two significant digits.
+
+    Parameters
+    ----------
+    p : float
+        The p-value.
+
+    Returns
+    -------
+    str
+        Such as ``"p = 0.84"``.
 
     Examples
     --------
@@ -99,11 +152,18 @@ def interval_sentence(fit, printed, unit, what):
     Parameters
     ----------
     fit : suspension.fit.LineFit
+        The fit whose ``slope_ci`` and ``level`` are read.
     printed : float
         The paper's value.
     unit : str
+        Its unit, such as ``"N/m"``.
     what : str
         The paper's name of the value, such as ``"k"``.
+
+    Returns
+    -------
+    str
+        One sentence.
 
     Examples
     --------
@@ -130,11 +190,24 @@ def curvature_sentence(test, bends_up, bends_down, alpha):
     Parameters
     ----------
     test : suspension.fit.Curvature
+        The test's result.
     bends_up, bends_down : str
         What a significant positive or negative quadratic term means for these data, such as
         ``"progressive: it stiffens as it is loaded"``.
     alpha : float
         The significance level.
+
+    Returns
+    -------
+    str
+        One or two sentences.
+
+    Examples
+    --------
+    >>> from suspension.fit import curvature
+    >>> test = curvature([0.0, 1.0, 2.0, 3.0, 4.0], [0.0, 1.0, 2.1, 2.9, 4.0])
+    >>> curvature_sentence(test, "bent up", "bent down", 0.05)[:30]
+    'The residuals show no trend by'
     """
     name = "the t-test of a quadratic term fitted beside the line"
     if not test.significant:

@@ -1,0 +1,443 @@
+"""Mutation testing of ``suspension/`` against the fast tier of the tests (``make mutation``).
+
+Each mutant is one realistic single-point change to one module of the package: an arithmetic
+operator swapped (``+``/``-``, ``*``/``/``, ``**`` to ``*``), a comparison flipped or made
+non-strict (``<``/``<=``, ``>``/``>=``, ``==``/``!=``, ``in``/``not in``, ``is``/``is not``), a
+sign dropped (unary ``-``, ``not``), ``and``/``or`` swapped, a numeric constant changed (an
+integer by one, the off-by-one; a float scaled by 1.1; 0 made 1) or a ``raise`` dropped. Strings
+(messages, docstrings, keys) are not mutated, nor is ``suspension/plots.py`` (the figures have
+their own tests, which look at pictures, not numbers).
+
+The fast tier is ``pytest tests suspension`` (unit tests and doctests) without the slow end-to-end
+files (``FAST_TIER_EXCLUDES``) and the ``browser`` marker. Each mutant runs only the tests that
+execute the mutated lines (found once, by running the fast tier under coverage with one context
+per test), with ``-x``: a failing test, an error or a timeout kills it; a mutant on a line no test
+executes survives without running.
+
+How it runs: the package is imported once; for each mutant a forked child re-executes the mutated
+module's source in that module's namespace (and rebinds the names other package modules imported
+from it), then runs pytest in-process. Nothing is written to the source tree.
+
+Usage::
+
+    python tests/mutation.py [--jobs 2] [--module model] [--list]
+
+prints every mutant that survived and the kill rate; exit status 0 when the rate is at least
+``THRESHOLD`` with the equivalent mutants of ``EQUIVALENT`` left out of neither count (they are
+reported as survivors, and their reasons printed).
+"""
+
+import argparse
+import ast
+import importlib
+import json
+import os
+import pathlib
+import re
+import signal
+import sys
+import tempfile
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+PACKAGE = ROOT / "suspension"
+NOT_MUTATED = {"__init__.py", "plots.py"}
+FAST_TIER_EXCLUDES = [
+    "tests/test_end_to_end.py",  # builds a copy of the project's data and reruns the chapters
+    "tests/test_notebooks.py",  # executes the notebooks
+    "tests/test_book_build.py",  # builds the book
+    "tests/test_browser.py",  # drives Chromium on the built book
+]
+#: Tests of speed, not of results: under several mutants at once on shared cores they fail by load.
+NOT_RUN = ["tests/test_data.py::test_a_loader_reads_a_million_rows_in_under_2_s"]
+THRESHOLD = 0.90
+
+#: Surviving mutants shown equivalent: ``"module:line:description"`` -> why no test can tell the
+#: mutant from the original. Each is printed with its reason.
+EQUIVALENT = {}
+
+
+# --- the mutants --------------------------------------------------------------------------------
+
+BINOPS = {
+    ast.Add: ast.Sub,
+    ast.Sub: ast.Add,
+    ast.Mult: ast.Div,
+    ast.Div: ast.Mult,
+    ast.Pow: ast.Mult,
+    ast.FloorDiv: ast.Div,
+}
+CMPOPS = {
+    ast.Lt: ast.LtE,
+    ast.LtE: ast.Lt,
+    ast.Gt: ast.GtE,
+    ast.GtE: ast.Gt,
+    ast.Eq: ast.NotEq,
+    ast.NotEq: ast.Eq,
+    ast.In: ast.NotIn,
+    ast.NotIn: ast.In,
+    ast.Is: ast.IsNot,
+    ast.IsNot: ast.Is,
+}
+SYMBOL = {
+    ast.Add: "+",
+    ast.Sub: "-",
+    ast.Mult: "*",
+    ast.Div: "/",
+    ast.Pow: "**",
+    ast.FloorDiv: "//",
+    ast.Lt: "<",
+    ast.LtE: "<=",
+    ast.Gt: ">",
+    ast.GtE: ">=",
+    ast.Eq: "==",
+    ast.NotEq: "!=",
+    ast.In: "in",
+    ast.NotIn: "not in",
+    ast.Is: "is",
+    ast.IsNot: "is not",
+}
+
+
+def _skipped(tree):
+    """Nodes never mutated: docstrings, f-strings, ``__all__`` and type annotations."""
+    skip = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.JoinedStr) or (
+            isinstance(node, ast.Assign) and any(isinstance(t, ast.Name) and t.id == "__all__" for t in node.targets)
+        ):
+            skip.update(id(n) for n in ast.walk(node))
+        if isinstance(node, ast.AnnAssign | ast.arg) and node.annotation is not None:
+            skip.update(id(n) for n in ast.walk(node.annotation))
+        if isinstance(node, ast.FunctionDef) and node.returns is not None:
+            skip.update(id(n) for n in ast.walk(node.returns))
+    return skip
+
+
+def _constant_variants(value):
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return []
+    if isinstance(value, int):
+        return [value + 1] if value != 0 else [1]
+    return [value * 1.1] if value != 0 else [1.0]
+
+
+def mutation_points(tree):
+    """Yield ``(index, line, description, kind, payload)`` for every mutant of ``tree``.
+
+    ``index`` is the position of the node in ``ast.walk`` order, which :func:`apply` uses to find
+    it again in a fresh copy of the tree.
+    """
+    skip = _skipped(tree)
+    for index, node in enumerate(ast.walk(tree)):
+        if id(node) in skip:
+            continue
+        line = getattr(node, "lineno", 0)
+        if isinstance(node, ast.BinOp | ast.AugAssign) and type(node.op) in BINOPS:
+            new = BINOPS[type(node.op)]
+            yield index, line, f"{SYMBOL[type(node.op)]} -> {SYMBOL[new]}", "binop", new
+        elif isinstance(node, ast.Compare):
+            for j, op in enumerate(node.ops):
+                if type(op) in CMPOPS:
+                    new = CMPOPS[type(op)]
+                    yield index, line, f"{SYMBOL[type(op)]} -> {SYMBOL[new]}", "cmpop", (j, new)
+        elif isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub | ast.Not):
+            yield index, line, "drop unary " + ("-" if isinstance(node.op, ast.USub) else "not"), "unary", None
+        elif isinstance(node, ast.BoolOp):
+            new = ast.Or if isinstance(node.op, ast.And) else ast.And
+            yield index, line, ("and -> or" if new is ast.Or else "or -> and"), "boolop", new
+        elif isinstance(node, ast.Constant):
+            for value in _constant_variants(node.value):
+                yield index, line, f"{node.value!r} -> {value!r}", "constant", value
+        elif isinstance(node, ast.Raise):
+            yield index, line, "drop raise", "raise", None
+
+
+class _Apply(ast.NodeTransformer):
+    def __init__(self, index, kind, payload):
+        self.target = index
+        self.kind = kind
+        self.payload = payload
+        self.positions = {}
+
+    def visit(self, node):
+        if self.positions.get(id(node)) != self.target:
+            return self.generic_visit(node)
+        kind, payload = self.kind, self.payload
+        if kind in ("binop", "boolop"):
+            node.op = payload()
+        elif kind == "cmpop":
+            node.ops[payload[0]] = payload[1]()
+        elif kind == "unary":
+            return node.operand
+        elif kind == "constant":
+            node.value = payload
+        elif kind == "raise":
+            return ast.Pass()
+        return node
+
+
+def apply(source, index, kind, payload):
+    """The source of the module with the one mutation applied."""
+    tree = ast.parse(source)
+    transformer = _Apply(index, kind, payload)
+    transformer.positions = {id(n): i for i, n in enumerate(ast.walk(tree))}
+    tree = ast.fix_missing_locations(transformer.visit(tree))
+    return ast.unparse(tree)
+
+
+def mutants(modules):
+    """Every mutant of the named modules, as dicts with ``module, line, description, source``."""
+    out = []
+    for name in modules:
+        path = PACKAGE / f"{name}.py"
+        source = path.read_text()
+        tree = ast.parse(source)
+        lines = {}
+        for node in ast.walk(tree):
+            if hasattr(node, "lineno"):
+                lines.setdefault(id(node), (node.lineno, getattr(node, "end_lineno", node.lineno)))
+        nodes = list(ast.walk(tree))
+        for index, line, description, kind, payload in mutation_points(tree):
+            first, last = lines.get(id(nodes[index]), (line, line))
+            out.append(
+                dict(
+                    module=name,
+                    line=line,
+                    lines=list(range(first, last + 1)),
+                    description=description,
+                    key=f"{name}:{line}:{description}",
+                    apply=(index, kind, payload),
+                    source=source,  # as read now: later edits of the file do not shift the mutants
+                )
+            )
+    return out
+
+
+# --- running the tests ----------------------------------------------------------------------------
+
+
+def _pytest_args(extra):
+    args = ["-x", "-q", "-p", "no:cacheprovider", "-m", "not browser", "--no-header", "-o", "addopts="]
+    # --assert=plain: the test modules are imported before pytest starts, once, for every mutant
+    args += ["--doctest-modules", "--strict-markers", "-W", "error", "--assert=plain"]
+    ignores = [f"--ignore={ROOT / p}" for p in FAST_TIER_EXCLUDES]
+    deselect = [f"--deselect={n}" for n in NOT_RUN]
+    return args + ignores + deselect + extra
+
+
+class _Select:
+    """pytest plugin: keep only the chosen node ids."""
+
+    def __init__(self, nodeids):
+        self.nodeids = set(nodeids)
+
+    def pytest_collection_modifyitems(self, config, items):
+        if not self.nodeids:  # every test
+            return
+        config.hook.pytest_deselected(items=[item for item in items if item.nodeid not in self.nodeids])
+        items[:] = [item for item in items if item.nodeid in self.nodeids]
+
+
+class _Contexts:
+    """pytest plugin: one coverage context per test, and each test's duration."""
+
+    def __init__(self, cov):
+        self.cov = cov
+        self.durations = {}
+
+    def pytest_runtest_setup(self, item):
+        self.cov.switch_context(item.nodeid)
+
+    def pytest_runtest_logreport(self, report):
+        self.durations[report.nodeid] = self.durations.get(report.nodeid, 0.0) + report.duration
+
+
+def _quiet():
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, 1)
+    os.dup2(devnull, 2)
+
+
+def coverage_map(out_path):
+    """In a child: run the fast tier under coverage; write {file: {line: [nodeid]}} and durations."""
+    import coverage
+    import pytest
+
+    _quiet()
+    cov = coverage.Coverage(include=[str(PACKAGE / "*.py")], data_file=None)
+    plugin = _Contexts(cov)
+    cov.start()
+    for name in sys.modules.copy():  # the package was imported before coverage started
+        if name.startswith("suspension"):
+            del sys.modules[name]
+    code = pytest.main(_pytest_args(["tests", "suspension"]), plugins=[plugin])
+    cov.stop()
+    data = cov.get_data()
+    result = {"exit": int(code), "durations": plugin.durations, "lines": {}}
+    for filename in data.measured_files():
+        by_line = data.contexts_by_lineno(filename)
+        result["lines"][pathlib.Path(filename).stem] = {str(k): sorted(set(v)) for k, v in by_line.items()}
+    pathlib.Path(out_path).write_text(json.dumps(result))
+
+
+def _run_child(mutant, nodeids, files, verbose=False):
+    """In a forked child: install the mutant, run the selected tests, exit with pytest's status."""
+    if not verbose:
+        _quiet()
+    import pytest
+
+    name = f"suspension.{mutant['module']}"
+    module = sys.modules[name]
+    old = dict(module.__dict__)
+    source = mutant["source"]
+    source = ast.unparse(ast.parse(source)) if mutant["apply"] is None else apply(source, *mutant["apply"])
+    try:
+        exec(compile(source, module.__file__, "exec"), module.__dict__)
+    except Exception:
+        os._exit(3)  # the mutant does not import: killed
+    rebound = {id(v): module.__dict__[k] for k, v in old.items() if k in module.__dict__}
+    for other in list(sys.modules.values()):
+        if other is module or not getattr(other, "__name__", "").startswith(("suspension", "tests")):
+            continue
+        for key, value in list(vars(other).items()):
+            if id(value) in rebound and value is old.get(key, value):
+                setattr(other, key, rebound[id(value)])
+    code = pytest.main(_pytest_args(files), plugins=[_Select(nodeids)])
+    os._exit(int(code))
+
+
+def _files_naming(module):
+    tests = [p for p in (ROOT / "tests").glob("test_*.py") if f"tests/{p.name}" not in FAST_TIER_EXCLUDES]
+    named = {f"tests/{p.name}" for p in tests if re.search(rf"\b{module}\b", p.read_text())}
+    return named | {f"suspension/{module}.py"}
+
+
+def run(selected, cov, jobs, timeout_factor=5.0, minimum=20.0, everything=False, verbose=False):
+    """Run every mutant; return a list of (mutant, status) with status killed/survived/timeout."""
+    durations = cov["durations"]
+    queue = []
+    results = []
+    for mutant in selected:
+        by_line = cov["lines"].get(mutant["module"], {})
+        nodeids = sorted({n for line in mutant["lines"] for n in by_line.get(str(line), []) if n})
+        if everything:
+            nodeids = sorted(durations)
+        elif not nodeids and any(by_line.get(str(line)) == [""] for line in mutant["lines"]):
+            # module-level code, run at import (constants, default arguments): every test of a
+            # file that names the module, and the module's doctests
+            nodeids = sorted(n for n in durations if n.split("::")[0] in _files_naming(mutant["module"]))
+        if not nodeids:
+            results.append((mutant, "survived (no test executes this line)"))
+            continue
+        files = sorted({n.split("::")[0] for n in nodeids})
+        budget = max(minimum, timeout_factor * sum(durations.get(n, 1.0) for n in nodeids))
+        queue.append((mutant, nodeids, files, budget))
+    running = {}
+    done = 0
+    total = len(queue)
+    while queue or running:
+        while queue and len(running) < jobs:
+            mutant, nodeids, files, budget = queue.pop(0)
+            pid = os.fork()
+            if pid == 0:
+                try:
+                    _run_child(mutant, nodeids, files, verbose)
+                finally:
+                    os._exit(5)
+            running[pid] = (mutant, time.monotonic() + budget)
+        pid, status = os.waitpid(-1, os.WNOHANG)
+        if pid == 0:
+            now = time.monotonic()
+            for p, (mutant, deadline) in list(running.items()):
+                if now > deadline:
+                    os.kill(p, signal.SIGKILL)
+                    os.waitpid(p, 0)
+                    del running[p]
+                    results.append((mutant, "killed (timeout)"))
+                    done += 1
+            time.sleep(0.05)
+            continue
+        mutant, _ = running.pop(pid)
+        code = os.waitstatus_to_exitcode(status)
+        results.append((mutant, "survived" if code == 0 else f"killed (exit {code})"))
+        done += 1
+        print(f"\r{done}/{total} mutants run", end="", file=sys.stderr, flush=True)
+    print(file=sys.stderr)
+    return results
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--jobs", type=int, default=2, help="mutants run at once (default 2)")
+    parser.add_argument("--module", action="append", help="mutate only this module (repeatable)")
+    parser.add_argument("--list", action="store_true", help="list the mutants and stop")
+    parser.add_argument(
+        "--every",
+        type=int,
+        default=1,
+        help="run every n-th mutant of the listing (a systematic sample; default 1, all of them)",
+    )
+    args = parser.parse_args(argv)
+    os.chdir(ROOT)
+    sys.path.insert(0, str(ROOT))
+    os.environ["CI"] = "1"  # tests/conftest.py: hypothesis derandomized, no example database
+    os.environ.setdefault("MPLBACKEND", "Agg")
+    names = sorted(p.stem for p in PACKAGE.glob("*.py") if p.name not in NOT_MUTATED)
+    names = args.module or names
+    selected = mutants(names)[:: args.every]
+    if args.list:
+        for m in selected:
+            print(m["key"])
+        print(f"{len(selected)} mutants")
+        return 0
+    t0 = time.monotonic()
+    with tempfile.TemporaryDirectory() as tmp:
+        out = pathlib.Path(tmp) / "coverage.json"
+        pid = os.fork()
+        if pid == 0:
+            try:
+                coverage_map(out)
+            finally:
+                os._exit(0)
+        os.waitpid(pid, 0)
+        cov = json.loads(out.read_text())
+    if cov["exit"] != 0:
+        print(f"the fast tier fails on the unmutated package (pytest exit {cov['exit']})")
+        return 2
+    print(f"fast tier: {len(cov['durations'])} tests, {sum(cov['durations'].values()):.1f} s", file=sys.stderr)
+    # everything the tests need, imported once before forking
+    import pytest  # noqa: F401
+
+    for name in names:
+        importlib.import_module(f"suspension.{name}")
+    importlib.import_module("suspension")
+    excluded = {pathlib.Path(p).stem for p in FAST_TIER_EXCLUDES}
+    for path in sorted((ROOT / "tests").glob("test_*.py")):
+        if path.stem not in excluded:
+            importlib.import_module(f"tests.{path.stem}")
+    # the unmutated module, re-executed the same way, must pass every test (else the harness is broken)
+    identity = [dict(m, apply=None, lines=[], key=f"{m['module']}:identity") for m in mutants(names)[:1]]
+    check = run(identity, {"durations": cov["durations"], "lines": {}}, 1, everything=True, verbose=True)
+    if not check[0][1].startswith("survived"):
+        print(f"the harness fails on the unmutated package: {check[0][1]}")
+        return 2
+    results = run(selected, cov, args.jobs)
+    killed = sum(status.startswith("killed") for _, status in results)
+    survivors = [(m, s) for m, s in results if not s.startswith("killed")]
+    print(f"{len(results)} mutants of {len(names)} modules, {time.monotonic() - t0:.0f} s")
+    print("survivors:")
+    for mutant, status in sorted(survivors, key=lambda r: (r[0]["module"], r[0]["line"])):
+        reason = EQUIVALENT.get(mutant["key"])
+        note = f"  equivalent: {reason}" if reason else ""
+        print(f"  {mutant['key']}  [{status}]{note}")
+    stale = sorted(set(EQUIVALENT) - {m["key"] for m, _ in survivors})
+    for key in stale:
+        print(f"  (listed as equivalent but killed or gone: {key})")
+    rate = killed / len(results) if results else 1.0
+    print(f"killed {killed} of {len(results)} mutants: {100 * rate:.1f} %")
+    return 0 if rate >= THRESHOLD else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -362,7 +362,7 @@ def run(selected, cov, jobs, timeout_factor=5.0, minimum=20.0, everything=False,
         code = os.waitstatus_to_exitcode(status)
         results.append((mutant, "survived" if code == 0 else f"killed (exit {code})"))
         done += 1
-        print(f"\r{done}/{total} mutants run", end="", file=sys.stderr, flush=True)
+        print(f"{done}/{total} {mutant['key']}: {results[-1][1]}", file=sys.stderr, flush=True)
     print(file=sys.stderr)
     return results
 

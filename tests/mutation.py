@@ -39,6 +39,8 @@ import sys
 import tempfile
 import time
 
+import pytest
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 PACKAGE = ROOT / "suspension"
 NOT_MUTATED = {"__init__.py", "plots.py"}
@@ -246,7 +248,8 @@ class _Contexts:
         self.cov = cov
         self.durations = {}
 
-    def pytest_runtest_setup(self, item):
+    @pytest.hookimpl(tryfirst=True)
+    def pytest_runtest_setup(self, item):  # before the fixtures are set up
         self.cov.switch_context(item.nodeid)
 
     def pytest_runtest_logreport(self, report):
@@ -262,7 +265,6 @@ def _quiet():
 def coverage_map(out_path):
     """In a child: run the fast tier under coverage; write {file: {line: [nodeid]}} and durations."""
     import coverage
-    import pytest
 
     _quiet()
     cov = coverage.Coverage(include=[str(PACKAGE / "*.py")], data_file=None)
@@ -285,8 +287,6 @@ def _run_child(mutant, nodeids, files, verbose=False):
     """In a forked child: install the mutant, run the selected tests, exit with pytest's status."""
     if not verbose:
         _quiet()
-    import pytest
-
     name = f"suspension.{mutant['module']}"
     module = sys.modules[name]
     old = dict(module.__dict__)
@@ -331,6 +331,9 @@ def run(selected, cov, jobs, timeout_factor=5.0, minimum=20.0, everything=False,
             results.append((mutant, "survived (no test executes this line)"))
             continue
         files = sorted({n.split("::")[0] for n in nodeids})
+        # every test of those files: a line run by a module-scoped fixture is recorded under the
+        # first test that set the fixture up, not under the later tests that read its result
+        nodeids = sorted(n for n in durations if n.split("::")[0] in files)
         budget = max(minimum, timeout_factor * sum(durations.get(n, 1.0) for n in nodeids))
         queue.append((mutant, nodeids, files, budget))
     running = {}
@@ -407,8 +410,6 @@ def main(argv=None):
         return 2
     print(f"fast tier: {len(cov['durations'])} tests, {sum(cov['durations'].values()):.1f} s", file=sys.stderr)
     # everything the tests need, imported once before forking
-    import pytest  # noqa: F401
-
     for name in names:
         importlib.import_module(f"suspension.{name}")
     importlib.import_module("suspension")

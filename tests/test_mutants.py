@@ -1,0 +1,75 @@
+"""Tests written against surviving mutants of ``make mutation`` (tests/mutation.py): each states a
+property that a changed operator or constant of the package breaks."""
+
+import numpy as np
+import pytest
+import sympy as sp
+from scipy import integrate
+
+from suspension import claims, comfort, data, forced, paper
+
+from .test_data import DAMPER_OK, _write
+
+
+def test_temporal_psd_default_speed_is_50_km_h():
+    f = np.array([0.5, 1.0, 4.0])
+    np.testing.assert_array_equal(comfort.temporal_psd(f), comfort.temporal_psd(f, "A", 50 / 3.6))
+    # G(f) = G_d(n) / V with n = f / V, for class A and V = 50 km/h, typed from ISO 8608
+    v = 50 / 3.6
+    np.testing.assert_allclose(comfort.temporal_psd(f), 16e-6 * (f / v / 0.1) ** -2 / v, rtol=1e-13)
+
+
+def test_weighted_rms_to_the_accuracy_of_a_dense_independent_quadrature():
+    """a_w^2 = integral of (|T|(2 pi f)^2 |W_k|)^2 G(f) df over the ISO band, here by a dense
+    trapezoid in log f with T, W_k and G written out; agreement to 1e-6."""
+    m, c, k, v = 50.0, 700.0, 3065.0, 50 / 3.6
+    f = np.geomspace(0.011 * v, 2.83 * v, 400001)
+    r = 2 * np.pi * f / np.sqrt(k / m)
+    two_zr = 2 * (c / (2 * np.sqrt(m * k))) * r
+    t = np.sqrt((1 + two_zr**2) / ((1 - r * r) ** 2 + two_zr**2))
+    gain = (2 * np.pi * f) ** 2 * t * comfort.wk_weighting(f)
+    psd = 16e-6 * (f / v / 0.1) ** -2 / v
+    ref = np.sqrt(integrate.trapezoid(gain**2 * psd * f, np.log(f)))
+    assert comfort.weighted_rms(m, c, k, "A") == pytest.approx(ref, rel=1e-6)
+
+
+def test_a_compression_row_with_zero_force_is_accepted(tmp_path):
+    """The stroke rule is 'compression forces <= 0': a zero force on a compression row is valid."""
+    text = DAMPER_OK.replace("compression,-0.2,-82", "compression,-0.2,0")
+    df = data.load_damper_test(_write(tmp_path, text))
+    assert df["force_N"].iloc[0] == 0.0
+
+
+def test_header_hint_at_a_moderate_likeness(tmp_path):
+    """'disp_mm' resembles 'displacement_mm' by a ratio of 0.636, above the hint's 0.6."""
+    with pytest.raises(data.DataError, match=r"is 'disp_mm' meant to be 'displacement_mm'\?"):
+        data.load_spring_test(_write(tmp_path, "force_N,disp_mm\n0,0\n1,1\n2,2\n"))
+
+
+def test_claim_differences_are_reproduced_minus_printed():
+    table = claims.claims_table(claims.claims())
+    for key in ("m_critical", "roots_30", "x_640"):
+        row = table.loc[key]
+        expected = tuple(r - float(p) for r, p in zip(row.reproduced, row["values"], strict=True))
+        assert row.difference == pytest.approx(expected, rel=1e-15)
+
+
+def test_the_30_kg_note_gives_the_solution_of_the_initial_value_problem():
+    """x(t) = A1 e^{l2 t} + A2 e^{l1 t} with x(0) = x0 and x'(0) = v0, solved by sympy."""
+    a1, a2, lam = sp.symbols("A1 A2 lambda")
+    l1, l2 = sorted(sp.solve(30 * lam**2 + 700 * lam + 3065, lam), key=float)
+    sol = sp.solve([a1 + a2 - sp.Rational(1, 10), a1 * l2 + a2 * l1], [a1, a2])
+    (row,) = [r for r in claims.claims() if r.key == "x_30"]
+    text = f"x(t) = {float(sol[a1]):.5g} e^{{{float(l2):.5g} t}} - {abs(float(sol[a2])):.5g} e^{{{float(l1):.5g} t}}"
+    assert paper.V0 == 0 and text in row.note
+
+
+def test_resonance_exactly_at_the_critical_damping_of_the_force_peak():
+    """At 2 zeta^2 = 1 the force response has no peak: (0, 1); just below it does."""
+    m, k = 50.0, 3065.0
+    c = np.sqrt(2) * np.sqrt(m * k)  # zeta = 1/sqrt 2
+    zeta = c / (2 * np.sqrt(m * k))
+    if 2 * zeta * zeta >= 1:
+        assert forced.force_resonance(m, c, k) == (0.0, 1.0)
+    f, amp = forced.force_resonance(m, c * (1 - 1e-3), k)
+    assert f > 0 and amp > 1

@@ -164,8 +164,8 @@ def settling_time(m, c, k, x0=0.1, v0=0.0, band=0.02):
     Raises
     ------
     ValueError
-        If ``x0`` is zero, ``band`` is not in (0, 1), or a parameter is not a single number in its
-        physical range.
+        If ``x0`` is zero, ``c`` is zero (the motion never settles), ``band`` is not in (0, 1), or a
+        parameter is not a single number in its physical range.
 
     Examples
     --------
@@ -178,6 +178,8 @@ def settling_time(m, c, k, x0=0.1, v0=0.0, band=0.02):
     band = check_scalar(check_finite(band, "band", "band"), "band", "band")
     if x0 == 0:
         raise ValueError("settling time needs a non-zero initial displacement, got x0=0.0 m")
+    if c == 0:
+        raise ValueError("without damping the motion never settles: c must be positive, got c=0.0 N s/m")
     if not 0 < band < 1:
         raise ValueError(f"band must be in (0, 1) (a fraction of |x0|), got band={band!r}")
     level = band * abs(x0)

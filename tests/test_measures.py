@@ -130,3 +130,10 @@ def test_settling_time_band_limits():
             measures.settling_time(M, 700.0, K, band=band)
     # a negative x0: the band is a fraction of |x0|, and the response is the mirror image
     assert measures.settling_time(M, 700.0, K, x0=-0.1) == measures.settling_time(M, 700.0, K, x0=0.1)
+
+
+def test_settling_time_refuses_an_undamped_system():
+    """Without damping |x| returns to |x0| every period: no settling time, and an error that says so
+    (the scan for a horizon used to run to infinity and report t=nan)."""
+    with pytest.raises(ValueError, match=r"without damping the motion never settles: c must be positive, got c=0\.0"):
+        measures.settling_time(M, 0.0, K)

@@ -56,7 +56,27 @@ THRESHOLD = 0.90
 
 #: Surviving mutants shown equivalent: ``"module:line:description"`` -> why no test can tell the
 #: mutant from the original. Each is printed with its reason.
-EQUIVALENT = {}
+EQUIVALENT = {
+    # settling_time: the scan's horizon only has to pass the time after which the bound
+    # e^{-st}(|x0| + growth t) stays below the band; where the scan starts does not move the root.
+    "measures:193:2.0 -> 2.2": "a later start of the horizon scan: the same last crossing is bracketed",
+    # the grid only brackets the last crossing, and brentq solves it to 1e-14 on either grid
+    "measures:196:200001 -> 200002": "one more point of the bracketing grid: the same root to 1e-14",
+    # t[i] is the last point outside the band, so t[i + 1] and t[i + 2] are both inside: same root
+    "measures:206:1 -> 2": "brentq on [t[i], t[i+2]]: g has the sign of g(t[i+1]) there, one root",
+    "measures:206:1e-14 -> 1.1e-14": "brentq's tolerance 10 % looser at 1e-14: below the double's resolution of t",
+    # d == 0 satisfies |d| t_max^2 <= _SEAM, and the near-critical branch is chosen first
+    "model:382:> -> >=": "d == 0 is always in the near-critical branch, which takes precedence",
+    # pshape and tshape only feed reshape (to (rows, -1), which ignores leading ones) and the
+    # choice of the row path: a longer pshape or a tshape of 2s only sends more inputs to the
+    # element-wise path, which gives the same numbers
+    "model:419:- -> +": "more leading ones in pshape: reshape ignores them; at worst the exact element path",
+    "model:420:1 -> 2": "leading 2s in tshape: only ever selects the exact element-wise path",
+    # the broadcast parameters have exactly `rows` elements, so (rows, -1) is (rows, 1)
+    "model:428:drop unary -": "reshape(rows, 1) of an array of `rows` elements equals reshape(rows, -1)",
+    # direction is the sign of a non-zero velocity or spring force (direction == 0 stops before)
+    "damper:199:> -> >=": "direction is never 0 here: >= and > agree",
+}
 
 
 # --- the mutants --------------------------------------------------------------------------------

@@ -73,3 +73,30 @@ def test_resonance_exactly_at_the_critical_damping_of_the_force_peak():
         assert forced.force_resonance(m, c, k) == (0.0, 1.0)
     f, amp = forced.force_resonance(m, c * (1 - 1e-3), k)
     assert f > 0 and amp > 1
+
+
+def test_a_double_root_is_returned_as_one_value_twice():
+    """Where D = a^2 - k/m is exactly 0 in double precision the root is double: l1 == l2 == -a,
+    exactly (for these parameters -(k/m)/a, the overdamped formula, is one ulp away)."""
+    from suspension import model
+
+    m, c, k = 11.581770064762429, 581.1574419440633, 7290.422155646018
+    a = c / (2 * m)
+    assert a * a - k / m == 0 and -(k / m) / a != -a
+    l1, l2 = model.characteristic_roots(m, c, k)
+    assert complex(l1) == complex(l2) == complex(-a, 0)
+
+
+def test_a_frictionless_bilinear_motion_that_decays_to_rounding_level_is_set_to_rest():
+    """Without friction the half cycles shrink geometrically; once the turning point is below
+    1e-15 of the scale, the response is exactly zero from there on, and that stop is a switch."""
+    from suspension import damper
+
+    t = np.linspace(0.0, 60.0, 6001)
+    result = damper.bilinear_response(t, 50.0, 700.0, 335.0, 3065.0, 0.1, 0.0)
+    last = result.switches[-1]
+    assert abs(result.turning_points[-1]) <= 1e-15 * 0.1 < abs(result.turning_points[-2])
+    assert last < 60.0
+    after = t > last
+    assert after.sum() > 100
+    assert np.all(result.x[after] == 0.0) and np.all(result.v[after] == 0.0)

@@ -22,9 +22,9 @@ Usage::
 
     python tests/mutation.py [--jobs 2] [--module model] [--list]
 
-prints every mutant that survived and the kill rate; exit status 0 when the rate is at least
-``THRESHOLD`` with the equivalent mutants of ``EQUIVALENT`` left out of neither count (they are
-reported as survivors, and their reasons printed).
+prints every mutant that survived and the kill rate, of all mutants (the equivalent ones of
+``EQUIVALENT`` count as survivors, their reasons printed) and of those not shown equivalent; exit
+status 0 when the first rate is at least ``THRESHOLD``.
 """
 
 import argparse
@@ -457,6 +457,10 @@ def main(argv=None):
         print(f"  (listed as equivalent but killed or gone: {key})")
     rate = killed / len(results) if results else 1.0
     print(f"killed {killed} of {len(results)} mutants: {100 * rate:.1f} %")
+    equivalent = sum(mutant["key"] in EQUIVALENT for mutant, _ in survivors)
+    if equivalent:
+        rest = len(results) - equivalent
+        print(f"without the {equivalent} shown equivalent: killed {killed} of {rest}: {100 * killed / rest:.1f} %")
     return 0 if rate >= THRESHOLD else 1
 
 

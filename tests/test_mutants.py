@@ -100,3 +100,10 @@ def test_a_frictionless_bilinear_motion_that_decays_to_rounding_level_is_set_to_
     after = t > last
     assert after.sum() > 100
     assert np.all(result.x[after] == 0.0) and np.all(result.v[after] == 0.0)
+
+
+def test_an_unknown_input_is_refused_by_name():
+    from suspension import inputs
+
+    with pytest.raises(AttributeError, match=r"no input named 'springs_csv'; the inputs are spring_csv, "):
+        _ = inputs.current({}).springs_csv

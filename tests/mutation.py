@@ -67,6 +67,9 @@ EQUIVALENT = {
     "measures:206:1e-14 -> 1.1e-14": "brentq's tolerance 10 % looser at 1e-14: below the double's resolution of t",
     # d == 0 satisfies |d| t_max^2 <= _SEAM, and the near-critical branch is chosen first
     "model:382:> -> >=": "d == 0 is always in the near-critical branch, which takes precedence",
+    "model:388:> -> >=": "the same for the coefficient q: d == 0 takes the near-critical value",
+    # |x(0)| = |x0| > band |x0| for every band < 1: the response always starts outside the band
+    "measures:200:0.0 -> 1.0": "unreachable: the response starts outside the band, so `outside` is never empty",
     # pshape and tshape only feed reshape (to (rows, -1), which ignores leading ones) and the
     # choice of the row path: a longer pshape or a tshape of 2s only sends more inputs to the
     # element-wise path, which gives the same numbers

@@ -508,6 +508,18 @@ def reading(table, digits=5):
     tolerances to two significant digits; and the verdict as a mark and a word
     (:data:`MARKS`), with the reason for it.
 
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The claims, from :func:`claims_table`.
+    digits : int, default 5
+        Significant digits of this book's values.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per claim, indexed by its key, with the four columns above.
+
     Examples
     --------
     >>> rows = reading(claims_table(claims()))

@@ -237,6 +237,18 @@ def typeset(text, html=True):
     subscripts such as ``omega_d`` become ``<sup>``/``<sub>`` (kept as ``^{...}``/``_d`` with
     ``html=False``). Text that is HTML is escaped first.
 
+    Parameters
+    ----------
+    text : str
+        The text, with the package's ASCII maths.
+    html : bool, default True
+        Escape the text and write super- and subscripts as HTML; else plain Unicode text.
+
+    Returns
+    -------
+    str
+        The typeset text.
+
     Examples
     --------
     >>> typeset("zeta = 0.25 gives lambda_1 = -5.84 and c = 2 sqrt(mk)", html=False)

@@ -129,10 +129,30 @@ class BookFigure(Figure):
 
     IPython asks an object for ``_repr_svg_``; MyST-NB stores that output as ``image/svg+xml``
     (also when it is glued) and prefers it to PNG in HTML.
+
+    Examples
+    --------
+    >>> fig = BookFigure()
+    >>> ax = fig.subplots()
+    >>> isinstance(fig, Figure), fig.to_svg().startswith("<?xml")
+    (True, True)
     """
 
     def to_svg(self):
-        """The figure as an SVG document (text), in :data:`STYLE`."""
+        """The figure as an SVG document (text), in :data:`STYLE`.
+
+        Returns
+        -------
+        str
+            The SVG document, with no date in it: the same figure gives the same text.
+
+        Examples
+        --------
+        >>> fig = BookFigure()
+        >>> ax = fig.subplots()
+        >>> fig.to_svg() == fig.to_svg()
+        True
+        """
         buffer = io.StringIO()
         with mpl.rc_context(STYLE):
             if self.get_layout_engine() is not None:
@@ -254,6 +274,15 @@ def spring_figure(spring_test, fit, source="data/spring_test.csv", paper_k=None)
     -------
     BookFigure
         Top: the data and the line; bottom: the residuals.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from suspension.fit import spring_rate
+    >>> test = pd.DataFrame({"displacement_m": [0.0, 0.01, 0.02, 0.03], "force_N": [0.0, 31.0, 60.0, 92.0]})
+    >>> fig = spring_figure(test, spring_rate(test), source="bench", paper_k=3065.0)
+    >>> len(fig.axes), [text.get_text() for text in fig.axes[0].get_legend().get_texts()][::2]
+    (2, ['bench', "the paper's printed k = 3065 N/m"])
     """
     fig, main, resid = _two_panels()
     x_mm = spring_test["displacement_m"].to_numpy() * 1e3
@@ -309,6 +338,21 @@ def damper_figure(damper_test, fits, source="data/damper_test.csv", paper_c=None
     BookFigure
         Top: the data (filled circles: rebound, open squares: compression) and the lines;
         bottom: the residuals of each stroke.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from suspension.fit import damping_coefficients
+    >>> test = pd.DataFrame(
+    ...     {
+    ...         "stroke": ["rebound"] * 3 + ["compression"] * 3,
+    ...         "velocity_m_per_s": [0.1, 0.2, 0.3, -0.1, -0.2, -0.3],
+    ...         "force_N": [70.0, 141.0, 209.0, -40.0, -81.0, -119.0],
+    ...     }
+    ... )
+    >>> fig = damper_figure(test, damping_coefficients(test), source="bench")
+    >>> len(fig.axes), [text.get_text() for text in fig.axes[0].get_legend().get_texts()][::2]
+    (2, ['rebound (bench)', 'compression (bench)'])
     """
     fig, main, resid = _two_panels()
     for stroke, fit in fits.items():
@@ -355,7 +399,7 @@ def _curve_style(curve, index, count, samples):
 
 
 def response_figure(t, curves, title=None, reference=None):
-    """x(t) of the free vibration for several parameter sets (Figure 4).
+    """Figure 4: x(t) of the free vibration for several parameter sets.
 
     Each curve is drawn in the colour of its mass (:func:`mass_colour`): a wide solid line, or,
     for the critical mass, a thin black one on top, so that a curve under it stays visible; a
@@ -378,6 +422,18 @@ def response_figure(t, curves, title=None, reference=None):
     Returns
     -------
     BookFigure
+        Top: x(t) of each curve (mm); with ``reference``, below it each curve's x(t) less the
+        reference's (mm).
+
+    Examples
+    --------
+    >>> t = np.linspace(0.0, 1.0, 51)
+    >>> curves = [dict(m=m, c=700.0, k=3065.0, x0=0.1, v0=0.0, label=f"{m:g} kg") for m in (30.0, 50.0)]
+    >>> fig = response_figure(t, curves, reference=dict(curves[0], label=None))
+    >>> len(fig.axes), [text.get_text() for text in fig.axes[0].get_legend().get_texts()]
+    (2, ['30 kg', '50 kg'])
+    >>> float(fig.axes[0].get_lines()[0].get_ydata()[0])  # x0 = 0.1 m, drawn in mm
+    100.0
     """
     if reference:
         fig, (ax, diff) = _new_figure((7.0, 5.6), 2, sharex=True, height_ratios=(2, 1))
@@ -410,7 +466,7 @@ def response_figure(t, curves, title=None, reference=None):
 
 
 def envelope_figure(t, m, c, k, x0, v0, label, title=None, extra=(), mass="Figure 5"):
-    """x(t) with its exponential decay envelope (Figure 5).
+    """Figure 5: x(t) with its exponential decay envelope.
 
     Parameters
     ----------
@@ -430,6 +486,15 @@ def envelope_figure(t, m, c, k, x0, v0, label, title=None, extra=(), mass="Figur
     Returns
     -------
     BookFigure
+        The responses as in :func:`response_figure` (without ``reference``), between the
+        envelope :math:`\\pm R e^{-ct/2m}` (mm), dashed.
+
+    Examples
+    --------
+    >>> t = np.linspace(0.0, 3.0, 301)
+    >>> fig = envelope_figure(t, 640.0, 700.0, 3065.0, 0.1, 0.0, label="640 kg")
+    >>> [text.get_text()[:8] for text in fig.axes[0].get_legend().get_texts()]
+    ['640 kg', 'envelope']
     """
     fig = response_figure(t, [dict(m=m, c=c, k=k, x0=x0, v0=v0, label=label, mass=mass), *extra], title)
     ax = fig.axes[0]
@@ -449,6 +514,12 @@ def schematic_figure():
         The mass ``m`` on a spring ``k`` and a viscous damper ``c`` in
         parallel, with the displacement ``x`` measured upward from static
         equilibrium.
+
+    Examples
+    --------
+    >>> fig = schematic_figure()
+    >>> sorted(text.get_text() for text in fig.axes[0].texts)
+    ['c', 'k', 'm', 'x(t)']
     """
     from matplotlib.patches import FancyArrowPatch, Rectangle
 
@@ -508,6 +579,19 @@ def bilinear_figure(t, cases):
     Returns
     -------
     BookFigure
+        One panel per case, in the order of ``cases``, x in mm over a shared time axis; the
+        legend is in the top panel.
+
+    Examples
+    --------
+    >>> t = np.linspace(0.0, 1.0, 11)
+    >>> cases = [
+    ...     dict(label=f"{m:g} kg", linear=0.1 * np.cos(5 * t), bilinear=0.1 * np.cos(6 * t), mass=m)
+    ...     for m in (30.0, 50.0)
+    ... ]
+    >>> fig = bilinear_figure(t, cases)
+    >>> len(fig.axes), fig.axes[0].get_lines()[0].get_color() == mass_colour(30.0)
+    (2, True)
     """
     fig, axes = _new_figure((7.0, 2.4 * len(cases)), len(cases), sharex=True, squeeze=False)
     axes = axes[:, 0]
@@ -534,10 +618,12 @@ def sag_frequency_figure(masses, sag, tested, fn, marks):
     ----------
     masses : ndarray
         Masses (kg) of the curves.
-    sag, fn : ndarray
-        Static sag (m) and natural frequency (Hz) at those masses.
+    sag : ndarray
+        Static sag (m) at those masses.
     tested : float
         Largest deflection of the spring test (m).
+    fn : ndarray
+        Natural frequency (Hz) at those masses.
     marks : sequence of tuple
         Labelled points: name, mass (kg), sag (m), natural frequency (Hz) and optionally the
         key of the point's colour for :func:`mass_colour` (by default the mass).
@@ -545,6 +631,17 @@ def sag_frequency_figure(masses, sag, tested, fn, marks):
     Returns
     -------
     BookFigure
+        Top: the static sag (mm, log-log) with the tested range shaded; bottom: the natural
+        frequency with the bands of motion sickness and of passenger cars shaded; the points in
+        both.
+
+    Examples
+    --------
+    >>> masses = np.geomspace(10.0, 1000.0, 20)
+    >>> sag, fn = masses * 9.80665 / 3065.0, np.sqrt(3065.0 / masses) / (2 * np.pi)
+    >>> fig = sag_frequency_figure(masses, sag, 0.1, fn, [("50 kg", 50.0, 0.16, 1.24)])
+    >>> len(fig.axes), len(fig.axes[0].patches), len(fig.axes[1].patches)
+    (2, 1, 2)
     """
     fig, (top, bottom) = _new_figure((7.0, 5.4), 2, sharex=True)
     top.loglog(masses, sag * 1e3, color=ROLE_COLOURS["model"])
@@ -598,6 +695,19 @@ def transmissibility_figure(f, curves, r, zeta_curves):
     Returns
     -------
     BookFigure
+        Top: T(f) of each curve (log-log), a dot at its resonance; bottom: T(r) of each damping
+        ratio, with the line :math:`r = \\sqrt{2}`.
+
+    Examples
+    --------
+    >>> from suspension import forced
+    >>> f = np.geomspace(0.1, 10.0, 50)
+    >>> curve = ("50 kg", forced.transmissibility(f, 50.0, 700.0, 3065.0), *forced.resonance(50.0, 700.0, 3065.0), 50.0)
+    >>> r = np.linspace(0.0, 3.0, 31)
+    >>> tr = np.sqrt((1 + (0.5 * r) ** 2) / ((1 - r**2) ** 2 + (0.5 * r) ** 2))  # zeta = 0.25
+    >>> fig = transmissibility_figure(f, [curve], r, [(0.25, tr)])
+    >>> len(fig.axes), [text.get_text() for text in fig.axes[0].get_legend().get_texts()]
+    (2, ['50 kg'])
     """
     fig, (top, bottom) = _new_figure((7.0, 6.0), 2)
     for label, tf, fp, tp, mass in curves:
@@ -637,6 +747,14 @@ def ride_figure(ride, title=None, mass="per shock"):
     -------
     BookFigure
         The long traces are rasterized (at twice the size shown) inside the SVG.
+
+    Examples
+    --------
+    >>> from suspension import comfort
+    >>> ride = comfort.simulate_ride(43.5, 700.0, 3065.0, "A", duration=1.0)
+    >>> fig = ride_figure(ride)
+    >>> len(fig.axes), [text.get_text() for text in fig.axes[0].get_legend().get_texts()]
+    (2, ['road elevation', 'body displacement'])
     """
     fig, (top, bottom) = _new_figure((7.0, 4.8), 2, sharex=True)
     t, colour = ride["t"], mass_colour(mass)
@@ -687,6 +805,18 @@ def quarter_car_gain_figure(f, one_mass, quarter, hop, band, title=None, parting
     -------
     BookFigure
         Top: the two gains (log-log); bottom: the quarter car's gain over the one-mass gain.
+
+    Examples
+    --------
+    >>> from suspension import forced, quarter_car
+    >>> f = np.geomspace(0.1, 100.0, 50)
+    >>> one = forced.acceleration_gain(f, 43.5, 700.0, 3065.0)
+    >>> quarter = quarter_car.body_acceleration_gain(f, 43.5, 7.5, 3065.0, 700.0, 75e3)
+    >>> hop = float(quarter_car.wheel_hop_frequency(7.5, 3065.0, 75e3))
+    >>> fig = quarter_car_gain_figure(f, one, quarter, hop, (0.2, 40.0))
+    >>> labels = [text.get_text() for text in fig.axes[0].get_legend().get_texts()]
+    >>> len(fig.axes), labels[1:]
+    (2, ['wheel hop, 16.2 Hz', "one mass (the paper's model)", 'quarter car'])
     """
     fig, (top, bottom) = _new_figure((7.0, 5.4), 2, sharex=True, height_ratios=(3, 2))
     colour = mass_colour(mass)

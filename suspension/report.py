@@ -351,7 +351,8 @@ class Table:
             elif is_bool:
                 text = ["yes" if v else "no" for v in column]
             elif is_real:
-                spec = spec or f".{_decimals(column.astype(float))}f"
+                whole = pd.api.types.is_integer_dtype(column)
+                spec = spec or ("d" if whole else f".{_decimals(column.astype(float))}f")
                 text = ["–" if pd.isna(v) else format(v, spec).replace("-", "−") for v in column]
             else:
                 text = [_cell_text(v) for v in column]

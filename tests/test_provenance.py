@@ -85,3 +85,13 @@ def test_the_references_are_labelled_by_author_and_year():
     page = (HTML / "book" / "references.html").read_text()
     assert "Rusianto 2023" in page
     assert not re.search(r'<span class="label">\s*\[?\d+\]?\s*<', page)
+
+
+def test_every_reference_is_cited_and_every_citation_listed():
+    keys = set(re.findall(r"^@\w+\{([\w-]+),", (ROOT / "book" / "references.bib").read_text(), re.M))
+    sources = [p.read_text() for p in [*(ROOT / "book").glob("*.md"), *(ROOT / "notebooks").glob("*.ipynb")]]
+    cited = {
+        key for text in sources for group in re.findall(r"\{cite:[pt]\}`([^`]+)`", text) for key in group.split(",")
+    }
+    assert cited <= keys, f"cited but not listed: {sorted(cited - keys)}"
+    assert keys <= cited, f"listed but never cited: {sorted(keys - cited)}"

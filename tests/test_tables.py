@@ -22,6 +22,11 @@ def test_real_columns_share_their_decimals_so_the_points_line_up():
     assert {len(v.split(".")[1]) for v in column} == {4}
 
 
+def test_whole_numbers_stay_whole():
+    t = report.Table(pd.DataFrame({"row": [2, 14], "x": [0.5, 1.25]}))
+    assert cells(t._repr_html_()) == [["2", "0.500"], ["14", "1.250"]]
+
+
 def test_a_format_per_column_and_minus_signs():
     t = report.Table(pd.DataFrame({"x": [-1.25, 2.0]}), formats={"x": ".1f"})
     assert [row[0] for row in cells(t._repr_html_())] == ["−1.2", "2.0"]

@@ -19,6 +19,7 @@ import contextlib
 import os
 import pathlib
 import shutil
+import sys
 
 import pytest
 
@@ -53,18 +54,9 @@ ALLOWED_LONG_LINES = {
 
 pytestmark = pytest.mark.browser
 
-# Flags for a root, offline, headless run: without the background-networking ones Chromium tries
-# to reach its own services at start-up.
-FLAGS = [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--proxy-server=127.0.0.1:9",  # any request that escaped the router would fail, not leave
-]
+# The Chromium flags of an offline, headless run as root: the PDF printer's, one list for both.
+sys.path.insert(0, str(ROOT / "book" / "_ext"))
+from pdf_print import FLAGS  # noqa: E402
 
 WAIT_FOR_MATHJAX = """
 async () => {

@@ -17,7 +17,7 @@ import pathlib
 import shutil
 import sys
 
-# Flags for a root, offline, headless run (as tests/test_browser.py): without the
+# Flags for a root, offline, headless run (tests/test_browser.py uses these too): without the
 # background-networking ones Chromium tries to reach its own services at start-up.
 FLAGS = [
     "--no-sandbox",

@@ -252,16 +252,24 @@ def _pytest_args(extra):
 
 
 class _Select:
-    """pytest plugin: keep only the chosen node ids."""
+    """pytest plugin: keep only the chosen node ids; run those in ``first`` first, quickest first.
 
-    def __init__(self, nodeids):
+    With ``-x`` a mutant is killed by its first failing test, so the tests that execute the
+    mutated line, which are the likeliest to fail, go before the rest of their files.
+    """
+
+    def __init__(self, nodeids, first=(), durations=None):
         self.nodeids = set(nodeids)
+        self.first = set(first)
+        self.durations = durations or {}
 
     def pytest_collection_modifyitems(self, config, items):
         if not self.nodeids:  # every test
             return
         config.hook.pytest_deselected(items=[item for item in items if item.nodeid not in self.nodeids])
-        items[:] = [item for item in items if item.nodeid in self.nodeids]
+        kept = [item for item in items if item.nodeid in self.nodeids]
+        kept.sort(key=lambda item: (item.nodeid not in self.first, self.durations.get(item.nodeid, 1.0)))
+        items[:] = kept
 
 
 class _Contexts:
@@ -306,7 +314,7 @@ def coverage_map(out_path):
     pathlib.Path(out_path).write_text(json.dumps(result))
 
 
-def _run_child(mutant, nodeids, files, verbose=False):
+def _run_child(mutant, nodeids, files, first=(), durations=None, verbose=False):
     """In a forked child: install the mutant, run the selected tests, exit with pytest's status."""
     if not verbose:
         _quiet()
@@ -326,7 +334,7 @@ def _run_child(mutant, nodeids, files, verbose=False):
         for key, value in list(vars(other).items()):
             if id(value) in rebound and value is old.get(key, value):
                 setattr(other, key, rebound[id(value)])
-    code = pytest.main(_pytest_args(files), plugins=[_Select(nodeids)])
+    code = pytest.main(_pytest_args(files), plugins=[_Select(nodeids, first, durations)])
     os._exit(int(code))
 
 
@@ -354,21 +362,22 @@ def run(selected, cov, jobs, timeout_factor=5.0, minimum=20.0, everything=False,
             results.append((mutant, "survived (no test executes this line)"))
             continue
         files = sorted({n.split("::")[0] for n in nodeids})
+        first = nodeids
         # every test of those files: a line run by a module-scoped fixture is recorded under the
         # first test that set the fixture up, not under the later tests that read its result
         nodeids = sorted(n for n in durations if n.split("::")[0] in files)
         budget = max(minimum, timeout_factor * sum(durations.get(n, 1.0) for n in nodeids))
-        queue.append((mutant, nodeids, files, budget))
+        queue.append((mutant, nodeids, files, first, budget))
     running = {}
     done = 0
     total = len(queue)
     while queue or running:
         while queue and len(running) < jobs:
-            mutant, nodeids, files, budget = queue.pop(0)
+            mutant, nodeids, files, first, budget = queue.pop(0)
             pid = os.fork()
             if pid == 0:
                 try:
-                    _run_child(mutant, nodeids, files, verbose)
+                    _run_child(mutant, nodeids, files, first, durations, verbose)
                 finally:
                     os._exit(5)
             running[pid] = (mutant, time.monotonic() + budget)

@@ -15,6 +15,7 @@ __all__ = [
     "check_parameters",
     "check_positive",
     "check_scalar",
+    "scalar",
 ]
 
 
@@ -81,6 +82,15 @@ def check_scalar(value, name, symbol, unit=""):
         unit_text = f" in {unit}" if unit else ""
         raise ValueError(f"{name} must be a single number{unit_text}, got {symbol} of shape {arr.shape}")
     return float(arr.reshape(()))
+
+
+def scalar(value, name, symbol, unit="", check=check_finite):
+    """Apply ``check`` (one of the checks above), then require a single number; return a float.
+
+    ``scalar(m, "mass", "m", "kg", check_positive)`` is ``check_scalar(check_positive(m, ...), ...)``
+    with the same name, symbol and unit in both messages.
+    """
+    return check_scalar(check(value, name, symbol, unit), name, symbol, unit)
 
 
 def check_increasing(value, name, symbol, unit=""):

@@ -8,16 +8,20 @@ the printed precision and one verdict from :data:`VERDICTS`:
     every reproduced value rounds to the printed one (see :func:`printed_tolerance` for the
     rounding convention, the same for every number);
 ``differs``
-    one of them does not;
+    one of them does not, or the book's own check contradicts the statement (a claim of comfort
+    that ISO 2631-1 contradicts);
 ``erratum``
     the statement is wrong whatever the rounding (see the errata chapter);
 ``unsupported``
-    the paper asserts it, and measures or computes nothing that would show it;
+    the paper asserts it, and measures or computes nothing that would show it (and, for the claim
+    of comfort, the book's check does not contradict it);
 ``within the interval``
     a slope fitted to the bench data: the paper's value lies inside the fit's 95 %
     confidence interval (``differs`` when it lies outside).
 
-Every derived value uses the paper's printed k and c, from which it derives its numbers.
+Every derived value uses the paper's printed k and c, from which it derives its numbers. The
+verdict of each row is computed from its values, and the tests check each against an independent
+computation.
 """
 
 import re
@@ -157,7 +161,7 @@ def _roots(m, c, k):
     return complex(l2), complex(l1)
 
 
-def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed data", reconstruction=True):
+def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed data", reconstruction=True, ride=None):
     """The list of checked claims, one per statement of the paper, in the paper's order.
 
     Parameters
@@ -173,6 +177,10 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed
     reconstruction : bool
         Whether those data are the committed reconstruction, which was written from the
         paper's slopes (the notes of the fitted rows then say so).
+    ride : tuple of (suspension.comfort.ComfortJudgement, str), optional
+        The judgement of the paper's Figure 5 mass with its printed k and c on each road
+        (:func:`suspension.comfort.judge_comfort`) and how the ride was modelled, for the note;
+        without it the claim of comfort is left out.
 
     Returns
     -------
@@ -183,7 +191,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed
     --------
     >>> rows = claims()
     >>> len(rows), rows[0].key, rows[0].verdict
-    (11, 'm_critical', 'reproduced')
+    (10, 'm_critical', 'reproduced')
     """
     out = []
     if k_fit is not None:
@@ -249,7 +257,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed
             (),
             (_paper_30kg_mismatch(c, k),),
             "m/s",
-            "erratum",
+            _x30_verdict(c, k),
             f"one constant cannot meet x(0) = 0.1 m and x'(0) = 0: with A = 0.05 m, x'(0) = "
             f"{_paper_30kg_mismatch(c, k):.4g} m/s; the solution is {_solution_30(c, k)}",
             quantity="x'(0)",
@@ -310,21 +318,8 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, data="the reconstructed
             "decay rate c/2m and damped frequency omega_d at 640 kg; the constants are left undetermined",
         )
     )
-    out.append(
-        Claim(
-            "comfort_640",
-            "Abstract, Sec. 3, Sec. 4",
-            "at 640 kg and zeta = 0.25 the suspension 'still gives comfortable'",
-            "comfortable",
-            (),
-            (),
-            "",
-            "unsupported",
-            "the paper computes no comfort measure; the ride-comfort chapter asks whether ISO 2631-1 "
-            "comfort contradicts it for a linear quarter car, and, apart, whether one shock can carry "
-            "the mass at all",
-        )
-    )
+    if ride is not None:
+        out.append(_comfort(*ride))
     m_lo = float(model.mass_for_damping_ratio(0.3, c, k))
     m_hi = float(model.mass_for_damping_ratio(0.2, c, k))
     out.append(
@@ -360,6 +355,40 @@ def _regime(key, m, printed, expected, c, k):
         "reproduced" if found == expected else "differs",
         f"zeta = {zeta:.5f}: {found}",
         quantity="zeta",
+    )
+
+
+def _x30_verdict(c, k):
+    """``erratum`` when the printed 30 kg solution misses x'(0) = 0 by more than its rounding allows.
+
+    With A = x0/2 the printed form gives x'(0) = A (lambda_1 + lambda_2); the printed roots, each
+    to 0.005, move that sum by at most 0.01, so x'(0) by at most A * 0.01.
+    """
+    allowed = paper.X0 / 2 * (printed_tolerance("-5.84") + printed_tolerance("-17.49"))
+    return "erratum" if abs(_paper_30kg_mismatch(c, k)) > allowed else "reproduced"
+
+
+def _comfort(judgement, how):
+    """The claim of comfort at Figure 5's mass, judged by ISO 2631-1 (``judgement``) on a ride ``how``."""
+    roads = ", ".join(judgement.worse)
+    found = (
+        f"worse than 'not uncomfortable' (Annex C) on {roads}, which contradicts it"
+        if judgement.contradicted
+        else "'not uncomfortable' (Annex C) on every road, which does not contradict it"
+    )
+    return Claim(
+        "comfort_640",
+        "Abstract, Sec. 3, Sec. 4",
+        "at 640 kg and zeta = 0.25 the suspension 'still gives comfortable'",
+        "comfortable",
+        (),
+        (judgement.largest,),
+        "m/s^2",
+        "differs" if judgement.contradicted else "unsupported",
+        f"the paper computes no comfort measure; with its k and c, {how}, the largest a_w is "
+        f"{judgement.largest:.4g} m/s^2 (class {judgement.road}): {found}; whether one shock can carry "
+        "the mass is apart",
+        quantity="largest a_w",
     )
 
 

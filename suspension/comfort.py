@@ -31,16 +31,18 @@ import numpy as np
 from scipy import integrate, signal
 
 from . import forced, model
-from ._validate import check_nonnegative, check_positive
+from ._validate import check_nonnegative, check_positive, scalar
 
 __all__ = [
     "COMFORT_BANDS",
     "COMFORT_EDGES",
     "ROAD_CLASSES",
     "WEIGHTINGS",
+    "ComfortJudgement",
     "ComfortMargin",
     "comfort_margin",
     "comfort_reactions",
+    "judge_comfort",
     "msdv",
     "road_band",
     "road_profile",
@@ -102,10 +104,7 @@ K_M_MIXED = 1 / 3
 
 def _scalar(value, name, symbol, unit, check=check_positive):
     """``check`` the value, then require a single number; return it as a float."""
-    arr = check(value, name, symbol, unit)
-    if arr.size != 1:
-        raise ValueError(f"{name} must be a single number in {unit}, got {symbol} of shape {arr.shape}")
-    return float(arr.reshape(()))
+    return scalar(value, name, symbol, unit, check)
 
 
 def _road_class(road_class):
@@ -779,3 +778,71 @@ def vomiting_percentage(msdv, k_m=K_M_MIXED):
     dose = check_nonnegative(msdv, "motion sickness dose value", "MSDV_z", "m/s^1.5")
     k_m = check_positive(k_m, "K_m", "k_m", "% per m/s^1.5")
     return k_m * dose
+
+
+# --- a claim of comfort -----------------------------------------------------------------------
+
+
+class ComfortJudgement(NamedTuple):  # numpydoc ignore=EX01
+    """Whether ISO 2631-1 comfort contradicts a claim of comfort (:func:`judge_comfort`)."""
+
+    #: ``"not contradicted"`` or ``"contradicted"``.
+    verdict: str
+    #: The roads, in the order given, on which ``a_w`` is worse than "not uncomfortable".
+    worse: tuple
+    #: The largest ``a_w`` (m/s^2) and the road it is found on (the first, of equal values).
+    largest: float
+    road: str
+
+    @property
+    def contradicted(self):  # numpydoc ignore=RT01,EX01
+        """True when a road is worse than "not uncomfortable"."""
+        return bool(self.worse)
+
+
+def judge_comfort(a_w):
+    """Judge a claim that a ride "gives comfortable", from its ``a_w`` on each road.
+
+    The criterion is the standard's alone: comfortable means the likely reaction of ISO 2631-1
+    Annex C is "not uncomfortable" and nothing else (:func:`comfort_reactions`, so
+    ``a_w < 0.315`` m/s^2), on every road given. A claim that holds on every road is
+    ``"not contradicted"``: Annex C's bands are approximate indications, and the ``a_w`` comes from
+    a model, so this is not a proof of comfort. A road worse than that ``"contradicted"`` it.
+
+    Parameters
+    ----------
+    a_w : mapping of str to float
+        The W_k-weighted r.m.s. acceleration (m/s^2, finite and >= 0) on each road, such as
+        ``{"A": 0.045, "B": 0.089}``; at least one road.
+
+    Returns
+    -------
+    ComfortJudgement
+        The verdict, the roads worse than "not uncomfortable", and the largest ``a_w`` with
+        its road.
+
+    Raises
+    ------
+    ValueError
+        If no road is given, or an ``a_w`` is not a single finite number >= 0 (the message
+        names the road).
+
+    Examples
+    --------
+    >>> judge_comfort({"A": 0.045, "B": 0.089, "C": 0.179})
+    ComfortJudgement(verdict='not contradicted', worse=(), largest=0.179, road='C')
+    >>> judge_comfort({"A": 0.2, "B": 0.4}).worse
+    ('B',)
+    """
+    if not a_w:
+        raise ValueError("judge_comfort needs a_w on at least one road, got none")
+    reactions = {}
+    for road, value in a_w.items():
+        try:
+            reactions[road] = comfort_reactions(value)
+        except ValueError as err:
+            raise ValueError(f"road {road!r}: {err}") from None
+    worse = tuple(road for road, found in reactions.items() if found != ["not uncomfortable"])
+    road = max(a_w, key=lambda r: float(a_w[r]))
+    verdict = "contradicted" if worse else "not contradicted"
+    return ComfortJudgement(verdict, worse, float(a_w[road]), road)

@@ -21,7 +21,7 @@ of the velocity (an event). There the mass restarts on the other stroke if the s
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from ._validate import check_finite, check_increasing, check_nonnegative, check_positive, check_scalar
+from ._validate import check_increasing, check_nonnegative, check_positive, scalar
 
 __all__ = ["BilinearResponse", "bilinear_response", "count_reversals"]
 
@@ -101,10 +101,8 @@ def _friction(friction):
         raise ValueError(
             f"friction must be a pair (F_rebound, F_compression) of forces in N, got friction={friction!r}"
         )
-    fr = check_scalar(check_nonnegative(arr[0], "rebound friction", "F_rebound", "N"), "rebound friction", "F_rebound")
-    fc = check_scalar(
-        check_nonnegative(arr[1], "compression friction", "F_compression", "N"), "compression friction", "F_compression"
-    )
+    fr = scalar(arr[0], "rebound friction", "F_rebound", "N", check=check_nonnegative)
+    fc = scalar(arr[1], "compression friction", "F_compression", "N", check=check_nonnegative)
     return fr, fc
 
 
@@ -155,24 +153,14 @@ def bilinear_response(t, m, c_rebound, c_compression, k, x0=0.1, v0=0.0, rtol=1e
     >>> round(result.stuck_at * 1e3, 2), result.stuck_time < 5.0
     (-4.87, True)
     """
-    m = check_scalar(check_positive(m, "mass", "m", "kg"), "mass", "m", "kg")
-    cr = check_scalar(
-        check_nonnegative(c_rebound, "rebound damping coefficient", "c_rebound", "N s/m"),
-        "rebound damping coefficient",
-        "c_rebound",
-        "N s/m",
-    )
-    cc = check_scalar(
-        check_nonnegative(c_compression, "compression damping coefficient", "c_compression", "N s/m"),
-        "compression damping coefficient",
-        "c_compression",
-        "N s/m",
-    )
-    k = check_scalar(check_positive(k, "stiffness", "k", "N/m"), "stiffness", "k", "N/m")
-    x0 = check_scalar(check_finite(x0, "initial displacement", "x0", "m"), "initial displacement", "x0", "m")
-    v0 = check_scalar(check_finite(v0, "initial velocity", "v0", "m/s"), "initial velocity", "v0", "m/s")
-    rtol = check_scalar(check_positive(rtol, "relative tolerance", "rtol"), "relative tolerance", "rtol")
-    atol = check_scalar(check_positive(atol, "absolute tolerance", "atol"), "absolute tolerance", "atol")
+    m = scalar(m, "mass", "m", "kg", check=check_positive)
+    cr = scalar(c_rebound, "rebound damping coefficient", "c_rebound", "N s/m", check=check_nonnegative)
+    cc = scalar(c_compression, "compression damping coefficient", "c_compression", "N s/m", check=check_nonnegative)
+    k = scalar(k, "stiffness", "k", "N/m", check=check_positive)
+    x0 = scalar(x0, "initial displacement", "x0", "m")
+    v0 = scalar(v0, "initial velocity", "v0", "m/s")
+    rtol = scalar(rtol, "relative tolerance", "rtol", check=check_positive)
+    atol = scalar(atol, "absolute tolerance", "atol", check=check_positive)
     fr, fc = _friction(friction)
     t = check_increasing(check_nonnegative(t, "time", "t", "s"), "time", "t", "s")
 
@@ -264,7 +252,5 @@ def count_reversals(response, threshold):
     """
     if not isinstance(response, BilinearResponse):
         raise TypeError(f"response must be the result of bilinear_response, got {type(response).__name__}")
-    threshold = check_scalar(
-        check_nonnegative(threshold, "reversal threshold", "threshold", "m"), "reversal threshold", "threshold", "m"
-    )
+    threshold = scalar(threshold, "reversal threshold", "threshold", "m", check=check_nonnegative)
     return int(np.count_nonzero(response.swings > threshold))

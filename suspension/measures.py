@@ -14,9 +14,9 @@ import numpy as np
 from scipy.optimize import brentq
 
 from . import model
-from ._validate import check_finite, check_parameters, check_positive, check_scalar
+from ._validate import check_parameters, check_positive, check_scalar, scalar
 
-__all__ = ["G", "damped_period", "log_decrement", "overshoot", "settling_time", "static_sag"]
+__all__ = ["G", "damped_period", "log_decrement", "overshoot", "sag_within", "settling_time", "static_sag"]
 
 #: Standard gravity (m/s^2).
 G = 9.80665
@@ -173,9 +173,9 @@ def settling_time(m, c, k, x0=0.1, v0=0.0, band=0.02):
     6.451
     """
     m, c, k = _scalar_parameters(m, c, k)
-    x0 = check_scalar(check_finite(x0, "initial displacement", "x0", "m"), "initial displacement", "x0", "m")
-    v0 = check_scalar(check_finite(v0, "initial velocity", "v0", "m/s"), "initial velocity", "v0", "m/s")
-    band = check_scalar(check_finite(band, "band", "band"), "band", "band")
+    x0 = scalar(x0, "initial displacement", "x0", "m")
+    v0 = scalar(v0, "initial velocity", "v0", "m/s")
+    band = scalar(band, "band", "band")
     if x0 == 0:
         raise ValueError("settling time needs a non-zero initial displacement, got x0=0.0 m")
     if c == 0:
@@ -233,3 +233,40 @@ def static_sag(m, k):
     """
     m, k = check_positive(m, "mass", "m", "kg"), check_positive(k, "stiffness", "k", "N/m")
     return m * G / k
+
+
+def sag_within(m, k, deflection):
+    """Whether the spring can carry ``m``: its static sag no more than ``deflection``.
+
+    The deflection is the largest the spring was tested to (the paper's 300 N over its k, or
+    the bench file's largest): beyond it the spring's rate is not known, so a mass whose sag
+    :math:`m g / k` (:func:`static_sag`) exceeds it is not shown to be carried.
+
+    Parameters
+    ----------
+    m : float
+        Mass (kg), positive.
+    k : float
+        Stiffness (N/m), positive.
+    deflection : float
+        The largest tested deflection (m), positive.
+
+    Returns
+    -------
+    bool
+        True when ``m g / k <= deflection``.
+
+    Raises
+    ------
+    ValueError
+        If an argument is not a single positive finite number; the message names it.
+
+    Examples
+    --------
+    >>> sag_within(30.0, 3065.0, 0.098), sag_within(640.0, 3065.0, 0.098)
+    (True, False)
+    """
+    m = scalar(m, "mass", "m", "kg", check=check_positive)
+    k = scalar(k, "stiffness", "k", "N/m", check=check_positive)
+    x = scalar(deflection, "deflection", "deflection", "m", check=check_positive)
+    return bool(m * G / k <= x)

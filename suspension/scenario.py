@@ -23,12 +23,10 @@ REAR_SHARE = 0.6  # share of the total weight on the rear wheel
 REAR_UNSPRUNG_MASS = 15.0  # kg, wheel, tyre, brake and swing arm below the rear shocks
 REAR_SHOCKS = 2  # twin rear shocks share the load
 # N/m, radial (vertical) stiffness of the rear tyre of a small motorcycle, for the quarter car
-# (suspension.quarter_car). An assumption of the order of the values published for motorcycle
-# tyres: V. Cossalter, "Motorcycle Dynamics", 2nd ed. (2006), tabulates the radial stiffness of
-# motorcycle tyres, of the order of 1.5e5 to 2e5 N/m for rear tyres; the exact figure for a given
-# size and inflation pressure was not checked against the book, and a small commuter tyre at its
-# usual pressure sits at the low end, hence 150 kN/m. Per shock of the twin-shock rear, a quarter
-# car takes half of it, as it takes half of REAR_UNSPRUNG_MASS.
+# (suspension.quarter_car). An assumption without a checked source: no table of tyre stiffness
+# was available to this project. The ride-comfort chapter halves and doubles it and reports what
+# changes. Per shock of the twin-shock rear, a quarter car takes half of it, as it takes half of
+# REAR_UNSPRUNG_MASS.
 TYRE_STIFFNESS = 150e3
 SPEED_KMH = 50.0  # km/h
 ROAD_CLASSES = ("A", "B", "C")  # ISO 8608: very good, good, average

@@ -150,6 +150,28 @@ def test_static_sag():
     assert measures.static_sag(640.0, K) == pytest.approx(640 * 9.80665 / 3065, rel=1e-15)
 
 
+@pytest.mark.parametrize(
+    ("m", "deflection", "carried"),
+    # 30 kg on 3065 N/m sags 30 * 9.80665 / 3065 = 0.0959868 m; 640 kg sags 2.0477 m
+    [(30.0, 0.0960, True), (30.0, 0.0959, False), (640.0, 0.0979, False), (640.0, 2.048, True)],
+)
+def test_sag_within_the_tested_deflection(m, deflection, carried):
+    assert measures.sag_within(m, K, deflection) is carried
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        ((30.0, K, 0.0), r"deflection must be positive and finite, got deflection=0\.0 m"),
+        ((30.0, -1.0, 0.1), r"stiffness must be positive and finite, got k=-1\.0 N/m"),
+        (([30.0, 40.0], K, 0.1), r"mass must be a single number in kg, got m of shape \(2,\)"),
+    ],
+)
+def test_sag_within_names_a_bad_argument(args, message):
+    with pytest.raises(ValueError, match=message):
+        measures.sag_within(*args)
+
+
 # --- forced response ----------------------------------------------------------------------------
 
 

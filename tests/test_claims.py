@@ -7,6 +7,7 @@ import sympy as sp
 
 from suspension import claims as claims_mod
 from suspension import paper
+from suspension.comfort import judge_comfort
 from suspension.data import load_damper_test, load_spring_test
 from suspension.fit import damping_coefficients, spring_rate
 
@@ -36,7 +37,7 @@ EXPECTED = {
     "regime_50": ((zeta(50),), "reproduced"),
     "m_zeta_025": ((float(c**2 / (4 * k * sp.Rational(1, 4) ** 2)),), "reproduced"),
     "x_640": ((float(c / (2 * 640)), roots(640)[1].imag), "reproduced"),
-    "comfort_640": ((), "unsupported"),
+    "comfort_640": ((0.179,), "unsupported"),  # the largest of RIDE's a_w, under 0.315 m/s^2
     "zeta_automotive": (
         (float(c**2 / (4 * k * sp.Rational(3, 10) ** 2)), float(c**2 / (4 * k * sp.Rational(2, 10) ** 2))),
         "unsupported",
@@ -44,11 +45,16 @@ EXPECTED = {
 }
 
 
+# a_w on each road (m/s^2), typed: the claims take the ride chapter's judgement, not its model
+RIDE = {"A": 0.045, "B": 0.089, "C": 0.179}
+
+
 @pytest.fixture(scope="module")
 def table():
     k_fit = spring_rate(load_spring_test(DATA / "spring_test.csv"))
     c_fit = damping_coefficients(load_damper_test(DATA / "damper_test.csv"))["rebound"]
-    return claims_mod.claims_table(claims_mod.claims(k_fit, c_fit))
+    ride = (judge_comfort(RIDE), "a test ride")
+    return claims_mod.claims_table(claims_mod.claims(k_fit, c_fit, ride=ride))
 
 
 def test_every_claim_is_checked(table):
@@ -170,3 +176,38 @@ def test_claims_table_names_the_item_that_is_not_a_claim():
     bad = claims_mod.Claim("x_bad", "Sec. 1", "a statement", "1", ("1",), (1.0,), "", "cited", "")
     with pytest.raises(ValueError, match=r"claim 'x_bad': verdict 'cited'"):
         claims_mod.claims_table([good, bad])
+
+
+@pytest.mark.parametrize(
+    ("a_w", "verdict", "found"),
+    [
+        ({"A": 0.314}, "unsupported", "'not uncomfortable' (Annex C) on every road"),
+        # 0.315 m/s^2 is where 'a little uncomfortable' begins (ISO 2631-1 Annex C)
+        ({"A": 0.2, "B": 0.315}, "differs", "worse than 'not uncomfortable' (Annex C) on B"),
+        ({"A": 0.7, "B": 0.1, "C": 1.4}, "differs", "on A, C, which contradicts it"),
+    ],
+)
+def test_the_claim_of_comfort_follows_the_ride_chapter_s_judgement(a_w, verdict, found):
+    rows = claims_mod.claims(ride=(judge_comfort(a_w), "a test ride"))
+    (row,) = [r for r in rows if r.key == "comfort_640"]
+    assert row.verdict == verdict
+    assert row.reproduced == (max(a_w.values()),)
+    assert found in row.note and "a test ride" in row.note
+
+
+def test_without_a_ride_the_claim_of_comfort_is_left_out():
+    assert "comfort_640" not in {r.key for r in claims_mod.claims()}
+
+
+@pytest.mark.parametrize(
+    ("c_value", "k_value", "verdict"), [(0.29, 5e-4, "reproduced"), (0.31, 5e-4, "erratum"), (700.0, 3065.0, "erratum")]
+)
+def test_the_30_kg_erratum_is_judged_by_the_rounding_of_the_printed_roots(c_value, k_value, verdict):
+    """x'(0) = (x0/2)(l1 + l2) = -0.05 c/30 m/s; the printed roots (each to 0.005) allow 0.05 * 0.01 m/s.
+
+    So the statement would stand for c below 0.3 N s/m (with a k soft enough to leave 30 kg
+    overdamped, k < c^2/120) and is an erratum above it.
+    """
+    (row,) = [r for r in claims_mod.claims(c=c_value, k=k_value) if r.key == "x_30"]
+    assert row.reproduced == pytest.approx((-0.05 * c_value / 30,), rel=1e-12)
+    assert row.verdict == verdict

@@ -274,3 +274,34 @@ def test_a_negative_mass_no_longer_gives_a_ride():
     """simulate_ride used to return an r.m.s. of 2.8e74 m/s^2 for m = -50 kg."""
     with pytest.raises(ValueError, match=re.escape("got m=-50.0 kg")):
         comfort.simulate_ride(-50.0, C, K, "A", duration=5.0)
+
+
+# --- judging a claim of comfort -----------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("a_w", "verdict", "worse", "largest", "road"),
+    [
+        ({"A": 0.045, "B": 0.089, "C": 0.179}, "not contradicted", (), 0.179, "C"),
+        # 0.315 m/s^2, where Annex C's 'a little uncomfortable' begins, is no longer 'not uncomfortable' alone
+        ({"A": 0.3149, "B": 0.315}, "contradicted", ("B",), 0.315, "B"),
+        ({"C": 2.0, "A": 0.1, "B": 0.9}, "contradicted", ("C", "B"), 2.0, "C"),
+        ({"B": 0.2, "A": 0.2}, "not contradicted", (), 0.2, "B"),  # of equal values, the first road
+        ({"A": 0.0}, "not contradicted", (), 0.0, "A"),
+    ],
+)
+def test_judge_comfort_against_the_band_of_annex_c(a_w, verdict, worse, largest, road):
+    judgement = comfort.judge_comfort(a_w)
+    assert judgement == (verdict, worse, largest, road)
+    assert judgement.contradicted is (verdict == "contradicted")
+
+
+def test_judge_comfort_names_the_road_of_a_bad_value_and_refuses_no_road():
+    with pytest.raises(
+        ValueError, match=r"road 'B': weighted r.m.s. acceleration must be non-negative and finite, got a_w=-0.1"
+    ):
+        comfort.judge_comfort({"A": 0.1, "B": -0.1})
+    with pytest.raises(ValueError, match=r"road 'A': .*got a_w=nan"):
+        comfort.judge_comfort({"A": float("nan")})
+    with pytest.raises(ValueError, match="at least one road, got none"):
+        comfort.judge_comfort({})

@@ -8,11 +8,11 @@ integer by one, the off-by-one; a float scaled by 1.1; 0 made 1) or a ``raise`` 
 (messages, docstrings, keys) are not mutated, nor is ``suspension/plots.py`` (the figures have
 their own tests, which look at pictures, not numbers).
 
-The fast tier is ``pytest tests suspension`` (unit tests and doctests) without the slow end-to-end
-files (``FAST_TIER_EXCLUDES``) and the ``browser`` marker. Each mutant runs only the tests that
-execute the mutated lines (found once, by running the fast tier under coverage with one context
-per test), with ``-x``: a failing test, an error or a timeout kills it; a mutant on a line no test
-executes survives without running.
+The fast tier is ``pytest tests suspension`` (unit tests and doctests) without the files that
+build, print, unpack or execute (``FAST_TIER_EXCLUDES``) and the ``browser`` marker. Each mutant
+runs only the tests that execute the mutated lines (found once, by running the fast tier under
+coverage with one context per test), with ``-x``: a failing test, an error or a timeout kills it;
+a mutant on a line no test executes survives without running.
 
 How it runs: the package is imported once; for each mutant a forked child re-executes the mutated
 module's source in that module's namespace (and rebinds the names other package modules imported
@@ -49,6 +49,8 @@ FAST_TIER_EXCLUDES = [
     "tests/test_notebooks.py",  # executes the notebooks
     "tests/test_book_build.py",  # builds the book
     "tests/test_browser.py",  # drives Chromium on the built book
+    "tests/test_pdf.py",  # reads the printed PDF, and builds the single page again
+    "tests/test_archive.py",  # unpacks the runnable archive and runs a chapter from it
 ]
 #: Tests of speed, not of results: under several mutants at once on shared cores they fail by load.
 NOT_RUN = ["tests/test_data.py::test_a_loader_reads_a_million_rows_in_under_2_s"]
@@ -416,6 +418,8 @@ def main(argv=None):
     args = parser.parse_args(argv)
     os.chdir(ROOT)
     sys.path.insert(0, str(ROOT))
+    # any subprocess of a test imports this project's package too, as under make
+    os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH")]))
     os.environ["CI"] = "1"  # tests/conftest.py: hypothesis derandomized, no example database
     os.environ.setdefault("MPLBACKEND", "Agg")
     names = sorted(p.stem for p in PACKAGE.glob("*.py") if p.name not in NOT_MUTATED)

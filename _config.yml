@@ -46,7 +46,7 @@ sphinx:
       search: [navbar-logo.html, icon-links.html, sbt-sidebar-nav.html]
     html_static_path: [book/_static]
     html_css_files: [layout.css]   # book/_static/layout.css: what the theme has no option for
-    bibtex_reference_style: author_year   # citations in the text: "Rusianto (2023)"
+    bibtex_reference_style: author_year_round  # in the text: "Rusianto (2023)" (book/_ext/citations.py)
     bibtex_default_style: authoryear      # the list: "Rusianto 2023", sorted by author (book/_ext/citations.py)
     html_context:
       default_mode: light   # without it the theme logs "Got invalid theme mode" as a console error

@@ -16,6 +16,7 @@ __all__ = [
     "check_positive",
     "check_scalar",
     "scalar",
+    "scalar_parameters",
 ]
 
 
@@ -91,6 +92,16 @@ def scalar(value, name, symbol, unit="", check=check_finite):
     with the same name, symbol and unit in both messages.
     """
     return check_scalar(check(value, name, symbol, unit), name, symbol, unit)
+
+
+def scalar_parameters(m, c, k):
+    """:func:`check_parameters`, then each a single number: ``m``, ``c`` and ``k`` as floats."""
+    m, c, k = check_parameters(m, c, k)
+    return (
+        check_scalar(m, "mass", "m", "kg"),
+        check_scalar(c, "damping coefficient", "c", "N s/m"),
+        check_scalar(k, "stiffness", "k", "N/m"),
+    )
 
 
 def check_increasing(value, name, symbol, unit=""):

@@ -27,23 +27,14 @@ gives the amplitude :math:`F_0/\sqrt{(k - m\omega^2)^2 + (c\omega)^2}`, which pe
 import numpy as np
 
 from . import model
-from ._validate import check_nonnegative, check_parameters, check_scalar
+from ._validate import check_nonnegative, scalar_parameters
 
 __all__ = ["acceleration_gain", "force_resonance", "resonance", "transfer_function", "transmissibility"]
 
 
-def _scalar_parameters(m, c, k):
-    m, c, k = check_parameters(m, c, k)
-    return (
-        check_scalar(m, "mass", "m", "kg"),
-        check_scalar(c, "damping coefficient", "c", "N s/m"),
-        check_scalar(k, "stiffness", "k", "N/m"),
-    )
-
-
 def _damped_ratio(m, c, k, what):
     """Damping ratio of scalar parameters, refusing c = 0, for which ``what`` is infinite."""
-    m, c, k = _scalar_parameters(m, c, k)
+    m, c, k = scalar_parameters(m, c, k)
     if c == 0:
         raise ValueError(f"without damping the {what} is infinite: c must be positive, got c=0.0 N s/m")
     return m, c, k, c / (2 * np.sqrt(m) * np.sqrt(k))
@@ -80,7 +71,7 @@ def transfer_function(m, c, k):
     >>> transfer_function(50.0, 700.0, 3065.0)
     ([700.0, 3065.0], [50.0, 700.0, 3065.0])
     """
-    m, c, k = _scalar_parameters(m, c, k)
+    m, c, k = scalar_parameters(m, c, k)
     return [c, k], [m, c, k]
 
 

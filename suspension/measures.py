@@ -14,7 +14,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from . import model
-from ._validate import check_parameters, check_positive, check_scalar, scalar
+from ._validate import check_positive, scalar, scalar_parameters
 
 __all__ = ["G", "damped_period", "log_decrement", "overshoot", "sag_within", "settling_time", "static_sag"]
 
@@ -22,18 +22,8 @@ __all__ = ["G", "damped_period", "log_decrement", "overshoot", "sag_within", "se
 G = 9.80665
 
 
-def _scalar_parameters(m, c, k):
-    """Check m (kg), c (N s/m) and k (N/m): single numbers in their physical ranges, as floats."""
-    m, c, k = check_parameters(m, c, k)
-    return (
-        check_scalar(m, "mass", "m", "kg"),
-        check_scalar(c, "damping coefficient", "c", "N s/m"),
-        check_scalar(k, "stiffness", "k", "N/m"),
-    )
-
-
 def _zeta(m, c, k):
-    m, c, k = _scalar_parameters(m, c, k)
+    m, c, k = scalar_parameters(m, c, k)
     return float(c / (2 * np.sqrt(m) * np.sqrt(k)))  # a float: error messages show zeta=0.5, not np.float64(0.5)
 
 
@@ -172,7 +162,7 @@ def settling_time(m, c, k, x0=0.1, v0=0.0, band=0.02):
     >>> round(settling_time(640.0, 700.0, 3065.0), 3)
     6.451
     """
-    m, c, k = _scalar_parameters(m, c, k)
+    m, c, k = scalar_parameters(m, c, k)
     x0 = scalar(x0, "initial displacement", "x0", "m")
     v0 = scalar(v0, "initial velocity", "v0", "m/s")
     band = scalar(band, "band", "band")

@@ -2,8 +2,9 @@
 
 `make test` also runs ``pytest --nbval --nbval-current-env notebooks``, which re-executes every
 notebook and compares each cell's stored text outputs. The tests here make sure that suite means
-something: that there are outputs to compare, that a re-execution reproduces them exactly
-(figures included, which nbval skips), and that nbval does report a changed number.
+something: that there are outputs to compare, that the strict build's execution reproduces them
+exactly (figures and pasted values included, which nbval skips), and that nbval does report a
+changed number. Each notebook is executed twice by ``make test``: by the build and by nbval.
 """
 
 import base64
@@ -130,35 +131,134 @@ def test_the_executor_stores_a_line_sent_in_two_messages_as_one_output(tmp_path)
     assert [(o.output_type, o.text) for o in cell.outputs] == [("stream", "k = 3065.8 N/m\n")]
 
 
+GLUE_PREFIX = "application/papermill.record/"
+BUILT = ROOT / "_build" / "jupyter_execute" / "notebooks"
+
+
+def _split_glue(nb):
+    """The outputs of ``nb`` as MyST-NB writes them into the build: the pasted ones apart, by name.
+
+    The build's copy of an executed notebook (``_build/jupyter_execute``) keeps every output but
+    those of ``glue``, which go to ``<name>.glue.json`` with the MIME prefix removed.
+    """
+    glue, rest = {}, nbformat.from_dict(nb)
+    for cell in _code_cells(rest):
+        kept = []
+        for output in cell.outputs:
+            name = output.get("metadata", {}).get("scrapbook", {}).get("name")
+            if name is None:
+                kept.append(output)
+                continue
+            data = {k.removeprefix(GLUE_PREFIX): v for k, v in output.data.items()}
+            glue[name] = nbformat.from_dict({**output, "data": data})
+        cell.outputs = kept
+    return rest, glue
+
+
+def _stale(built):
+    """Why the build's copy of a notebook may not be its latest execution (Sphinx's own test: times)."""
+    inputs = [ROOT / "notebooks" / built.name, *(ROOT / "suspension").glob("*.py"), *(ROOT / "data").glob("*.csv")]
+    newer = [p.relative_to(ROOT).as_posix() for p in inputs if p.stat().st_mtime > built.stat().st_mtime]
+    return f"{', '.join(newer)} changed after the book was built: run make book" if newer else None
+
+
 @pytest.fixture(scope="module")
-def executed(tmp_path_factory):
-    """Each notebook executed afresh, in a kernel with a different hash seed."""
-    env_seed = os.environ.get("PYTHONHASHSEED")
-    os.environ["PYTHONHASHSEED"] = "12345"
-    try:
-        return {path.name: execute.execute(path) for path in NOTEBOOKS}
-    finally:
-        if env_seed is None:
-            os.environ.pop("PYTHONHASHSEED")
-        else:
-            os.environ["PYTHONHASHSEED"] = env_seed
+def executed():
+    """Each notebook as the strict build executed it (``make test`` builds the book first).
+
+    The build's kernels start with Python's own random hash seed, not the one the committed
+    outputs were made with, so a set's order or an unseeded random number shows as a difference.
+    The build's copy leaves the pasted outputs in ``.glue.json``; they are compared by name.
+    """
+    if not BUILT.is_dir():
+        pytest.skip("the book is not built (make book)")
+    out = {}
+    for path in NOTEBOOKS:
+        built = BUILT / path.name
+        reason = _stale(built) if built.exists() else f"{path.name} is not in the build: run make book"
+        if reason:
+            pytest.fail(reason)
+        glue = (
+            json.loads(built.with_suffix(".glue.json").read_text()) if built.with_suffix(".glue.json").exists() else {}
+        )
+        out[path.name] = (_read(built), {name: nbformat.from_dict(o) for name, o in glue.items()})
+    return out
+
+
+def compare(committed, built, built_glue, where):
+    """Raise AssertionError where the build's execution differs from the committed notebook."""
+    stored, stored_glue = _split_glue(committed)
+    assert [c.source for c in _code_cells(stored)] == [c.source for c in _code_cells(built)], f"{where}: sources"
+    _same_outputs(_comparable(stored), _comparable(built), where)
+    assert sorted(stored_glue) == sorted(built_glue), f"{where}: pasted names"
+    for name in stored_glue:
+        _same_outputs(
+            _comparable(
+                nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(id=name, outputs=[stored_glue[name]])])
+            ),
+            _comparable(
+                nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(id=name, outputs=[built_glue[name]])])
+            ),
+            f"{where}, pasted {name!r}",
+        )
+
+
+def _same_outputs(stored, fresh, where):
+    assert len(stored) == len(fresh), where
+    for (cell, meta, data, images), (_, meta2, data2, images2) in zip(stored, fresh, strict=True):
+        assert meta == meta2, f"{where}, cell {cell}"
+        assert data == data2, f"{where}, cell {cell}"
+        assert images.keys() == images2.keys()
+        for key in images:
+            assert images[key].shape == images2[key].shape
+            assert np.max(np.abs(images[key] - images2[key])) <= 1 / 255, f"{where}, cell {cell}: {key}"
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
 def test_reexecution_reproduces_every_output(executed, path):
-    """A second execution gives the same outputs: no timestamps, addresses or unseeded randomness.
+    """The build's execution gives the committed outputs: no timestamps, addresses or unseeded randomness.
 
-    Text outputs must be identical; figures must match pixel for pixel (nbval does not compare them).
+    Text outputs must be identical, pasted ones included; figures must match pixel for pixel
+    (nbval does not compare them).
     """
-    stored, fresh = _comparable(_read(path)), _comparable(executed[path.name])
-    assert len(stored) == len(fresh)
-    for (cell, meta, data, images), (_, meta2, data2, images2) in zip(stored, fresh, strict=True):
-        assert meta == meta2, f"{path.name}, cell {cell}"
-        assert data == data2, f"{path.name}, cell {cell}"
-        assert images.keys() == images2.keys()
-        for key in images:
-            assert images[key].shape == images2[key].shape
-            assert np.max(np.abs(images[key] - images2[key])) <= 1 / 255, f"{path.name}, cell {cell}: {key}"
+    compare(_read(path), *executed[path.name], path.name)
+
+
+def _pasted(nb, name):
+    (output,) = [
+        o for c in _code_cells(nb) for o in c.outputs if o.get("metadata", {}).get("scrapbook", {}).get("name") == name
+    ]
+    return output
+
+
+@pytest.mark.parametrize(
+    "change",
+    ["a printed number", "a pasted number", "a pasted name gone", "a figure's pixel"],
+)
+def test_the_comparison_with_the_build_fails_on_each_kind_of_change(executed, change):
+    path = ROOT / "notebooks" / "spring_test.ipynb"
+    committed = _read(path)
+    compare(committed, *executed[path.name], "unchanged")  # the unchanged notebook passes
+    if change == "a printed number":
+        (cell,) = [c for c in _code_cells(committed) if "k_fit = fit.spring_rate" in c.source]
+        (stream,) = [o for o in cell.outputs if o.output_type == "stream"]
+        stream.text = stream.text.replace("3065.8 N/m", "3065.9 N/m")
+    elif change == "a pasted number":
+        key = GLUE_PREFIX + "text/plain"
+        output = _pasted(committed, "k_fit")
+        output.data[key] = str(float(output.data[key]) * (1 + 1e-12))
+    elif change == "a pasted name gone":
+        output = _pasted(committed, "k_fit")
+        output.metadata.scrapbook.name = "k_fit_renamed"
+    else:
+        (output, *_) = [o for c in _code_cells(committed) for o in c.outputs if "image/png" in o.get("data", {})]
+        pixels = _png(output.data["image/png"]).copy()
+        pixels[10, 10, :3] = 1 - pixels[10, 10, :3]  # one pixel, inverted
+        buffer = io.BytesIO()
+        matplotlib.image.imsave(buffer, pixels, format="png")
+        output.data["image/png"] = base64.b64encode(buffer.getvalue()).decode()
+    with pytest.raises(AssertionError):
+        compare(committed, *executed[path.name], change)
 
 
 def _nbval(path, env=None):

@@ -87,6 +87,14 @@ def test_the_references_are_labelled_by_author_and_year():
     assert not re.search(r'<span class="label">\s*\[?\d+\]?\s*<', page)
 
 
+@built
+def test_the_text_cites_by_author_and_year_in_round_brackets():
+    text = re.sub(r"<[^>]+>", "", (HTML / "book" / "index.html").read_text())
+    assert "reproduction of Rusianto (2023)" in text
+    ride = re.sub(r"<[^>]+>", "", (HTML / "notebooks" / "ride_comfort.html").read_text())
+    assert "(ISO, 1997)" in ride and "[ISO, 1997]" not in ride
+
+
 def test_every_reference_is_cited_and_every_citation_listed():
     keys = set(re.findall(r"^@\w+\{([\w-]+),", (ROOT / "book" / "references.bib").read_text(), re.M))
     sources = [p.read_text() for p in [*(ROOT / "book").glob("*.md"), *(ROOT / "notebooks").glob("*.ipynb")]]

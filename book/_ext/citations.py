@@ -1,15 +1,22 @@
 """One citation style in the text and in the list: author and year.
 
-The text cites with sphinxcontrib-bibtex's ``author_year`` reference style ("Rusianto (2023)").
+The text cites by author and year in round brackets, "Rusianto (2023)" and "(ISO, 1997)": the
+``author_year_round`` reference style registered here is sphinxcontrib-bibtex's ``author_year``
+with round brackets (its own are square) and references in one bracket separated by ";".
 Its list would otherwise carry numbers ([1]) from pybtex's ``plain`` style; this registers a
 pybtex label style that labels each entry by its first author's last name and year, and a
 formatting style ``authoryear`` (``plain`` with those labels), which ``_config.yml`` selects as
 ``bibtex_default_style``.
 """
 
+from dataclasses import dataclass, field
+
 import pybtex.plugin
+import sphinxcontrib.bibtex.plugin
 from pybtex.style.formatting.plain import Style as Plain
 from pybtex.style.labels import BaseLabelStyle
+from sphinxcontrib.bibtex.style.referencing import BracketStyle
+from sphinxcontrib.bibtex.style.referencing.author_year import AuthorYearReferenceStyle
 
 
 class AuthorYearLabels(BaseLabelStyle):
@@ -30,6 +37,24 @@ class AuthorYear(Plain):
     default_label_style = "authoryear"
 
 
+def _round():
+    return BracketStyle(left="(", right=")", sep="; ")
+
+
+@dataclass
+class RoundAuthorYear(AuthorYearReferenceStyle):
+    """sphinxcontrib-bibtex's author-year citations, in round brackets."""
+
+    bracket_textual: BracketStyle = field(default_factory=_round)
+    bracket_parenthetical: BracketStyle = field(default_factory=_round)
+    bracket_author: BracketStyle = field(default_factory=_round)
+    bracket_label: BracketStyle = field(default_factory=_round)
+    bracket_year: BracketStyle = field(default_factory=_round)
+
+
+sphinxcontrib.bibtex.plugin.register_plugin(
+    "sphinxcontrib.bibtex.style.referencing", "author_year_round", RoundAuthorYear
+)
 pybtex.plugin.register_plugin("pybtex.style.labels", "authoryear", AuthorYearLabels)
 pybtex.plugin.register_plugin("pybtex.style.formatting", "authoryear", AuthorYear)
 

@@ -20,7 +20,7 @@ from it), then runs pytest in-process. Nothing is written to the source tree.
 
 Usage::
 
-    python tests/mutation.py [--jobs 2] [--module model] [--list]
+    python tests/mutation.py [--jobs 2] [--module model] [--match "model:382"] [--list]
 
 prints every mutant that survived and the kill rate, of all mutants (the equivalent ones of
 ``EQUIVALENT`` count as survivors, their reasons printed) and of those not shown equivalent; exit
@@ -336,6 +336,11 @@ def _run_child(mutant, nodeids, files, first=(), durations=None, verbose=False):
         for key, value in list(vars(other).items()):
             if id(value) in rebound and value is old.get(key, value):
                 setattr(other, key, rebound[id(value)])
+    # the test files to run are imported again, so that what they bound at import (a function in
+    # a parametrize list, a name imported from the module) is the mutant's, not the original's
+    for path in files:
+        if path.startswith("tests/"):
+            sys.modules.pop("tests." + pathlib.Path(path).stem, None)
     code = pytest.main(_pytest_args(files), plugins=[_Select(nodeids, first, durations)])
     os._exit(int(code))
 
@@ -409,6 +414,7 @@ def main(argv=None):
     parser.add_argument("--jobs", type=int, default=2, help="mutants run at once (default 2)")
     parser.add_argument("--module", action="append", help="mutate only this module (repeatable)")
     parser.add_argument("--list", action="store_true", help="list the mutants and stop")
+    parser.add_argument("--match", action="append", help="run only the mutants whose key contains this (repeatable)")
     parser.add_argument(
         "--every",
         type=int,
@@ -425,6 +431,8 @@ def main(argv=None):
     names = sorted(p.stem for p in PACKAGE.glob("*.py") if p.name not in NOT_MUTATED)
     names = args.module or names
     selected = mutants(names)[:: args.every]
+    if args.match:
+        selected = [m for m in selected if any(text in m["key"] for text in args.match)]
     if args.list:
         for m in selected:
             print(m["key"])
@@ -468,9 +476,14 @@ def main(argv=None):
         reason = EQUIVALENT.get(mutant["key"])
         note = f"  equivalent: {reason}" if reason else ""
         print(f"  {mutant['key']}  [{status}]{note}")
-    stale = sorted(set(EQUIVALENT) - {m["key"] for m, _ in survivors})
-    for key in stale:
-        print(f"  (listed as equivalent but killed or gone: {key})")
+    listed = {m["key"] for m in mutants(names)}
+    run_keys = {m["key"] for m, _ in results}
+    surviving = {m["key"] for m, _ in survivors}
+    for key in sorted(EQUIVALENT):
+        if key.split(":")[0] in names and key not in listed:
+            print(f"  (listed as equivalent but gone: {key})")
+        elif key in run_keys and key not in surviving:
+            print(f"  (listed as equivalent but killed: {key})")
     rate = killed / len(results) if results else 1.0
     print(f"killed {killed} of {len(results)} mutants: {100 * rate:.1f} %")
     equivalent = sum(mutant["key"] in EQUIVALENT for mutant, _ in survivors)

@@ -313,13 +313,17 @@ def _make_recipe(target):
     return [line.strip().lstrip("@") for line in recipe.group(1).splitlines()]
 
 
-def test_the_single_page_build_executes_no_notebook():
-    """The PDF reuses make book's executed notebooks: a second single-page build reads no page."""
+def test_the_single_page_build_executes_no_notebook(tmp_path):
+    """The PDF reuses make book's executed notebooks: a second single-page build reads no page.
+
+    The build runs on a copy of ``_build``, so that it writes nothing another test reads.
+    """
     if not (BUILD / ".doctrees" / "environment.pickle").exists():
         pytest.fail("no build environment: build the book first (make pdf)")
+    shutil.copytree(BUILD, tmp_path / "_build", symlinks=True, ignore=shutil.ignore_patterns("screenshots", "pdf"))
     (command,) = [line for line in _make_recipe("pdf") if "jupyter-book build" in line]
     assert "--builder singlehtml" in command
-    args = command.replace("$(BIN)/jupyter-book", str(JB)).replace("$(OUT)", ".").split()
+    args = command.replace("$(BIN)/jupyter-book", str(JB)).replace("$(OUT)", str(tmp_path)).split()
     done = subprocess.run(args, cwd=ROOT, capture_output=True, text=True)
     assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
     assert "0 added, 0 changed, 0 removed" in done.stdout

@@ -45,9 +45,12 @@ pdf: book  ## The whole book as one PDF in _build/pdf/book.pdf, also linked from
 	$(BIN)/python book/_ext/pdf_print.py $(BUILD)/singlehtml/book.html $(BUILD)/pdf/book.pdf
 	cp $(BUILD)/pdf/book.pdf $(BUILD)/html/book.pdf
 
+# pytest and nbval in one run on every core: --dist loadscope keeps a test module, and a notebook's
+# cells, on one worker, in order. The tests that time something run alone afterwards.
 test: $(STAMP) lint pdf  ## The whole suite: lint, strict book and PDF builds, pytest (browser included), nbval.
-	$(BIN)/python -m pytest
-	$(BIN)/python -m pytest --nbval --nbval-current-env -p no:cacheprovider notebooks
+	$(BIN)/python -m pytest -n auto --dist loadscope -m "not timing" -p no:cacheprovider \
+	    tests suspension --nbval --nbval-current-env notebooks
+	$(BIN)/python -m pytest -m timing -p no:cacheprovider
 
 lint: $(STAMP)  ## ruff lint and format check; numpydoc validation of the package's docstrings.
 	$(BIN)/ruff check .

@@ -522,9 +522,7 @@ def formatted(table, digits=5):
 
 
 def _significant(x, digits):
-    """``x`` to ``digits`` significant digits, in plain notation for the table."""
-    if x == 0:
-        return "0"
+    """``x`` to ``digits`` significant digits, in plain notation for the table (0 prints as "0")."""
     return np.format_float_positional(float(x), precision=digits, unique=True, fractional=False, trim="-")
 
 

@@ -172,9 +172,14 @@ def browser():
 
 @pytest.fixture(scope="module")
 def shots():
-    """_build/screenshots, emptied: the screenshots there are this run's, of pages that exist."""
-    shutil.rmtree(SHOTS, ignore_errors=True)
-    SHOTS.mkdir(parents=True)
+    """_build/screenshots, emptied of pages: the screenshots there are this run's, of pages that exist.
+
+    Only the pages' screenshots go; the folder of test_explorer's, which may run at the same time
+    (make test runs the tests in parallel), stays.
+    """
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    for old in SHOTS.glob("*.png"):
+        old.unlink()
     return SHOTS
 
 

@@ -139,6 +139,8 @@ def test_the_tally_counts_every_verdict(table):
 
 
 def test_printed_tolerance():
+    assert claims_mod.printed_tolerance("0") == 0.5
+    assert claims_mod.printed_tolerance("0.0") == 0.05
     assert claims_mod.printed_tolerance("640") == 5.0
     assert claims_mod.printed_tolerance("40") == 5.0
     assert claims_mod.printed_tolerance("3065") == 0.5
@@ -211,3 +213,43 @@ def test_the_30_kg_erratum_is_judged_by_the_rounding_of_the_printed_roots(c_valu
     (row,) = [r for r in claims_mod.claims(c=c_value, k=k_value) if r.key == "x_30"]
     assert row.reproduced == pytest.approx((-0.05 * c_value / 30,), rel=1e-12)
     assert row.verdict == verdict
+
+
+def test_a_value_half_a_unit_away_still_rounds_to_the_printed_one():
+    """The tolerance is inclusive: 45 kg printed as "40" (tolerance 5 kg) is reproduced; 45.5 is not."""
+    at_edge = claims_mod._rounding("x", "Sec. 1", "s", "40", ("40",), (45.0,), "kg", "")
+    beyond = claims_mod._rounding("x", "Sec. 1", "s", "40", ("40",), (45.5,), "kg", "")
+    assert (at_edge.verdict, beyond.verdict) == ("reproduced", "differs")
+
+
+def test_an_interval_contains_its_end_points():
+    from types import SimpleNamespace
+
+    for ci in [(3065.0, 3070.0), (3060.0, 3065.0)]:
+        fit = SimpleNamespace(slope=3066.0, slope_ci=ci)
+        (row,) = [r for r in claims_mod.claims(k_fit=fit) if r.key == "k"]
+        assert row.verdict == "within the interval", ci
+
+
+def test_the_critical_mass_note_gives_zeta_at_exactly_40_kg(table):
+    assert f"at exactly 40 kg zeta = {zeta(40):.5f}" in table.loc["m_critical", "note"]
+
+
+def test_the_reading_table_shows_each_value_with_its_unit_and_each_reason(table):
+    rows = claims_mod.reading(table)
+    assert rows.loc["roots_30", "The paper prints"] == "-5.84, -17.49 1/s"  # numbers: with the unit
+    assert rows.loc["x_50", "The paper prints"] == "e^{-7t}, cos 3.5t"  # a formula: as printed
+    assert rows.loc["regime_30", "This book"] == f"zeta = {zeta(30):.5g}"  # no unit, no trailing space
+    for key in table.index:
+        assert rows.loc[key, "Verdict and reason"][1] == table.loc[key, "note"]
+    formatted = claims_mod.formatted(table)
+    assert formatted.loc["regime_30", "reproduced"] == f"{zeta(30):.5g}"
+    assert formatted.loc["x_30", "reproduced"].endswith(" m/s")
+
+
+def test_a_claim_without_a_note_or_values_reads_plainly():
+    bare = claims_mod.Claim("bare", "Sec. 1", "a statement", "text", (), (0.0, float("nan")), "kg", "unsupported", "")
+    rows = claims_mod.reading(claims_mod.claims_table([bare]))
+    assert rows.loc["bare", "This book"] == "0 kg"  # 0 prints as 0; a value that is not finite is left out
+    assert rows.loc["bare", "Verdict and reason"] == ("? unsupported", "every value rounds to the printed one")
+    assert claims_mod.formatted(claims_mod.claims_table([bare])).loc["bare", "reproduced"] == "0 kg"

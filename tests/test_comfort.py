@@ -305,3 +305,13 @@ def test_judge_comfort_names_the_road_of_a_bad_value_and_refuses_no_road():
         comfort.judge_comfort({"A": float("nan")})
     with pytest.raises(ValueError, match="at least one road, got none"):
         comfort.judge_comfort({})
+
+
+def test_road_profile_and_simulate_ride_default_to_the_documented_seed_duration_and_rate():
+    default, seeded = comfort.road_profile(50.0, 0.05, "B"), comfort.road_profile(50.0, 0.05, "B", seed=0)
+    other = comfort.road_profile(50.0, 0.05, "B", seed=1)
+    assert np.array_equal(default[1], seeded[1]) and not np.array_equal(default[1], other[1])
+    ride = comfort.simulate_ride(50.0, C, K)  # 60 s at 1000 Hz over class A, seed 0
+    again = comfort.simulate_ride(50.0, C, K, road_class="A", duration=60.0, fs=1000.0, seed=0)
+    assert len(ride["t"]) == 60_000 and ride["t"][1] == pytest.approx(1e-3, rel=1e-12)
+    assert np.array_equal(ride["acc"], again["acc"])

@@ -608,6 +608,7 @@ DAMPER_BLOCK = (
 )
 
 
+@pytest.mark.timing
 @pytest.mark.parametrize(
     ("loader", "block"), [(load_spring_test, SPRING_BLOCK), (load_damper_test, DAMPER_BLOCK)], ids=["spring", "damper"]
 )

@@ -9,9 +9,13 @@ incremental build a user gets after changing an environment variable. In turn:
    damping exceeds its rebound damping, in mm/s): every data page's numbers and figures change,
    the fit pages name the new files, and no page keeps a sentence that is false for them;
 2. a build with nothing changed re-executes nothing; the damper file edited in place re-executes
-   the notebooks that read it and not the spring notebook;
-3. the switch back to the committed data is killed while pages are being written; the next
-   ``make book`` starts afresh and gives the same book as the original build.
+   the notebooks that read it and not the spring notebook, and that build is killed while its
+   pages are being written;
+3. the next ``make book``, on the committed data, starts afresh and gives the same book as the
+   original build.
+
+Three builds execute notebooks (the switch, the edit, the fresh start), about three times the
+notebooks of one clean build.
 """
 
 import html.parser
@@ -198,26 +202,15 @@ def test_the_fit_pages_name_the_new_files_and_say_what_they_show(switched):
     assert str(spring) in index and "reconstructed bench data" not in index
 
 
-def test_a_rebuild_with_nothing_changed_reexecutes_nothing_and_an_edit_reexecutes_its_readers(switched):
-    out, spring, damper, _ = switched
-    switch = dict(SUSPENSION_SPRING_CSV=spring, SUSPENSION_DAMPER_CSV=damper)
-    assert _reexecuted(_build(out, **switch)) == set()
-    damper.write_text(damper.read_text().replace("rebound,50.0,", "rebound,50.0,1", 1))
-    reexecuted = _reexecuted(_build(out, **switch))
-    assert "notebooks/damper_test" in reexecuted and "notebooks/spring_test" not in reexecuted
-
-
-def test_a_killed_build_is_followed_by_a_complete_one(switched):
-    """Kill the switch back to the committed data while pages are written; rebuild; compare with the original."""
-    out = switched[0]
-    marker = out / "_build" / ".unfinished"
+def _killed_while_writing(out, **switch):
+    """Run ``make book`` until it has written a few pages, then kill it; return what it printed."""
     seen, deadline = [], time.monotonic() + 600
     with subprocess.Popen(
         [*MAKE, f"OUT={out}"],
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
         text=True,
-        env={**_environ(), "PYTHONUNBUFFERED": "1"},  # each line as it is printed
+        env={**_environ(**switch), "PYTHONUNBUFFERED": "1"},  # each line as it is printed
         start_new_session=True,
     ) as build:
         for line in build.stdout:
@@ -227,8 +220,27 @@ def test_a_killed_build_is_followed_by_a_complete_one(switched):
             assert time.monotonic() < deadline, "".join(seen[-50:])
         os.killpg(build.pid, signal.SIGKILL)
         build.wait()
-    assert any("writing output" in s for s in seen), "".join(seen[-50:])
-    assert marker.exists()
+    log = "".join(seen)
+    assert "writing output" in log, log[-3000:]
+    return log
+
+
+def test_a_rebuild_with_nothing_changed_reexecutes_nothing_and_an_edit_reexecutes_its_readers(switched):
+    """The edited file's readers are re-executed, the others not; that build is killed as it writes pages."""
+    out, spring, damper, _ = switched
+    switch = dict(SUSPENSION_SPRING_CSV=spring, SUSPENSION_DAMPER_CSV=damper)
+    assert _reexecuted(_build(out, **switch)) == set()
+    damper.write_text(damper.read_text().replace("rebound,50.0,", "rebound,50.0,1", 1))
+    reexecuted = _reexecuted(_killed_while_writing(out, **switch))  # said before the notebooks run
+    assert "notebooks/damper_test" in reexecuted and "notebooks/spring_test" not in reexecuted
+    assert (out / "_build" / ".unfinished").exists()
+
+
+def test_a_killed_build_is_followed_by_a_complete_one(switched):
+    """After the killed build, make book on the committed data starts afresh and gives the original book."""
+    out = switched[0]
+    marker = out / "_build" / ".unfinished"
+    assert marker.exists(), "the build before was not killed"
     log = _build(out)
     assert "the last build did not finish: building from scratch" in log
     assert not marker.exists()

@@ -24,7 +24,7 @@ pytestmark = pytest.mark.browser
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 PAGE = HTML / "notebooks" / "explorer.html"
-SHOTS = ROOT / "_build" / "screenshots"
+SHOTS = ROOT / "_build" / "screenshots" / "explorer"  # beside test_browser's, which it empties
 JS = ROOT / "notebooks" / "explorer.js"
 TOLERANCE = 1e-9  # of max |x|, the response's scale
 SLIDERS = ("m", "c", "k", "x0", "v0", "duration")
@@ -139,6 +139,7 @@ def test_opens_with_the_papers_values(explorer):
     assert "underdamped" in state["readout"]  # 40 kg is just under the critical mass with these k, c
 
 
+@pytest.mark.timing
 def test_interactive_within_two_seconds(browser):
     """From the start of navigation to a drawn curve with its readout and sliders, on a fresh page.
 

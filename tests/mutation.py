@@ -52,8 +52,8 @@ FAST_TIER_EXCLUDES = [
     "tests/test_pdf.py",  # reads the printed PDF, and builds the single page again
     "tests/test_archive.py",  # unpacks the runnable archive and runs a chapter from it
 ]
-#: Tests of speed, not of results: under several mutants at once on shared cores they fail by load.
-NOT_RUN = ["tests/test_data.py::test_a_loader_reads_a_million_rows_in_under_2_s"]
+#: Tests left out besides those marked ``browser`` and ``timing`` (which measure speed, not results).
+NOT_RUN = []
 THRESHOLD = 0.90
 
 #: Surviving mutants shown equivalent: ``"module:line:description"`` -> why no test can tell the
@@ -245,7 +245,7 @@ def mutants(modules):
 
 
 def _pytest_args(extra):
-    args = ["-x", "-q", "-p", "no:cacheprovider", "-m", "not browser", "--no-header", "-o", "addopts="]
+    args = ["-x", "-q", "-p", "no:cacheprovider", "-m", "not browser and not timing", "--no-header", "-o", "addopts="]
     # --assert=plain: the test modules are imported before pytest starts, once, for every mutant
     args += ["--doctest-modules", "--strict-markers", "-W", "error", "--assert=plain"]
     ignores = [f"--ignore={ROOT / p}" for p in FAST_TIER_EXCLUDES]
@@ -289,17 +289,17 @@ class _Contexts:
         self.durations[report.nodeid] = self.durations.get(report.nodeid, 0.0) + report.duration
 
 
-def _quiet():
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    os.dup2(devnull, 1)
-    os.dup2(devnull, 2)
+def _quiet(path=os.devnull):
+    out = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC)
+    os.dup2(out, 1)
+    os.dup2(out, 2)
 
 
 def coverage_map(out_path):
     """In a child: run the fast tier under coverage; write {file: {line: [nodeid]}} and durations."""
     import coverage
 
-    _quiet()
+    _quiet(pathlib.Path(out_path).with_suffix(".log"))  # shown if the unmutated fast tier fails
     cov = coverage.Coverage(include=[str(PACKAGE / "*.py")], data_file=None)
     plugin = _Contexts(cov)
     cov.start()
@@ -449,7 +449,9 @@ def main(argv=None):
                 os._exit(0)
         os.waitpid(pid, 0)
         cov = json.loads(out.read_text())
+        log = out.with_suffix(".log").read_text()
     if cov["exit"] != 0:
+        print("\n".join(log.splitlines()[-40:]))
         print(f"the fast tier fails on the unmutated package (pytest exit {cov['exit']})")
         return 2
     print(f"fast tier: {len(cov['durations'])} tests, {sum(cov['durations'].values()):.1f} s", file=sys.stderr)

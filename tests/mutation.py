@@ -29,6 +29,7 @@ status 0 when the first rate is at least ``THRESHOLD``.
 
 import argparse
 import ast
+import functools
 import importlib
 import json
 import os
@@ -345,6 +346,7 @@ def _run_child(mutant, nodeids, files, first=(), durations=None, verbose=False):
     os._exit(int(code))
 
 
+@functools.cache
 def _files_naming(module):
     tests = [p for p in (ROOT / "tests").glob("test_*.py") if f"tests/{p.name}" not in FAST_TIER_EXCLUDES]
     named = {f"tests/{p.name}" for p in tests if re.search(rf"\b{module}\b", p.read_text())}
@@ -364,7 +366,8 @@ def run(selected, cov, jobs, timeout_factor=5.0, minimum=20.0, everything=False,
         elif not nodeids and any(by_line.get(str(line)) == [""] for line in mutant["lines"]):
             # module-level code, run at import (constants, default arguments): every test of a
             # file that names the module, and the module's doctests
-            nodeids = sorted(n for n in durations if n.split("::")[0] in _files_naming(mutant["module"]))
+            naming = _files_naming(mutant["module"])
+            nodeids = sorted(n for n in durations if n.split("::")[0] in naming)
         if not nodeids:
             results.append((mutant, "survived (no test executes this line)"))
             continue

@@ -80,6 +80,10 @@ EQUIVALENT = {
     "model:420:1 -> 2": "leading 2s in tshape: only ever selects the exact element-wise path",
     # the broadcast parameters have exactly `rows` elements, so (rows, -1) is (rows, 1)
     "model:428:drop unary -": "reshape(rows, 1) of an array of `rows` elements equals reshape(rows, -1)",
+    # x'(0) = -(x0/2) c/30 computed from float roots never equals (x0/2) * 0.01 exactly
+    "claims:368:> -> >=": "the erratum's threshold is met with equality by no float input: > and >= agree",
+    # printed_tolerance gives half a power of ten, which has one significant digit
+    "claims:573:2 -> 3": "a tolerance 5 * 10^n prints alike to 2 and to 3 significant digits",
     # direction is the sign of a non-zero velocity or spring force (direction == 0 stops before)
     "damper:199:> -> >=": "direction is never 0 here: >= and > agree",
 }

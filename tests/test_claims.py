@@ -253,3 +253,21 @@ def test_a_claim_without_a_note_or_values_reads_plainly():
     assert rows.loc["bare", "This book"] == "0 kg"  # 0 prints as 0; a value that is not finite is left out
     assert rows.loc["bare", "Verdict and reason"] == ("? unsupported", "every value rounds to the printed one")
     assert claims_mod.formatted(claims_mod.claims_table([bare])).loc["bare", "reproduced"] == "0 kg"
+
+
+def test_the_claim_of_comfort_names_the_road_of_the_largest_a_w():
+    rows = claims_mod.claims(ride=(judge_comfort({"A": 0.2, "B": 0.1}), "a test ride"))
+    (row,) = [r for r in rows if r.key == "comfort_640"]
+    assert row.reproduced == (0.2,) and "(class A)" in row.note
+
+
+def test_the_zeta_025_note_gives_zeta_at_exactly_640_kg(table):
+    assert f"at 640 kg zeta = {zeta(640):.5f}" in table.loc["m_zeta_025", "note"]  # 0.24990, not 0.25
+
+
+def test_the_fits_are_taken_for_the_reconstruction_unless_told_otherwise():
+    fit = spring_rate(load_spring_test(DATA / "spring_test.csv"))
+    (default,) = [r for r in claims_mod.claims(k_fit=fit) if r.key == "k"]
+    (other,) = [r for r in claims_mod.claims(k_fit=fit, reconstruction=False) if r.key == "k"]
+    assert "the reconstruction was written from this value" in default.note
+    assert "reconstruction" not in other.note

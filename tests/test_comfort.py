@@ -288,6 +288,7 @@ def test_a_negative_mass_no_longer_gives_a_ride():
         ({"C": 2.0, "A": 0.1, "B": 0.9}, "contradicted", ("C", "B"), 2.0, "C"),
         ({"B": 0.2, "A": 0.2}, "not contradicted", (), 0.2, "B"),  # of equal values, the first road
         ({"A": 0.0}, "not contradicted", (), 0.0, "A"),
+        ({"C": 0.1, "A": 0.5}, "contradicted", ("A",), 0.5, "A"),  # the largest value, not the last road
     ],
 )
 def test_judge_comfort_against_the_band_of_annex_c(a_w, verdict, worse, largest, road):
@@ -315,3 +316,16 @@ def test_road_profile_and_simulate_ride_default_to_the_documented_seed_duration_
     again = comfort.simulate_ride(50.0, C, K, road_class="A", duration=60.0, fs=1000.0, seed=0)
     assert len(ride["t"]) == 60_000 and ride["t"][1] == pytest.approx(1e-3, rel=1e-12)
     assert np.array_equal(ride["acc"], again["acc"])
+
+
+def test_simulate_ride_gives_the_steady_state_displacement_of_the_periodic_road():
+    """The road repeats over the record, so the steady motion is X = H(i 2 pi f) Z at every frequency of
+    its discrete Fourier transform, H = (c s + k) / (m s^2 + c s + k): the ride, not its start from rest."""
+    m, fs = 50.0, 1000.0
+    ride = comfort.simulate_ride(m, C, K, road_class="A", duration=5.0, fs=fs, seed=3)
+    z = ride["road"]
+    f = np.fft.rfftfreq(z.size, 1 / fs)
+    s = 2j * np.pi * f
+    steady = np.fft.irfft((C * s + K) / (m * s**2 + C * s + K) * np.fft.rfft(z), n=z.size)
+    assert np.max(np.abs(ride["x"] - steady)) <= 1e-3 * np.max(np.abs(steady))
+    assert ride["x"][0] == pytest.approx(steady[0], rel=1e-2, abs=1e-3 * np.max(np.abs(steady)))

@@ -768,6 +768,16 @@ def test_plausibility_damping_limits():
     assert [bool(plausibility(c=c)) for c in (9.9, 10.0, 1e5, 1.01e5)] == [True, False, False, True]
     (high,) = plausibility(c=2e5)
     assert high.startswith("the damper test: c = 2e+05 N s/m is above 100000 N s/m")
+    assert high.endswith("check the units of 'force_N' and 'velocity_m_per_s'")
+
+
+def test_plausibility_flags_metres_per_second_under_a_millimetre_per_second_header(tmp_path):
+    """The committed damper file with its speeds labelled mm/s: c comes out 1000 times too high."""
+    lines = DAMPER.read_text().splitlines()
+    path = _write(tmp_path, "\n".join([lines[0].replace("velocity_m_per_s", "velocity_mm_per_s"), *lines[1:]]) + "\n")
+    damper = load_damper_test(path)
+    (warning,) = [w for w in plausibility(damper=damper, c=_damper_c(damper)) if "N s/m is above" in w]
+    assert warning.endswith("are the speeds in m/s under the header 'velocity_mm_per_s'? Use 'velocity_m_per_s'")
 
 
 def test_plausibility_flags_a_spring_in_kilonewtons_under_a_newton_header_kn_first(tmp_path):

@@ -96,6 +96,15 @@ def test_resonances_reject(function, args, message):
 
 
 @pytest.mark.parametrize(
+    ("function", "peak"),
+    [(forced.resonance, "transmissibility peak"), (forced.force_resonance, "force resonance peak")],
+)
+def test_an_undamped_resonance_names_its_own_peak(function, peak):
+    with pytest.raises(ValueError, match=rf"without damping the {peak} is infinite"):
+        function(M, 0.0, K)
+
+
+@pytest.mark.parametrize(
     ("call", "message"),
     [
         (lambda: forced.transfer_function(M, 700.0, -1.0), r"stiffness must be positive and finite, got k=-1\.0 N/m"),

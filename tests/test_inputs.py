@@ -191,3 +191,11 @@ def test_the_environment_is_not_changed_by_resolving():
     before = dict(os.environ)
     inputs.current()
     assert dict(os.environ) == before
+
+
+def test_the_quarter_car_takes_each_shock_s_share_of_the_tyre_and_the_unsprung_mass():
+    """The scenario: 150 kN/m and 15 kg at the rear wheel, shared by 2 shocks (suspension/scenario.py)."""
+    default = inputs.current({})
+    assert (default.rear_shocks, default.tyre_stiffness_per_shock, default.unsprung_mass_per_shock) == (2, 75e3, 7.5)
+    other = inputs.current({"SUSPENSION_TYRE_STIFFNESS": "180000", "SUSPENSION_UNSPRUNG_MASS": "20"})
+    assert (other.tyre_stiffness_per_shock, other.unsprung_mass_per_shock) == (90e3, 10.0)

@@ -94,6 +94,32 @@ def test_near_critical_seam_of_the_evaluation(side, delta):
         assert pointwise_error(f(t, m, c, K, 0.1, -1.0), ref, scale) <= TOL["near-critical"]
 
 
+def test_times_in_any_order_give_the_same_motion():
+    """free_response does not assume sorted times: reversed times give the reversed response."""
+    t = np.linspace(0.0, 3.0, 31)
+    for m in (30.0, 40.0, 50.0, 640.0):
+        forward = model.free_response(t, m, C, K)
+        np.testing.assert_array_equal(model.free_response(t[::-1], m, C, K), forward[::-1])
+        ref = response(t[::-1], m, C, K, 0.1, 0.0)
+        assert (
+            pointwise_error(model.free_response(t[::-1], m, C, K), ref, local_scale(t[::-1], m, C, K, 0.1, 0.0))
+            <= 1e-13
+        )
+
+
+def test_the_near_critical_switch_does_not_depend_on_the_unit_of_time():
+    """A slow system, m = 1 kg and k = 1e-12 N/m, just off critical: |D| t_max^2 = 5.6e-10 is far above the
+    seam, so the exact form applies over 1e7 s; a switch on |D| t_max (5.6e-17, a time in the wrong power)
+    would take the critical formula, 1e-10 off. Reference: 60 digits (tests/reference.py)."""
+    m, k = 1.0, 1e-12
+    c = 2 * m * np.sqrt(k / m + 5.55e-24)
+    t = np.linspace(0.0, 1e7, 101)
+    for velocity, f in ((False, model.free_response), (True, model.free_velocity)):
+        ref = response(t, m, c, k, 0.1, 0.0, velocity=velocity)
+        scale = local_scale(t, m, c, k, 0.1, 0.0, velocity=velocity)
+        assert pointwise_error(f(t, m, c, k), ref, scale) <= TOL["near-critical"]
+
+
 def test_paper_masses_match_sympy_dsolve():
     """The exact solution from sympy's dsolve, with the paper's integer parameters."""
     t = sp.symbols("t", nonnegative=True)

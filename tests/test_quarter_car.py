@@ -279,3 +279,9 @@ def test_weighted_rms_names_a_bad_option(kwargs, message):
 def test_wheel_hop_frequency_names_a_bad_parameter(args, message):
     with pytest.raises(ValueError, match=message):
         quarter_car.wheel_hop_frequency(*args)
+
+
+def test_weighted_rms_refuses_a_set_without_damping_among_damped_ones():
+    """Without damping the r.m.s. is infinite: one undamped set in an array is an error, not a number."""
+    with pytest.raises(ValueError, match="c_s"):
+        quarter_car.weighted_rms(150.0, 7.5, 20e3, [1500.0, 0.0], 75e3)

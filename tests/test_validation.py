@@ -172,6 +172,14 @@ ARRAY_FUNCTIONS = {
 }
 
 
+@pytest.mark.parametrize("shape", [(1,), (1, 1), (3,)])
+def test_regime_gives_an_array_of_labels_for_an_array_of_masses(shape):
+    """c^2 - 4mk = 490000 - 4 * 30 * 3065 > 0: 30 kg is overdamped; an array stays an array."""
+    got = model.regime(np.full(shape, 30.0), C, K)
+    assert isinstance(got, np.ndarray) and got.shape == shape and set(got.ravel()) == {"overdamped"}
+    assert model.regime(30.0, C, K) == "overdamped"
+
+
 @pytest.mark.parametrize("n", [1, 2, 7])
 @pytest.mark.parametrize("name", sorted(ARRAY_FUNCTIONS))
 def test_an_array_of_any_length_gives_an_array_of_that_length(name, n):

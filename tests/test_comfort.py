@@ -99,6 +99,26 @@ def test_weighted_rms_with_wf_matches_a_direct_integration():
     assert comfort.weighted_rms(m, C, K, "B", speed, weighting="f") == pytest.approx(expected, rel=1e-8)
 
 
+@pytest.mark.parametrize("c", [10.0, 2.0])
+def test_weighted_rms_at_light_damping_matches_a_direct_integration(c):
+    """zeta = 0.013 and 0.0026 at 50 kg: a narrow resonance peak, which a loose quadrature misses (by
+    0.2 % and 3 % with an absolute tolerance of 1 m^2/s^4). The body acceleration, the road and W_k
+    written out here, integrated by quad with the peak as a breakpoint."""
+    m, speed = 50.0, 50 / 3.6
+    wn2, two_zeta_wn = K / m, c / m
+
+    def integrand(f):
+        w = 2 * np.pi * f
+        t2 = (wn2**2 + (two_zeta_wn * w) ** 2) / ((wn2 - w * w) ** 2 + (two_zeta_wn * w) ** 2)
+        road = 16e-6 * (f / speed / 0.1) ** -2 / speed  # class A
+        return float(w**4 * t2 * comfort.wk_weighting(f) ** 2 * road)
+
+    lo, hi = 0.011 * speed, 2.83 * speed
+    peak = np.sqrt(wn2) / (2 * np.pi)
+    value, _ = integrate.quad(integrand, lo, hi, points=[peak], limit=1000, epsabs=0, epsrel=1e-12)
+    assert comfort.weighted_rms(m, c, K, "A", speed) == pytest.approx(np.sqrt(value), rel=1e-8)
+
+
 def test_weighted_rms_keeps_wk_as_its_default():
     assert comfort.weighted_rms(50.0, C, K, "A") == comfort.weighted_rms(50.0, C, K, "A", weighting="k")
     unweighted = comfort.weighted_rms(50.0, C, K, "A", weighted=False)
@@ -329,3 +349,22 @@ def test_simulate_ride_gives_the_steady_state_displacement_of_the_periodic_road(
     steady = np.fft.irfft((C * s + K) / (m * s**2 + C * s + K) * np.fft.rfft(z), n=z.size)
     assert np.max(np.abs(ride["x"] - steady)) <= 1e-3 * np.max(np.abs(steady))
     assert ride["x"][0] == pytest.approx(steady[0], rel=1e-2, abs=1e-3 * np.max(np.abs(steady)))
+
+
+def test_road_profile_is_the_documented_sum_of_cosines():
+    """The elevation summed directly, z(x) = sum_i A_i cos(2 pi n_i x + phi_i), with A_i = sqrt(2 G_d(n_i) dn)
+    in the ISO band and phases phi_i uniform on [0, 2 pi) from numpy's default generator with the seed
+    (as the docstring says): the inverse FFT of road_profile evaluates the same sum."""
+    length, dx, seed = 20.0, 0.1, 5
+    x, z, slope = comfort.road_profile(length, dx, "C", seed=seed)
+    count = x.size
+    n = np.arange(count // 2 + 1) / length
+    phase = np.random.default_rng(seed).uniform(0.0, 2 * np.pi, n.size)
+    inside = (n >= 0.011) & (n <= 2.83)
+    g_d = 256e-6 * (np.where(inside, n, 0.1) / 0.1) ** -2  # class C, G_d(n0) = 256e-6 m^3
+    amplitude = np.where(inside, np.sqrt(2 * g_d * n[1]), 0.0)
+    amplitude[-1] /= 2  # the Nyquist term (count even) enters the inverse FFT once, not twice
+    arg = 2 * np.pi * np.outer(x, n) + phase
+    np.testing.assert_allclose(z, np.cos(arg) @ amplitude, rtol=0, atol=1e-12 * np.max(np.abs(z)))
+    expected_slope = -np.sin(arg) @ (2 * np.pi * n * amplitude)
+    np.testing.assert_allclose(slope, expected_slope, rtol=0, atol=1e-12 * np.max(np.abs(slope)))

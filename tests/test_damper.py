@@ -142,6 +142,8 @@ def test_count_reversals_counts_swings_above_the_threshold():
     between = 0.5 * (abs(positions[-1]) + swings[-1])
     assert abs(positions[-1]) < between < swings[-1]
     assert damper.count_reversals(result, between) == len(swings)
+    # a swing equal to the threshold is not above it
+    assert damper.count_reversals(result, float(result.swings[0])) == np.count_nonzero(result.swings > result.swings[0])
     # the final stop is not a reversal
     assert damper.count_reversals(result, 0.0) == len(result.switches) == len(halves) - 1
 

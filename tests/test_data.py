@@ -821,3 +821,25 @@ def test_plausibility_accepts_some_repeated_measurements(tmp_path):
     """Repeating some points is legitimate; only a file with every row repeated is flagged."""
     text = SPRING_OK + "100,0.0327\n200,0.0652\n300,0.0979\n"  # all but the first row twice
     assert plausibility(spring=load_spring_test(_write(tmp_path, text))) == []
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [
+        ("rebound,0.2,153", "rebound,0.0,153", "rebound (extension) velocities are positive"),
+        ("compression,-0.2,-82", "compression,0.0,-82", "compression velocities are negative"),
+    ],
+)
+def test_a_stroke_at_zero_velocity_is_refused(tmp_path, old, new, message):
+    """The sign convention is strict for velocities: a row at 0 m/s belongs to neither stroke."""
+    _, error = _rejects(tmp_path, load_damper_test, DAMPER_OK.replace(old, new))
+    assert message in error
+
+
+@pytest.mark.parametrize(
+    ("old", "new"), [("rebound,0.2,153", "rebound,0.2,0"), ("compression,-0.2,-82", "compression,-0.2,0")]
+)
+def test_a_force_of_zero_is_allowed_in_either_stroke(tmp_path, old, new):
+    """A force of 0 N (a damper that does not yet resist) has either sign: the rule is f >= 0, f <= 0."""
+    damper = load_damper_test(_write(tmp_path, DAMPER_OK.replace(old, new)))
+    assert (damper["force_N"] == 0).sum() == 1

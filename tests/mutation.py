@@ -230,15 +230,20 @@ def mutants(modules):
             if hasattr(node, "lineno"):
                 lines.setdefault(id(node), (node.lineno, getattr(node, "end_lineno", node.lineno)))
         nodes = list(ast.walk(tree))
+        seen = {}
         for index, line, description, kind, payload in mutation_points(tree):
             first, last = lines.get(id(nodes[index]), (line, line))
+            key = f"{name}:{line}:{description}"
+            seen[key] = seen.get(key, 0) + 1
+            if seen[key] > 1:  # the same change at another place of the line: "measures:182:0 -> 1 #2"
+                key += f" #{seen[key]}"
             out.append(
                 dict(
                     module=name,
                     line=line,
                     lines=list(range(first, last + 1)),
                     description=description,
-                    key=f"{name}:{line}:{description}",
+                    key=key,
                     apply=(index, kind, payload),
                     source=source,  # as read now: later edits of the file do not shift the mutants
                 )

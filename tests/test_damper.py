@@ -41,6 +41,8 @@ FRICTION_CASES = [
     (200.0, C, C_COMP, (0.0, 25.0)),  # on compression only
     (50.0, 0.0, 0.0, (20.0, 20.0)),  # pure Coulomb friction: no viscous damping
     (50.0, 0.0, C_COMP, (5.0, 30.0)),  # an undamped rebound stroke with friction
+    # friction below 1 N and unequal: a reversal with a spring force of 0.31 N, between the two
+    (640.0, C, C_COMP, (0.2, 0.5)),
 ]
 
 

@@ -162,3 +162,11 @@ def test_curvature_rejects_what_it_cannot_test(x, y, message):
 
     with pytest.raises(ValueError, match=message):
         curvature(x, y)
+
+
+@pytest.mark.parametrize(("p", "significant"), [(0.049, True), (0.05, False), (0.052, False)])
+def test_a_bend_is_significant_below_five_per_cent(p, significant):
+    """The usual convention, p < 0.05: a p-value of exactly 0.05 is not below it."""
+    from suspension.fit import Curvature
+
+    assert Curvature(q=1.0, q_se=1.0, t=1.0, p_value=p, dof=5).significant is significant

@@ -199,3 +199,25 @@ def test_the_quarter_car_takes_each_shock_s_share_of_the_tyre_and_the_unsprung_m
     assert (default.rear_shocks, default.tyre_stiffness_per_shock, default.unsprung_mass_per_shock) == (2, 75e3, 7.5)
     other = inputs.current({"SUSPENSION_TYRE_STIFFNESS": "180000", "SUSPENSION_UNSPRUNG_MASS": "20"})
     assert (other.tyre_stiffness_per_shock, other.unsprung_mass_per_shock) == (90e3, 10.0)
+
+
+@pytest.mark.parametrize(
+    ("variable", "name"),
+    [
+        ("SUSPENSION_MACHINE_MASS", "machine_mass"),
+        ("SUSPENSION_RIDER_MASS", "rider_mass"),
+        ("SUSPENSION_TYRE_STIFFNESS", "tyre_stiffness"),
+        ("SUSPENSION_SPEED_KMH", "speed_kmh"),
+    ],
+)
+def test_a_positive_value_below_one_is_a_value(variable, name):
+    """The ranges are (0, inf) or [0, inf): 0.5 is as good as any positive number."""
+    assert getattr(inputs.current({variable: "0.5"}), name) == 0.5
+
+
+def test_a_scenario_leaves_a_sprung_mass_if_any_is_left():
+    """(m_machine + m_rider) x share - m_unsprung: 0.5 kg left is a sprung mass; 0 kg is none."""
+    small = {"SUSPENSION_MACHINE_MASS": "15.5", "SUSPENSION_RIDER_MASS": "0", "SUSPENSION_REAR_SHARE": "1"}
+    assert inputs.current({**small, "SUSPENSION_UNSPRUNG_MASS": "15"}).mass_per_shock == pytest.approx(0.25)
+    with pytest.raises(inputs.InputError, match="no sprung mass"):
+        inputs.current({**small, "SUSPENSION_UNSPRUNG_MASS": "15.5"}).mass_per_shock  # noqa: B018

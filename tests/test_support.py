@@ -98,3 +98,39 @@ def test_line_fits_compare_by_value():
     b = line_fit([0.0, 1.0, 2.0, 3.0], [0.0, 1.0, 2.0, 3.1])
     c = line_fit([0.0, 1.0, 2.0, 3.0], [0.0, 1.0, 2.0, 3.2])
     assert a == b and a != c and a != "a fit"
+
+
+@pytest.mark.parametrize(
+    ("values", "decimals"),
+    [
+        ([1.0], 2),  # three significant digits of the smallest non-zero value: 1.00
+        ([0.0, 0.5, float("inf")], 3),  # zeros and infinities do not count: 0.500
+        ([123.0, 4567.0], 0),  # never fewer than none
+        ([1e-9], 6),  # never more than six
+        ([0.0], 0),
+        ([], 0),
+    ],
+)
+def test_decimals_give_three_significant_digits_of_the_smallest_value(values, decimals):
+    assert report._decimals(values) == decimals
+
+
+def test_an_interval_of_zero_width_contains_its_printed_value_up_to_rounding():
+    from types import SimpleNamespace
+
+    def inside(lo, hi, printed):
+        return "lies inside" in report.interval_sentence(
+            SimpleNamespace(slope_ci=(lo, hi), level=0.95), printed, "N/m", "k"
+        )
+
+    assert inside(0.0, 0.0, 0.0)
+    assert inside(3065 * (1 + 1e-10), 3065 * (1 + 1e-10), 3065.0)  # rounding: 1e-9 relative
+    assert not inside(3065 * (1 + 1e-8), 3065 * (1 + 1e-8), 3065.0)
+
+
+@pytest.mark.parametrize(("q", "shape"), [(0.5, "bent up"), (-0.5, "bent down")])
+def test_the_sign_of_a_significant_bend_names_its_shape(q, shape):
+    from types import SimpleNamespace
+
+    test = SimpleNamespace(significant=True, p_value=0.001, q=q)
+    assert f"the data are {shape}," in report.curvature_sentence(test, "bent up", "bent down", 0.05)

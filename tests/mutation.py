@@ -60,32 +60,58 @@ THRESHOLD = 0.90
 #: Surviving mutants shown equivalent: ``"module:line:description"`` -> why no test can tell the
 #: mutant from the original. Each is printed with its reason.
 EQUIVALENT = {
-    # settling_time: the scan's horizon only has to pass the time after which the bound
-    # e^{-st}(|x0| + growth t) stays below the band; where the scan starts does not move the root.
-    "measures:193:2.0 -> 2.2": "a later start of the horizon scan: the same last crossing is bracketed",
-    # the grid only brackets the last crossing, and brentq solves it to 1e-14 on either grid
-    "measures:196:200001 -> 200002": "one more point of the bracketing grid: the same root to 1e-14",
-    # t[i] is the last point outside the band, so t[i + 1] and t[i + 2] are both inside: same root
-    "measures:206:1 -> 2": "brentq on [t[i], t[i+2]]: g has the sign of g(t[i+1]) there, one root",
-    "measures:206:1e-14 -> 1.1e-14": "brentq's tolerance 10 % looser at 1e-14: below the double's resolution of t",
+    # --- a boundary that no input reaches -------------------------------------------------------
     # d == 0 satisfies |d| t_max^2 <= _SEAM, and the near-critical branch is chosen first
     "model:382:> -> >=": "d == 0 is always in the near-critical branch, which takes precedence",
     "model:388:> -> >=": "the same for the coefficient q: d == 0 takes the near-critical value",
-    # |x(0)| = |x0| > band |x0| for every band < 1: the response always starts outside the band
-    "measures:200:0.0 -> 1.0": "unreachable: the response starts outside the band, so `outside` is never empty",
-    # pshape and tshape only feed reshape (to (rows, -1), which ignores leading ones) and the
-    # choice of the row path: a longer pshape or a tshape of 2s only sends more inputs to the
-    # element-wise path, which gives the same numbers
+    # x'(0) = -(x0/2) c/30 computed from float roots never equals (x0/2) * 0.01 to the last bit
+    "claims:368:> -> >=": "the erratum's threshold is met with equality by no float input: > and >= agree",
+    # direction is the sign of a non-zero velocity or spring force (direction == 0 stops before)
+    "damper:184:> -> >=": "direction is -1 or 1 here (0 has stopped the loop): > 0 and >= 0 agree",
+    "damper:187:> -> >=": "direction is never 0 here: >= and > agree",
+    "damper:215:> -> >= #2": "spring != 0 holds here, so spring > 0 and spring >= 0 agree",
+    # a force, a position or an event time equal to another float to the last bit
+    "damper:184:<= -> <": "a spring force at rest equal to the friction to the last bit: no input gives it",
+    "damper:215:> -> >=": "a spring force at a turning point equal to the friction to the last bit: no input gives it",
+    "damper:215:0 -> 1": "spring != 1 instead of != 0: a turning point exactly at 0 or at 1 N occurs for no input",
+    "damper:205:or -> and": "status != 1 means stop == end: only an event exactly at the end could differ",
+    "damper:205:>= -> >": "solve_ivp never passes the end: stop > end never holds, stop == end only at status 0",
+    # all elements equal x[0] exactly when all equal x[1]
+    "fit:112:0 -> 1": "x == x[0] everywhere if and only if x == x[1] everywhere",
+    # q_se is a float standard error of least squares: exactly 0 only for exact arithmetic
+    "fit:268:> -> >=": "q_se == 0 (the only case where > and >= differ) does not occur for float data",
+    "fit:268:== -> !=": "in the q_se == 0 branch, which float data do not reach",
+    "fit:268:0.0 -> 1.0": "in the q_se == 0 branch, which float data do not reach",
+    "fit:268:0 -> 1 #2": "in the q_se == 0 branch, which float data do not reach",
+    # a significant bend has |t| = |q| / q_se large, so q != 0
+    "report:218:> -> >=": "q == 0 is never significant: > 0 and >= 0 agree on significant bends",
+    # --- a numerical setting whose change no result shows --------------------------------------
+    # comfort.weighted_rms: the natural frequency and the corners only place breakpoints of quad
+    "comfort:545:/ -> *": "a breakpoint of quad moved: a_w changes by 1e-15 relative (measured down to zeta = 0.0026)",
+    "comfort:545:* -> /": "a breakpoint of quad moved: a_w changes by 1e-15 relative",
+    "comfort:545:2 -> 3": "a breakpoint of quad moved: a_w changes by 1e-15 relative",
+    "comfort:547:< -> <=": "a breakpoint on an end of the band splits nothing; no corner lies on it",
+    "comfort:547:< -> <= #2": "a breakpoint on an end of the band splits nothing; no corner lies on it",
+    "comfort:548:200 -> 201": "quad converges in far fewer than 200 subintervals",
+    "comfort:548:1e-10 -> 1.1000000000000001e-10": "quad's relative tolerance 10 % looser: a_w moves below 1e-10",
+    # damper.bilinear_response: the scale of the absolute tolerance, where rtol = 1e-11 governs
+    "damper:171:* -> /": "the absolute tolerance's scale: rtol 1e-11 governs the error, the results agree to 1e-12",
+    "damper:171:/ -> *": "the absolute tolerance's scale: rtol 1e-11 governs the error, the results agree to 1e-12",
+    "damper:209:<= -> <": "the decayed-to-rounding exit at exactly 1e-15 x scale: no turning point lies on it",
+    "damper:209:1e-15 -> 1.1000000000000001e-15": "a rounding-level exit 10 % higher: the motion left is below 1e-15",
+    "damper:211:0 -> 1": "records the velocity 0 instead of a position below 1e-15 x scale",
+    # settling_time: the scan's horizon only has to pass the last crossing; brentq finds the root
+    "measures:196:1e-14 -> 1.1e-14": "brentq's tolerance 10 % looser at 1e-14: below the double's resolution of t",
+    "measures:196:1e-14 -> 1.1e-14 #2": "brentq's relative tolerance 10 % looser: below the double's resolution",
+    # model: the array bookkeeping of free_response
     "model:419:- -> +": "more leading ones in pshape: reshape ignores them; at worst the exact element path",
     "model:420:1 -> 2": "leading 2s in tshape: only ever selects the exact element-wise path",
-    # the broadcast parameters have exactly `rows` elements, so (rows, -1) is (rows, 1)
     "model:428:drop unary -": "reshape(rows, 1) of an array of `rows` elements equals reshape(rows, -1)",
-    # x'(0) = -(x0/2) c/30 computed from float roots never equals (x0/2) * 0.01 exactly
-    "claims:368:> -> >=": "the erratum's threshold is met with equality by no float input: > and >= agree",
-    # printed_tolerance gives half a power of ten, which has one significant digit
+    # quarter_car: the size of a block of parameter sets, a speed setting, not a result
+    "quarter_car:48:1 -> 2": "the block size of the vectorised sum (2^18 or 2^19 elements): the same sums",
+    "quarter_car:48:18 -> 19": "the block size of the vectorised sum: the same sums",
     "claims:573:2 -> 3": "a tolerance 5 * 10^n prints alike to 2 and to 3 significant digits",
-    # direction is the sign of a non-zero velocity or spring force (direction == 0 stops before)
-    "damper:199:> -> >=": "direction is never 0 here: >= and > agree",
+    "report:178:1e-09 -> 1.1000000000000001e-09": "a zero-width interval's slack 10 % wider: no input sits between",
 }
 
 

@@ -170,3 +170,20 @@ def test_a_bend_is_significant_below_five_per_cent(p, significant):
     from suspension.fit import Curvature
 
     assert Curvature(q=1.0, q_se=1.0, t=1.0, p_value=p, dof=5).significant is significant
+
+
+def test_fits_differ_when_only_their_residuals_do():
+    import dataclasses
+
+    from suspension.fit import line_fit
+
+    fit = line_fit([0.0, 1.0, 2.0, 3.0], [0.1, 0.9, 2.2, 2.8])
+    assert fit == line_fit([0.0, 1.0, 2.0, 3.0], [0.1, 0.9, 2.2, 2.8])
+    assert fit != dataclasses.replace(fit, residuals=fit.residuals + 1e-9)
+
+
+def test_a_fit_needs_x_to_vary_not_its_first_two_points():
+    from suspension.fit import line_fit
+
+    # least squares by hand: x mean 0.75, Sxx = 2.75, Sxy = 2.8; slope 2.8 / 2.75
+    assert line_fit([0.0, 0.0, 1.0, 2.0], [0.0, 0.1, 1.0, 2.1]).slope == pytest.approx(2.8 / 2.75, rel=1e-12)

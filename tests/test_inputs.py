@@ -206,6 +206,7 @@ def test_the_quarter_car_takes_each_shock_s_share_of_the_tyre_and_the_unsprung_m
     [
         ("SUSPENSION_MACHINE_MASS", "machine_mass"),
         ("SUSPENSION_RIDER_MASS", "rider_mass"),
+        ("SUSPENSION_UNSPRUNG_MASS", "unsprung_mass"),
         ("SUSPENSION_TYRE_STIFFNESS", "tyre_stiffness"),
         ("SUSPENSION_SPEED_KMH", "speed_kmh"),
     ],

@@ -259,4 +259,4 @@ def sag_within(m, k, deflection):
     m = scalar(m, "mass", "m", "kg", check=check_positive)
     k = scalar(k, "stiffness", "k", "N/m", check=check_positive)
     x = scalar(deflection, "deflection", "deflection", "m", check=check_positive)
-    return bool(m * G / k <= x)
+    return bool(float(static_sag(m, k)) <= x)

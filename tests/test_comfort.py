@@ -82,41 +82,32 @@ def test_wk_returns_an_array_for_a_length_one_array():
     assert out.shape == (1,)
 
 
-def test_weighted_rms_with_wf_matches_a_direct_integration():
-    """The one-mass body acceleration, the road and W_f written out here, integrated by quad."""
-    m, speed = 640.0, 50 / 3.6
-    wn2, two_zeta_wn = K / m, C / m
-
-    def integrand(f):
-        w = 2 * np.pi * f
-        t2 = (wn2**2 + (two_zeta_wn * w) ** 2) / ((wn2 - w * w) ** 2 + (two_zeta_wn * w) ** 2)
-        road = 64e-6 * (f / speed / 0.1) ** -2 / speed  # class B
-        return float(w**4 * t2 * comfort.wf_weighting(f) ** 2 * road)
-
-    lo, hi = 0.011 * speed, 2.83 * speed
-    value, _ = integrate.quad(integrand, lo, hi, points=[0.1, 0.25, 0.35, 0.63], limit=400, epsrel=1e-11)
-    expected = np.sqrt(value)
-    assert comfort.weighted_rms(m, C, K, "B", speed, weighting="f") == pytest.approx(expected, rel=1e-8)
-
-
-@pytest.mark.parametrize("c", [10.0, 2.0])
-def test_weighted_rms_at_light_damping_matches_a_direct_integration(c):
-    """zeta = 0.013 and 0.0026 at 50 kg: a narrow resonance peak, which a loose quadrature misses (by
-    0.2 % and 3 % with an absolute tolerance of 1 m^2/s^4). The body acceleration, the road and W_k
-    written out here, integrated by quad with the peak as a breakpoint."""
-    m, speed = 50.0, 50 / 3.6
+def direct_rms(m, c, g_d, weighting, points, speed=50 / 3.6):
+    """The one-mass weighted r.m.s. written out here: body acceleration, road G_d(n0) and weighting, by quad."""
     wn2, two_zeta_wn = K / m, c / m
 
     def integrand(f):
         w = 2 * np.pi * f
         t2 = (wn2**2 + (two_zeta_wn * w) ** 2) / ((wn2 - w * w) ** 2 + (two_zeta_wn * w) ** 2)
-        road = 16e-6 * (f / speed / 0.1) ** -2 / speed  # class A
-        return float(w**4 * t2 * comfort.wk_weighting(f) ** 2 * road)
+        road = g_d * (f / speed / 0.1) ** -2 / speed
+        return float(w**4 * t2 * weighting(f) ** 2 * road)
 
-    lo, hi = 0.011 * speed, 2.83 * speed
-    peak = np.sqrt(wn2) / (2 * np.pi)
-    value, _ = integrate.quad(integrand, lo, hi, points=[peak], limit=1000, epsabs=0, epsrel=1e-12)
-    assert comfort.weighted_rms(m, c, K, "A", speed) == pytest.approx(np.sqrt(value), rel=1e-8)
+    value, _ = integrate.quad(integrand, 0.011 * speed, 2.83 * speed, points=points, limit=1000, epsabs=0, epsrel=1e-12)
+    return np.sqrt(value)
+
+
+def test_weighted_rms_with_wf_matches_a_direct_integration():
+    expected = direct_rms(640.0, C, 64e-6, comfort.wf_weighting, [0.1, 0.25, 0.35, 0.63])  # class B
+    assert comfort.weighted_rms(640.0, C, K, "B", 50 / 3.6, weighting="f") == pytest.approx(expected, rel=1e-8)
+
+
+@pytest.mark.parametrize("c", [10.0, 2.0])
+def test_weighted_rms_at_light_damping_matches_a_direct_integration(c):
+    """zeta = 0.013 and 0.0026 at 50 kg: a narrow resonance peak, which a loose quadrature misses (by
+    0.2 % and 3 % with an absolute tolerance of 1 m^2/s^4); the peak is a breakpoint of the reference."""
+    peak = np.sqrt(K / 50.0) / (2 * np.pi)
+    expected = direct_rms(50.0, c, 16e-6, comfort.wk_weighting, [peak])  # class A
+    assert comfort.weighted_rms(50.0, c, K, "A", 50 / 3.6) == pytest.approx(expected, rel=1e-8)
 
 
 def test_weighted_rms_keeps_wk_as_its_default():

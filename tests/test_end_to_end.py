@@ -140,8 +140,15 @@ def _environ(**switch):
 
 
 def _build(out, **switch):
-    run = subprocess.run([*MAKE, f"OUT={out}"], capture_output=True, text=True, env=_environ(**switch), timeout=900)
+    """``make book`` into ``out``; it leaves nothing in the temporary folder it is given."""
+    temporary = out / "tmp"
+    temporary.mkdir()
+    env = {**_environ(**switch), "TMPDIR": str(temporary)}
+    run = subprocess.run([*MAKE, f"OUT={out}"], capture_output=True, text=True, env=env, timeout=900)
     assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
+    left = sorted(p.name for p in temporary.iterdir())
+    assert not left, f"the build left {left} in its temporary folder"
+    temporary.rmdir()
     return run.stdout
 
 

@@ -25,6 +25,7 @@ import os
 import pathlib
 import posixpath
 import re
+import shutil
 import tempfile
 
 from sphinx.errors import ConfigError
@@ -121,6 +122,10 @@ def _outdated(app, env, added, changed, removed):
     return sorted(stale)
 
 
+def _remove_logs(app, exception):
+    shutil.rmtree(getattr(app, "suspension_logs", ""), ignore_errors=True)
+
+
 def _purge(app, env, docname):
     for attribute in ("suspension_inputs", "suspension_glue"):
         getattr(env, attribute, {}).pop(docname, None)
@@ -152,4 +157,5 @@ def setup(app):
     app.connect("source-read", _source_read)
     app.connect("doctree-read", _doctree_read)
     app.connect("html-page-context", _clean_scripts, priority=900)
+    app.connect("build-finished", _remove_logs)  # the folder of the input logs, emptied by then
     return {"parallel_read_safe": False, "parallel_write_safe": True}

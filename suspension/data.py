@@ -241,7 +241,13 @@ def _cells_by_quoted_scan(path, header, body):
 def _cells_by_csv(path, header, body):
     """The cells of the data rows, parsed one row at a time by :mod:`csv` (slow, but exact, for any file)."""
     rows = []
-    for number, cells in enumerate(csv.reader(body.split("\n")), start=2):
+    reader = csv.reader(io.StringIO(body))
+    for number, cells in enumerate(reader, start=2):
+        if reader.line_num != number - 1:  # the record took more than its line
+            raise DataError(
+                f"{path}, row {number}: a quoted cell runs past the end of its row (a line break inside quotes, "
+                "or a '\"' left open)"
+            )
         if not any(cell.strip() for cell in cells):
             raise DataError(f"{path}, row {number}: blank row inside the data")
         if len(cells) != len(header):

@@ -139,6 +139,10 @@ SPRING_BAD = [
     ("force_N,displacement_m\n0,0\n100\n", "bench.csv, row 3: 1 cells, but the header has 2"),
     ("force_N,displacement_m\n0,0\n\n100,0.03\n", "bench.csv, row 3: blank row inside the data"),
     ("force_N,displacement_m\n0,0\n100\n200,0.06\n\n300,0.09\n", "bench.csv, row 3: 1 cells, but the header has 2"),
+    # the first bad row is named, whether it is the first row, the last (one character) or before a blank one
+    ("force_N,displacement_m\n,\n100,0.03\n", "bench.csv, row 2: blank row inside the data"),
+    ("force_N,displacement_m\n0,0\n100,0.03\n200,0.06\n300,0.09\n,", "bench.csv, row 6: blank row inside the data"),
+    ("force_N,displacement_m\n0,0\n100\n,\n200,0.06\n", "bench.csv, row 3: 1 cells, but the header has 2"),
     ("force_N,displacement_m\n0,0\n-100,0.03\n", "bench.csv, row 3, column force_N: -100.0 N is negative"),
     ("force_N,displacement_m\n0,0\n100,1_000\n", "bench.csv, row 3, column displacement_m: '1_000' is not a number"),
     ("force_N,displacement_m\n0,0\n100,\u0661\n", "bench.csv, row 3, column displacement_m: '\u0661' is not a number"),
@@ -160,6 +164,11 @@ SPRING_BAD = [
         "bench.csv, row 3, column displacement_m: '0' followed by '0327' in column note looks like the number "
         "0,0327 split by a decimal comma; write 0.0327",
     ),
+    (  # two columns split, the later column in the earlier row: the earlier row is named
+        "force_N,note,displacement_m,remark\n0,a,0,b\n100,a,0,0327\n200,05,0.06,c\n300,a,0.09,d\n",
+        "bench.csv, row 3, column displacement_m: '0' followed by '0327' in column remark looks like the number "
+        "0,0327 split by a decimal comma; write 0.0327",
+    ),
     (
         "force_N,displacement_m,note\n0,0,000\n100,0,0327\n200,0,0652\n",
         "bench.csv, row 2, column displacement_m: '0' followed by '000' in column note looks like the number 0,000",
@@ -173,6 +182,14 @@ SPRING_BAD = [
     ('force_N,displacement_m\n"0",0\n"",""\n100,0.03\n', "bench.csv, row 3: blank row inside the data"),
     ('force_N,displacement_m\n"0","0",1\n100,0.03\n', "bench.csv, row 2: 3 cells, but the header has 2 (a decimal"),
     ('force_N,displacement_m\n"0","0"\n"100"\n', "bench.csv, row 3: 1 cells, but the header has 2"),
+    ('force_N,displacement_m\n"0"\n"100"\n', "bench.csv, row 2: 1 cells, but the header has 2"),  # every row short
+    (  # read as 12 if the line break were dropped
+        'force_N,displacement_m\n0,0\n"1\n2",0.03\n',
+        "bench.csv, row 3: a quoted cell runs past the end of its row "
+        "(a line break inside quotes, or a '\"' left open)",
+    ),
+    ('force_N,displacement_m\n0,"0\n100,0.03\n', "bench.csv, row 2: a quoted cell runs past the end of its row"),
+    ("force_N,displacement_m\n,0.03\n100,0.06\n", "bench.csv, row 2, column force_N: empty cell, a number is required"),
     ("force_N,displacement_m\n0,0\n\xa0\n100,0.03\n", "bench.csv, row 3: blank row inside the data"),
     ("force_N,displacement_m\n0,0\n , \n100,0.03\n", "bench.csv, row 3: blank row inside the data"),
     (
@@ -202,6 +219,10 @@ SPRING_BAD = [
         "force_N,displacment_mm\n0,0\n",
         "bench.csv, row 1: missing column 'displacement_m' (found 'force_N', 'displacment_mm'); "
         "is 'displacment_mm' meant to be 'displacement_mm'?",
+    ),
+    (  # a similarity of exactly 0.6 (2 x 3 matching characters of 10) is close enough for a hint
+        "for,displacement_m\n0,0\n",
+        "bench.csv, row 1: missing column 'force_N' (found 'for', 'displacement_m'); is 'for' meant to be 'force_N'?",
     ),
     (
         "fo_N,displacement_m\n0,0\n",
@@ -234,6 +255,18 @@ DAMPER_BAD = [
         "row 3, column force_N: 149.0 N on a compression row; compression forces are negative, rebound forces positive",
     ),
     (DAMPER_OK.replace("rebound,0.4", "rebound,-0.4"), "row 7, column velocity_m_per_s: -0.4 m/s on a rebound row"),
+    (
+        DAMPER_OK.replace("compression,-0.4,-149", "compression,-0.4,0.5"),
+        "row 3, column force_N: 0.5 N on a compression row",  # below 1 N, but positive
+    ),
+    (  # similarity 0.533 with 'compression': a hint from 0.5 on
+        DAMPER_OK.replace("compression,-0.4", "comp,-0.4"),
+        "row 3, column stroke: 'comp' is not a stroke (use 'rebound' or 'compression'); did you mean 'compression'?",
+    ),
+    (  # similarity 0.6 with 'stroke': a hint from 0.6 on
+        DAMPER_OK.replace("stroke,", "Strk,", 1),
+        "row 1: missing column 'stroke' (found 'Strk', 'velocity_m_per_s', 'force_N'); is 'Strk' meant to be 'stroke'?",
+    ),
     (
         DAMPER_OK.replace("compression,-0.4", "compression,0.4"),
         "row 3, column velocity_m_per_s: 0.4 m/s on a compression row",
@@ -349,8 +382,9 @@ def test_data_error_is_a_value_error():
         lambda b: b.replace(b",", b"\t , \t"),  # blanks and tabs on both sides of the separators
         lambda b: re.sub(rb"([^,\n]+)", rb'"\1"', b),  # every cell quoted (read by the csv module)
         lambda b: b.replace(b"\n", b"\xc2\xa0\n"),  # a no-break space (U+00A0) ending each row
+        lambda b: b.replace(b",", b" \t\x0b\x0c,\x1c\x1d\x1e\x1f"),  # every ASCII blank that str.strip removes
     ],
-    ids=["bom", "crlf", "trailing-blank-lines", "blanks", "no-final-newline", "cr", "tabs", "quoted", "nbsp"],
+    ids=["bom", "crlf", "trailing-blank-lines", "blanks", "no-final-newline", "cr", "tabs", "quoted", "nbsp", "ascii"],
 )
 def test_harmless_variants_load_to_the_same_numbers(tmp_path, loader, text, variant):
     plain = loader(_write(tmp_path, text, "plain.csv"))
@@ -565,6 +599,58 @@ def test_plausibility_flags_millimetres_per_second_under_a_metre_header(tmp_path
     (speed,) = plausibility(damper=load_damper_test(path))
     assert speed.startswith(f"{path}, row 5, column velocity_m_per_s: a piston speed of 800 m/s is over 10 m/s")
     assert speed.endswith("Use 'velocity_mm_per_s'")
+
+
+def test_a_damper_file_of_strokes_alone_names_the_missing_column_without_a_hint(tmp_path):
+    path = _write(tmp_path, "stroke\nrebound\nrebound\n")
+    with pytest.raises(DataError) as err:
+        load_damper_test(path)
+    assert str(err.value) == f"{path}, row 1: missing column 'velocity_m_per_s' (found 'stroke')"
+
+
+def _spring_frame(force, displacement):
+    return pd.DataFrame({"force_N": force, "displacement_m": displacement})
+
+
+KN_FIRST = "are the loads in kN under the header 'force_N'? Use 'force_kN'; or are the deflections in mm"
+MM_FIRST = "are the deflections in mm under the header 'displacement_m'? Use 'displacement_mm'; or are the loads in kN"
+
+
+@pytest.mark.parametrize(
+    ("force", "deflection", "first"),
+    [(49.9, 0.5, KN_FIRST), (50.0, 0.5, MM_FIRST), (50.5, 0.5, MM_FIRST), (49.9, 0.5 + 1e-12, MM_FIRST)],
+)
+def test_a_soft_spring_names_the_kilonewton_reading_first_below_50_newtons_and_within_the_travel(
+    force, deflection, first
+):
+    """Loads below 50 N with deflections up to 0.5 m (both plausible in metres): kN is the likelier mistake."""
+    warnings = plausibility(spring=_spring_frame([0.0, force], [0.0, deflection]), k=3.0)
+    assert first in warnings[0]
+    assert len(warnings) == (1 if deflection <= 0.5 else 2)  # 0.5 m itself is within the travel
+
+
+def _damper_frame(speed):
+    return pd.DataFrame({"stroke": ["rebound"] * 2, "velocity_m_per_s": [0.5, speed], "force_N": [1.0, 2.0]})
+
+
+IN_KN = "are the forces in kN under the header 'force_N'? Use 'force_kN'"
+IN_MM_PER_S = "are the speeds in mm/s under the header 'velocity_m_per_s'? Use 'velocity_mm_per_s'"
+
+
+def test_a_soft_damper_names_the_millimetre_per_second_reading_first_beyond_10_metres_per_second():
+    """Up to 10 m/s the speeds can be m/s: kN comes first; beyond, mm/s comes first, with a warning of its own."""
+    (at_limit,) = plausibility(damper=_damper_frame(10.0), c=1.0)
+    assert at_limit.endswith(f"{IN_KN}; or {IN_MM_PER_S}")
+    rate, speed = plausibility(damper=_damper_frame(10.5), c=1.0)
+    assert rate.endswith(f"{IN_MM_PER_S}; or {IN_KN}")
+    assert speed.startswith("the damper test, row 1, column velocity_m_per_s: a piston speed of 10.5 m/s is over 10")
+
+
+def test_two_equal_rows_are_flagged_as_pasted_twice():
+    (warning,) = plausibility(spring=_spring_frame([10.0, 10.0], [0.1, 0.1]))
+    assert warning.startswith("the spring test: every data row appears at least twice (1 of the 2 rows repeat")
+    assert plausibility(spring=_spring_frame([10.0], [0.1])) == []
+    assert plausibility(spring=_spring_frame([10.0, 20.0], [0.1, 0.2])) == []
 
 
 def test_plausibility_passes_the_committed_files():

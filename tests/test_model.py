@@ -4,8 +4,9 @@ import mpmath
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
 from scipy.integrate import solve_ivp
 
 from suspension import model
@@ -258,6 +259,39 @@ def test_general_broadcasting_mixes_regimes_elementwise():
     for i, x0 in enumerate((0.1, 0.2)):
         for j in range(6):
             assert x[i, j] == model.free_response(t[j], masses[j], C, K, x0=x0)
+
+
+MIXED = np.array([10.0, 30.0, C * C / (4 * K), 50.0, 640.0])  # over, over, critical, under, under
+
+
+@settings(max_examples=100)
+@given(
+    shapes=hnp.mutually_broadcastable_shapes(num_shapes=3, min_dims=0, max_dims=3, max_side=3),
+    seed=st.integers(0, 2**32 - 1),
+)
+@example(shapes=hnp.BroadcastableShapes(((1, 1, 5), (3, 1), ()), (1, 3, 5)), seed=0)  # parameters: fewer axes
+@example(shapes=hnp.BroadcastableShapes(((5,), (2, 3, 1), (3, 1)), (2, 3, 5)), seed=1)  # whole rows
+@example(shapes=hnp.BroadcastableShapes(((2, 1, 4), (3, 1), ()), (2, 3, 4)), seed=2)  # time on a leading axis
+@example(shapes=hnp.BroadcastableShapes(((3, 4), (3, 1), ()), (3, 4)), seed=3)  # time on the parameters' axis
+@example(shapes=hnp.BroadcastableShapes(((2, 4), (2, 1), ()), (2, 4)), seed=4)
+def test_every_broadcast_shape_gives_each_element_its_own_motion(shapes, seed):
+    """Any shapes of t, m and x0 that broadcast: each element is the response of its own parameters.
+
+    The reference evaluates one parameter set at all the times at once: the near-critical switch
+    depends on the largest time, which must be the same.
+    """
+    rng = np.random.default_rng(seed)
+    (t_shape, m_shape, x0_shape), shape = shapes.input_shapes, shapes.result_shape
+    t = rng.uniform(0.0, 3.0, t_shape)
+    m = np.array(rng.choice(MIXED, m_shape))
+    m.flat[0], m.flat[-1] = MIXED[0], MIXED[-1]  # two regimes whenever m has two elements
+    x0 = rng.choice([0.1, -0.05, 0.2], x0_shape)
+    x = model.free_response(t, m, C, K, x0=x0)
+    assert x.shape == shape
+    times = np.broadcast_to(t, shape).ravel()
+    for n, index in enumerate(np.ndindex(shape)):
+        mi, xi = (np.broadcast_to(a, shape)[index] for a in (m, x0))
+        assert x[index] == model.free_response(times, mi, C, K, x0=xi)[n], index
 
 
 def test_empty_input():

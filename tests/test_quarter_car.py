@@ -141,21 +141,29 @@ def test_wheel_hop_frequency_is_near_the_second_peak_of_the_wheel_motion():
 # --- the r.m.s. over an ISO 8608 road -----------------------------------------------------------
 
 
-def rms_by_quad(params, road_class, speed, weighting):
-    """The integral written out here with scipy's quad, one parameter set."""
+def _integrand(params, road_class, speed, weighting):
+    """The integrand of a_w^2 in ln f: |W H_a|^2 G_d(n) / V f, with G_d typed from ISO 8608."""
     table = {"k": comfort.wk_weighting, "f": comfort.wf_weighting, None: lambda f: 1.0}
     g_d = {"A": 16e-6, "B": 64e-6, "C": 256e-6}[road_class]
 
     def integrand(log_f):
         f = np.exp(log_f)
         gain = quarter_car.body_acceleration_gain(f, *params) * table[weighting](f)
-        return float(gain**2 * g_d * (f / speed / 0.1) ** -2 / speed * f)
+        return gain**2 * g_d * (f / speed / 0.1) ** -2 / speed * f
 
+    return integrand
+
+
+def rms_by_quad(params, road_class, speed, weighting):
+    """The integral written out here with scipy's quad, one parameter set."""
+    integrand = _integrand(params, road_class, speed, weighting)
     lo, hi = 0.011 * speed, 2.83 * speed
     m_s, m_u, k_s, _, k_t = params
     marks = [np.sqrt(k_s / m_s) / (2 * np.pi), float(quarter_car.wheel_hop_frequency(m_u, k_s, k_t))]
     marks = [np.log(x) for x in marks if lo < x < hi]
-    value, _ = integrate.quad(integrand, np.log(lo), np.log(hi), points=marks, limit=400, epsabs=0, epsrel=1e-11)
+    value, _ = integrate.quad(
+        lambda u: float(integrand(u)), np.log(lo), np.log(hi), points=marks, limit=400, epsabs=0, epsrel=1e-11
+    )
     return np.sqrt(value)
 
 
@@ -167,6 +175,20 @@ def test_weighted_rms_matches_quadrature(params, weighting):
     assert float(got) == pytest.approx(expected, rel=2e-6)
     fine = quarter_car.weighted_rms(*params, "B", 50 / 3.6, weighting, points=100_001)
     assert float(fine) == pytest.approx(expected, rel=1e-8)
+
+
+@pytest.mark.parametrize("points", [3, 5, 8193])
+def test_weighted_rms_is_the_trapezoid_rule_in_log_frequency(points):
+    """The documented rule: ``points`` equally spaced in ln f from 0.011 V to 2.83 V, the end points halved."""
+    params, speed = SETS[0], 50 / 3.6
+    u = np.linspace(np.log(0.011 * speed), np.log(2.83 * speed), points)
+    weights = np.full(points, u[1] - u[0])
+    weights[0] = weights[-1] = (u[1] - u[0]) / 2
+    expected = np.sqrt(np.sum(weights * _integrand(params, "B", speed, "k")(u)))
+    got = quarter_car.weighted_rms(*params, "B", speed, "k", points=points)
+    assert float(got) == pytest.approx(expected, rel=1e-12)
+    if points == 8193:  # the documented default
+        assert quarter_car.weighted_rms(*params, "B", speed, "k") == got
 
 
 @pytest.mark.parametrize("weighting", ["k", "f"])

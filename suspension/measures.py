@@ -137,6 +137,15 @@ def overshoot(m, c, k):
 def settling_time(m, c, k, x0=0.1, v0=0.0, band=0.02):
     """Last time at which :math:`|x(t)| = \\text{band}\\,|x_0|`, on the exact free response (s).
 
+    Nothing is sampled. The motion leaves the band for the last time after its last extreme
+    outside the band (or after t = 0, where :math:`|x(0)| = |x_0|` is outside it): from there
+    :math:`|x|` falls to the next zero and rises at most to an extreme inside the band, so the
+    settling time is the one root of :math:`|x(t)| - \\text{band}\\,|x_0|` between the two, found
+    by Brent's method. The extremes are the zeros of :math:`\\dot x`. Underdamped, they are
+    :math:`t_n = t_0 + n\\pi/\\omega_d`, each smaller than the one before, and the last one outside
+    the band is found by bisection over n. Otherwise there is at most one after t = 0, after which
+    :math:`|x|` falls monotonically to 0.
+
     Parameters
     ----------
     m, c, k : float
@@ -149,7 +158,7 @@ def settling_time(m, c, k, x0=0.1, v0=0.0, band=0.02):
     Returns
     -------
     float
-        The settling time; 0 if the response never leaves the band.
+        The settling time, positive.
 
     Raises
     ------
@@ -173,27 +182,49 @@ def settling_time(m, c, k, x0=0.1, v0=0.0, band=0.02):
     if not 0 < band < 1:
         raise ValueError(f"band must be in (0, 1) (a fraction of |x0|), got band={band!r}")
     level = band * abs(x0)
-    # |x(t)| <= e^{-s t} (|x0| + (|v0| + a |x0|) t) in every regime (|cos| <= 1, |sin(wt)/w| <= t,
-    # and likewise for cosh and sinh), with s the slow decay rate: past the time where this bound
-    # falls below the level, and past its maximum, the response cannot leave the band again.
+
+    def outside(t):
+        return abs(float(model.free_response(t, m, c, k, x0, v0))) - level
+
+    def root(lo, hi):
+        return float(brentq(outside, lo, hi, xtol=1e-14, rtol=1e-14))
+
+    # x = e^{-at} [x0 C(t) + (v0 + a x0) S(t)] and x' = e^{-at} [v0 C(t) - (a v0 + k/m x0) S(t)], with
+    # C = cos(wt), S = sin(wt)/w when underdamped, C = cosh(rt), S = sinh(rt)/r when not (r = 0: 1, t)
     a = c / (2 * m)
-    slow = -float(model.characteristic_roots(m, c, k)[1].real)
-    growth = abs(v0) + a * abs(x0)
-    peak = max(0.0, 1 / slow - abs(x0) / growth) if growth > 0 else 0.0
-    horizon = max(peak, 2.0 / float(model.natural_frequency(m, k)))
-    while np.exp(-slow * horizon) * (abs(x0) + growth * horizon) >= level:
-        horizon *= 1.5
-    t = np.linspace(0.0, horizon, 200001)
-    x = np.abs(model.free_response(t, m, c, k, x0, v0))
-    outside = np.nonzero(x > level)[0]
-    if outside.size == 0:
-        return 0.0
-    i = outside[-1]
+    q = a * v0 + k / m * x0
+    w = float(model.damped_frequency(m, c, k))
+    if w > 0:
+        # the extremes: tan(w t_n) = w v0 / q, each pi/w after the one before, each smaller
+        half = np.pi / w
+        first = float(np.mod(np.arctan2(w * v0, q), np.pi)) / w
+        if outside(first) <= 0:  # the first extreme is inside the band: |x| left it on the way there
+            return root(0.0, first)
+        inside = 1  # an extreme inside the band, by doubling; then the last one outside, by bisection
+        while outside(first + inside * half) > 0:
+            inside *= 2
+        last = 0
+        while inside - last > 1:
+            mid = (last + inside) // 2
+            last, inside = (mid, inside) if outside(first + mid * half) > 0 else (last, mid)
+        return root(first + last * half, first + inside * half)
+    # not oscillating: at most one extreme after t = 0, where tanh(rt)/r = v0/q; past it (or past
+    # t = 0 without one) |x| falls monotonically to 0: x has no zero after its extreme
+    extreme = _first_root(v0 / q if q else np.inf, float(np.sqrt(a * a - k / m)))
+    if extreme is not None and outside(extreme) <= 0:  # an extreme inside the band: |x| left it before
+        return root(0.0, extreme)
+    start = 0.0 if extreme is None else extreme
+    end = start + 1 / a
+    while outside(end) > 0:
+        end *= 2
+    return root(start, end)
 
-    def g(s):
-        return abs(float(model.free_response(s, m, c, k, x0, v0))) - level
 
-    return float(brentq(g, t[i], t[i + 1], xtol=1e-14, rtol=1e-14))
+def _first_root(y, r):
+    """The time t > 0 where tanh(rt)/r = y (t = y when r = 0), or None if there is none."""
+    if not 0 < y < np.inf or r * y >= 1:
+        return None
+    return float(np.arctanh(r * y) / r) if r > 0 else y
 
 
 def static_sag(m, k):

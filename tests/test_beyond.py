@@ -98,13 +98,27 @@ def test_decay_measures_against_the_reference_response(m):
     assert -first_minimum / 0.1 == pytest.approx(measures.overshoot(m, C, K), rel=1e-10)
 
 
-@pytest.mark.parametrize(("m", "v0"), [(30.0, 0.0), (40.0, 0.0), (50.0, 0.0), (640.0, 0.0), (640.0, -1.0)])
-def test_settling_time_against_a_dense_reference(m, v0):
-    ts = measures.settling_time(m, C, K, 0.1, v0)
+# Overdamped (30 kg): released from rest; pushed towards 0 without passing it (no extreme); pushed
+# away (its one extreme beyond x0); pushed through zero to an extreme outside the band, and to one
+# inside it (-0.0017 m against 0.002 m); just overdamped (39.9 kg) through zero. Underdamped: 40,
+# 50 and 640 kg from rest; 50 kg pushed through zero to a first extreme inside the band (-0.0003 m)
+# and outside it (-0.0042 m), and away from it; 40 and 640 kg pushed.
+SETTLING = [(30.0, 0.0), (30.0, -1.0), (30.0, 1.0), (30.0, -5.0), (30.0, -1.9), (39.9, -3.0)]
+SETTLING += [(40.0, 0.0), (50.0, 0.0), (640.0, 0.0), (50.0, -0.5), (50.0, -1.0), (50.0, 0.5), (40.0, -5.0)]
+SETTLING += [(640.0, -1.0)]
+
+
+def _settles_at(ts, m, v0):
+    """|x(ts)| is on the band, and the 60-digit reference stays inside it at 4000 later times."""
     level = 0.02 * 0.1
     assert abs(response(np.array([ts]), m, C, K, 0.1, v0)[0]) == pytest.approx(level, rel=1e-9)
     later = np.linspace(ts * (1 + 1e-9), ts + 20 * measures.damped_period(640.0, C, K), 4000)
     assert np.all(np.abs(response(later, m, C, K, 0.1, v0)) < level)
+
+
+@pytest.mark.parametrize(("m", "v0"), SETTLING)
+def test_settling_time_against_a_dense_reference(m, v0):
+    _settles_at(measures.settling_time(m, C, K, 0.1, v0), m, v0)
 
 
 def test_measures_reject_non_oscillating_motion():

@@ -18,25 +18,36 @@ def _c(zeta, m=M, k=K):
     return float(zeta * 2 * np.sqrt(m * k))
 
 
-def _settling_reference(m, c, k, x0, band):
-    """Last time |x| = band |x0| after a release from rest, from the exact extremes.
+def _settling_reference(m, c, k, x0, band, v0=0.0):
+    """Last time |x| = band |x0|, from the exact extremes of x = R e^{-at} cos(wt - phi).
 
-    Released from rest, x(t) = x0 e^{-at} (cos w t + (a/w) sin w t) has its extremes at
-    t_n = n pi / w, where |x| = |x0| e^{-a t_n}, and its zeros at t_n + (pi/2 + atan(a/w)) / w.
-    After the last extreme above the band, |x| falls monotonically to that zero: the root lies
-    there, and bisection at 40 digits finds it.
+    With R cos(phi) = x0 and R sin(phi) = (v0 + a x0) / w, x' = 0 where tan(wt - phi) = -a/w: at
+    t_n = (phi - atan(a/w) + n pi) / w, where |x| = R e^{-a t_n} cos(atan(a/w)), each e^{-a pi/w}
+    times the one before. The last extreme outside the band is the last n with R e^{-a t_n}
+    cos(atan(a/w)) > band |x0|; from it |x| falls monotonically to the next zero, at
+    t_n + (pi/2 + atan(a/w)) / w: the root lies there, and bisection at 40 digits finds it. (Before
+    the first extreme, |x| may fall from |x0| through the band: then that is the root.)
     """
     with mpmath.workdps(40):
-        m, c, k, x0, band = (mpmath.mpf(v) for v in (m, c, k, x0, band))
+        m, c, k, x0, v0, band = (mpmath.mpf(v) for v in (m, c, k, x0, v0, band))
         a = c / (2 * m)
         w = mpmath.sqrt(k / m - a * a)
-        n = int(mpmath.floor(mpmath.log(1 / band) * w / (a * mpmath.pi)))
-        while abs(x0) * mpmath.exp(-a * n * mpmath.pi / w) <= band * abs(x0):  # guard the floor
-            n -= 1
-        lo, hi = n * mpmath.pi / w, (n * mpmath.pi + mpmath.pi / 2 + mpmath.atan(a / w)) / w
+        r, phi = mpmath.hypot(x0, (v0 + a * x0) / w), mpmath.atan2((v0 + a * x0) / w, x0)
+        level, tilt = band * abs(x0), mpmath.atan(a / w)
+
+        def extreme(n):
+            return (phi - tilt + n * mpmath.pi) / w
+
+        n = int(mpmath.ceil(-(phi - tilt) / mpmath.pi))  # the first extreme at t >= 0
+        if r * mpmath.exp(-a * extreme(n)) * mpmath.cos(tilt) <= level:
+            lo, hi = mpmath.mpf(0), extreme(n)
+        else:
+            while r * mpmath.exp(-a * extreme(n + 1)) * mpmath.cos(tilt) > level:
+                n += 1
+            lo, hi = extreme(n), extreme(n) + (mpmath.pi / 2 + tilt) / w
 
         def g(t):
-            return abs(x0 * mpmath.exp(-a * t) * (mpmath.cos(w * t) + a / w * mpmath.sin(w * t))) - band * abs(x0)
+            return abs(r * mpmath.exp(-a * t) * mpmath.cos(w * t - phi)) - level
 
         for _ in range(200):
             mid = (lo + hi) / 2
@@ -50,6 +61,78 @@ def test_settling_time_at_light_damping(zeta, band):
     c = _c(zeta)
     got = measures.settling_time(M, c, K, 0.1, 0.0, band=band)
     assert got == pytest.approx(_settling_reference(M, c, K, 0.1, band), rel=1e-10)
+
+
+@pytest.mark.parametrize("zeta", [1e-3, 1e-2, 0.25, 0.9])
+@pytest.mark.parametrize("v0", [-3.0, -0.5, 0.5])
+def test_settling_time_at_light_damping_with_an_initial_velocity(zeta, v0):
+    """Pushed at the start: the extremes are shifted in time, the first possibly inside the band."""
+    c = _c(zeta)
+    got = measures.settling_time(M, c, K, 0.1, v0)
+    assert got == pytest.approx(_settling_reference(M, c, K, 0.1, 0.02, v0), rel=1e-10)
+
+
+def test_the_default_band_is_two_percent():
+    assert measures.settling_time(M, _c(0.25), K) == measures.settling_time(M, _c(0.25), K, band=0.02)
+    assert measures.settling_time(M, _c(0.25), K) != measures.settling_time(M, _c(0.25), K, band=0.022)
+
+
+@pytest.mark.parametrize(("x0", "v0"), [(1.0, 0.0), (1.0, -3.0), (-1.0, 0.5)])
+@pytest.mark.parametrize("band", [0.02, 0.3])
+def test_settling_time_at_exactly_critical_damping(x0, v0, band):
+    """m = k = 1, c = 2: x = e^{-t} (x0 + (v0 + x0) t), solved here at 40 digits past its extreme."""
+    with mpmath.workdps(40):
+
+        def excess(t):
+            return abs(mpmath.exp(-t) * (x0 + (v0 + x0) * t)) - band * abs(x0)
+
+        extreme = max(mpmath.mpf(0), mpmath.mpf(v0) / (v0 + x0))  # x' = e^{-t} (v0 - (v0 + x0) t)
+        lo, hi = (extreme, mpmath.mpf(60)) if excess(extreme) > 0 else (mpmath.mpf(0), extreme)
+        for _ in range(200):  # |x| falls monotonically from lo to hi
+            mid = (lo + hi) / 2
+            lo, hi = (mid, hi) if excess(mid) > 0 else (lo, mid)
+        expected = float(lo)
+    assert measures.settling_time(1.0, 2.0, 1.0, x0, v0, band) == pytest.approx(expected, rel=1e-12)
+
+
+def _overdamped_settling_reference(m, c, k, x0, v0, band):
+    """Last time |x| = band |x0| for x = A e^{l1 t} + B e^{l2 t}, at 40 digits.
+
+    x' = A l1 e^{l1 t} + B l2 e^{l2 t} vanishes at most once, at t_e = ln(-B l2 / (A l1)) / (l1 - l2);
+    x has no zero after it. After t_e (or after 0 without one) |x| falls monotonically to 0, unless
+    |x(t_e)| is inside the band: then |x| left it before t_e. The root is bisected there.
+    """
+    with mpmath.workdps(40):
+        m, c, k, x0, v0, band = (mpmath.mpf(v) for v in (m, c, k, x0, v0, band))
+        a, r = c / (2 * m), mpmath.sqrt((c / (2 * m)) ** 2 - k / m)
+        l1, l2 = -a + r, -a - r
+        big_a = (v0 - l2 * x0) / (l1 - l2)
+        big_b = x0 - big_a
+
+        def g(t):
+            return abs(big_a * mpmath.exp(l1 * t) + big_b * mpmath.exp(l2 * t)) - band * abs(x0)
+
+        ratio = -big_b * l2 / (big_a * l1) if big_a != 0 else mpmath.mpf(-1)
+        extreme = mpmath.log(ratio) / (l1 - l2) if ratio > 0 else mpmath.mpf(0)
+        if extreme > 0 and g(extreme) <= 0:
+            lo, hi = mpmath.mpf(0), extreme
+        else:
+            lo, hi = max(extreme, mpmath.mpf(0)), mpmath.mpf(1)
+            while g(hi) > 0:
+                hi *= 2
+        for _ in range(200):
+            mid = (lo + hi) / 2
+            lo, hi = (mid, hi) if g(mid) > 0 else (lo, mid)
+        return float(lo)
+
+
+@pytest.mark.parametrize("band", [0.02, 0.18, 0.52, 0.88])
+@pytest.mark.parametrize("v0", [-13.0, -7.5, -4.4, -1.5, -1.0, 0.0, 1.0, 3.0])
+@pytest.mark.parametrize("m", [7.0, 16.0, 34.0, 39.9])
+def test_settling_time_of_an_overdamped_push(m, v0, band):
+    """Through zero to an extreme outside the band or inside it, to none, or away from zero first."""
+    got = measures.settling_time(m, 700.0, K, 0.1, v0, band)
+    assert got == pytest.approx(_overdamped_settling_reference(m, 700.0, K, 0.1, v0, band), rel=1e-10)
 
 
 def test_settling_time_is_not_the_envelope_estimate():

@@ -352,19 +352,10 @@ def coverage_map(out_path):
     pathlib.Path(out_path).write_text(json.dumps(result))
 
 
-def _run_child(mutant, nodeids, files, first=(), durations=None, verbose=False):
-    """In a forked child: install the mutant, run the selected tests, exit with pytest's status."""
-    if not verbose:
-        _quiet()
-    name = f"suspension.{mutant['module']}"
-    module = sys.modules[name]
+def _install(module, source):
+    """Execute ``source`` in ``module``'s namespace; rebind what other package modules took from it."""
     old = dict(module.__dict__)
-    source = mutant["source"]
-    source = ast.unparse(ast.parse(source)) if mutant["apply"] is None else apply(source, *mutant["apply"])
-    try:
-        exec(compile(source, module.__file__, "exec"), module.__dict__)
-    except Exception:
-        os._exit(3)  # the mutant does not import: killed
+    exec(compile(source, module.__file__, "exec"), module.__dict__)
     rebound = {id(v): module.__dict__[k] for k, v in old.items() if k in module.__dict__}
     for other in list(sys.modules.values()):
         if other is module or not getattr(other, "__name__", "").startswith(("suspension", "tests")):
@@ -372,6 +363,38 @@ def _run_child(mutant, nodeids, files, first=(), durations=None, verbose=False):
         for key, value in list(vars(other).items()):
             if id(value) in rebound and value is old.get(key, value):
                 setattr(other, key, rebound[id(value)])
+
+
+def _install_importers(name, done):
+    """Execute again, importers first, the package modules that import ``name``.
+
+    A module can compute with another's constants as it is imported (``inputs`` makes its settings'
+    defaults from ``scenario``): a mutated constant reaches the tests only through such a module
+    executed again.
+    """
+    imports = re.compile(rf"^from \.(?:{name}\b| import [^\n]*\b{name}\b)", re.M)
+    for other in sorted(m for m in sys.modules if m.startswith("suspension.")):
+        short = other.split(".", 1)[1]
+        path = PACKAGE / f"{short}.py"
+        if short in done or not path.is_file() or not imports.search(text := path.read_text()):
+            continue
+        done.add(short)
+        _install(sys.modules[other], text)
+        _install_importers(short, done)
+
+
+def _run_child(mutant, nodeids, files, first=(), durations=None, verbose=False):
+    """In a forked child: install the mutant, run the selected tests, exit with pytest's status."""
+    if not verbose:
+        _quiet()
+    module = sys.modules[f"suspension.{mutant['module']}"]
+    source = mutant["source"]
+    source = ast.unparse(ast.parse(source)) if mutant["apply"] is None else apply(source, *mutant["apply"])
+    try:
+        _install(module, source)
+        _install_importers(mutant["module"], {mutant["module"]})
+    except Exception:
+        os._exit(3)  # the mutant does not import: killed
     # the test files to run are imported again, so that what they bound at import (a function in
     # a parametrize list, a name imported from the module) is the mutant's, not the original's
     for path in files:

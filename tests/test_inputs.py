@@ -3,6 +3,7 @@
 import json
 import os
 import pathlib
+import re
 import shutil
 
 import pytest
@@ -222,3 +223,32 @@ def test_a_scenario_leaves_a_sprung_mass_if_any_is_left():
     assert inputs.current({**small, "SUSPENSION_UNSPRUNG_MASS": "15"}).mass_per_shock == pytest.approx(0.25)
     with pytest.raises(inputs.InputError, match="no sprung mass"):
         inputs.current({**small, "SUSPENSION_UNSPRUNG_MASS": "15.5"}).mass_per_shock  # noqa: B018
+
+
+def test_the_paper_module_holds_the_printed_values():
+    """Typed from Rusianto (2023): k and c (Figures 2 and 3), the 0-300 N spring test, the initial
+    conditions, the masses of Figure 4 and of critical damping, and Figure 5's zeta and mass."""
+    assert (paper.K, paper.C, paper.SPRING_TEST_MAX_LOAD) == (3065.0, 700.0, 300.0)
+    assert (paper.X0, paper.V0, paper.FIG4_MASSES, paper.CRITICAL_MASS) == (0.1, 0.0, (30.0, 50.0), 40.0)
+    assert (paper.FIG5_ZETA, paper.FIG5_MASS) == (0.25, 640.0)
+
+
+def test_the_inputs_show_every_value():
+    shown = repr(inputs.current({"SUSPENSION_MASSES": "35, 45"}))
+    assert shown.startswith("Inputs(spring_csv=PosixPath(") and shown.endswith(")")
+    assert "masses=(35.0, 45.0), zeta=0.25, x0=0.1, v0=0.0, machine_mass=100.0" in shown
+    assert [name for name in re.findall(r"(\w+)=", shown) if name in {s.name for s in inputs.SETTINGS}] == [
+        s.name for s in inputs.SETTINGS
+    ]
+
+
+def test_one_committed_file_beside_one_of_the_user_s_is_not_called_a_reconstruction(tmp_path):
+    mine = tmp_path / "mine.csv"
+    mine.write_bytes(DAMPER.read_bytes() + b"\n")  # the same numbers, another file
+    phrase, sentence = inputs.bench_files(inputs.describe(SPRING), inputs.describe(mine))
+    assert phrase == "spring test `data/spring_test.csv`, a reconstruction, not the paper's measurements; " + (
+        f"absorber test `{mine.resolve()}`"
+    )
+    assert "**reconstruction**" not in sentence and sentence.endswith(f"the absorber test from `{mine.resolve()}`.")
+    both, _ = inputs.bench_files(inputs.describe(SPRING), inputs.describe(DAMPER))
+    assert both == "`data/spring_test.csv` and `data/damper_test.csv`, a reconstruction, not the paper's measurements"

@@ -224,7 +224,7 @@ def _first_root(y, r):
     """The time t > 0 where tanh(rt)/r = y (t = y when r = 0), or None if there is none."""
     if not 0 < y < np.inf or r * y >= 1:
         return None
-    return float(np.arctanh(r * y) / r) if r > 0 else y
+    return float(np.arctanh(r * y) / r) if r else y
 
 
 def static_sag(m, k):

@@ -173,6 +173,12 @@ def test_sag_within_the_tested_deflection(m, deflection, carried):
     assert measures.sag_within(m, K, deflection) is carried
 
 
+def test_a_sag_equal_to_the_deflection_is_within_it():
+    """1 kg on 9.80665 N/m sags exactly 1 m (both products are exact in floating point)."""
+    assert measures.sag_within(1.0, 9.80665, 1.0) is True
+    assert measures.sag_within(1.0, 9.80665, np.nextafter(1.0, 0.0)) is False
+
+
 @pytest.mark.parametrize(
     ("args", "message"),
     [

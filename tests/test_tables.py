@@ -142,3 +142,21 @@ def test_the_reading_table_has_no_index_for_the_reader(reading):
         "This book",
         "Verdict and reason",
     ]
+
+
+def test_text_columns_of_numbers_are_right_aligned_by_their_first_line():
+    """A column of numbers written as text (dashes for missing ones) or as two-line cells whose first
+    line is a number is a number column; one word among them makes it text."""
+    t = report.Table(
+        pd.DataFrame(
+            {
+                "k (N/m)": [("3065", "fitted"), ("3100", "paper")],
+                "x (m)": ["1.5", "–"],
+                "note": ["1.5", "abc"],
+                "blank": ["", ""],
+            }
+        )
+    )
+    assert t.numeric == [True, True, False, False]
+    first = re.findall(r"<td([^>]*)>", t._repr_html_())[:4]
+    assert ["text-align: right" in attributes for attributes in first] == [True, True, False, False]

@@ -77,7 +77,7 @@ def test_the_default_band_is_two_percent():
     assert measures.settling_time(M, _c(0.25), K) != measures.settling_time(M, _c(0.25), K, band=0.022)
 
 
-@pytest.mark.parametrize(("x0", "v0"), [(1.0, 0.0), (1.0, -3.0), (-1.0, 0.5)])
+@pytest.mark.parametrize(("x0", "v0"), [(1.0, 0.0), (1.0, -3.0), (-1.0, 0.5), (1.0, -1.0)])
 @pytest.mark.parametrize("band", [0.02, 0.3])
 def test_settling_time_at_exactly_critical_damping(x0, v0, band):
     """m = k = 1, c = 2: x = e^{-t} (x0 + (v0 + x0) t), solved here at 40 digits past its extreme."""
@@ -86,7 +86,8 @@ def test_settling_time_at_exactly_critical_damping(x0, v0, band):
         def excess(t):
             return abs(mpmath.exp(-t) * (x0 + (v0 + x0) * t)) - band * abs(x0)
 
-        extreme = max(mpmath.mpf(0), mpmath.mpf(v0) / (v0 + x0))  # x' = e^{-t} (v0 - (v0 + x0) t)
+        # x' = e^{-t} (v0 - (v0 + x0) t); v0 = -x0: x = x0 e^{-t}, no extreme after t = 0
+        extreme = max(mpmath.mpf(0), mpmath.mpf(v0) / (v0 + x0)) if v0 + x0 else mpmath.mpf(0)
         lo, hi = (extreme, mpmath.mpf(60)) if excess(extreme) > 0 else (mpmath.mpf(0), extreme)
         for _ in range(200):  # |x| falls monotonically from lo to hi
             mid = (lo + hi) / 2

@@ -45,12 +45,19 @@ pdf: book  ## The whole book as one PDF in _build/pdf/book.pdf, also linked from
 	$(BIN)/python book/_ext/pdf_print.py $(BUILD)/singlehtml/book.html $(BUILD)/pdf/book.pdf
 	cp $(BUILD)/pdf/book.pdf $(BUILD)/html/book.pdf
 
-# pytest and nbval in one run on every core: --dist loadscope keeps a test module, and a notebook's
-# cells, on one worker, in order. The tests that time something run alone afterwards.
-test: $(STAMP) lint pdf  ## The whole suite: lint, strict book and PDF builds, pytest (browser included), nbval.
-	$(BIN)/python -m pytest -n auto --dist loadscope -m "not timing" -p no:cacheprovider \
-	    tests suspension --nbval --nbval-current-env notebooks
-	$(BIN)/python -m pytest -m timing -p no:cacheprovider
+# nbval first, on every core (--dist loadscope keeps a notebook's cells on one worker, in order);
+# tests/nbval_record.py keeps each notebook's execution in _build/nbval, and the strict builds show
+# it instead of executing the notebook again (book/_ext/book_build.py). Then the rest of the tests,
+# which read the builds; those that time something run alone at the end. A failure of nbval stops
+# nothing: every stage runs, and make test fails if one did.
+PYTEST := $(BIN)/python -m pytest -p no:cacheprovider
+test: $(STAMP) lint  ## The whole suite: lint, nbval, strict book and PDF builds, pytest (browser included).
+	@status=0; \
+	$(PYTEST) -n auto --dist loadscope -p tests.nbval_record --nbval --nbval-current-env notebooks || status=1; \
+	$(MAKE) --no-print-directory pdf || exit 1; \
+	$(PYTEST) -n auto --dist loadscope -m "not timing" tests suspension || status=1; \
+	$(PYTEST) -m timing || status=1; \
+	exit $$status
 
 lint: $(STAMP)  ## ruff lint and format check; numpydoc validation of the package's docstrings.
 	$(BIN)/ruff check .

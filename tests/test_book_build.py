@@ -1,5 +1,7 @@
 """The book build: strict (a warning fails it), and the extension that tracks inputs and checks the project."""
 
+import hashlib
+import json
 import os
 import pathlib
 import re
@@ -98,7 +100,9 @@ def test_a_notebooks_records_are_kept_and_its_warnings_printed(tmp_path, caplog)
     from types import SimpleNamespace
 
     book_build = _extension()
-    app = SimpleNamespace(suspension_logs=str(tmp_path), env=SimpleNamespace(docname="notebooks/spring_test"))
+    app = SimpleNamespace(
+        suspension_logs=str(tmp_path), suspension_nbval={}, env=SimpleNamespace(docname="notebooks/spring_test")
+    )
     app.env.suspension_inputs = {}
     (tmp_path / "notebooks__spring_test.jsonl").write_text(
         '{"setting": "spring_csv", "value": "/x.csv"}\n{"warning": "k = 3.07 N/m is below 1000 N/m"}\n'
@@ -149,3 +153,49 @@ def test_a_copied_project_runs_its_own_code(tmp_path):
     )
     assert run.returncode == 0, run.stderr
     assert run.stdout.strip() == str(copy)
+
+
+# --- nbval's execution, shown by the build ------------------------------------------------------
+
+
+def _kept(folder, notebook, log, changes=None):
+    """A record of nbval's execution of ``notebook`` as tests/nbval_record.py keeps it."""
+    from tests import nbval_record
+
+    record = {
+        "notebook": nbval_record.digests([notebook]),
+        "package": nbval_record.digests(nbval_record.package_files()),
+        "log": log,
+        "runtime": 1.0,
+        "finished": 0.0,
+    }
+    for key, value in (changes or {}).items():
+        record[key] = {name: value for name in record[key]} if isinstance(record[key], dict) else value
+    folder.mkdir(exist_ok=True)
+    (folder / f"{notebook.stem}.ipynb").write_text(notebook.read_text())
+    (folder / f"{notebook.stem}.json").write_text(json.dumps(record))
+
+
+def test_the_build_shows_nbval_s_execution_while_its_notebook_package_and_inputs_hold(tmp_path):
+    """Taken as it is only if the notebook, every package file and every recorded input are unchanged."""
+    book_build = _extension()
+    notebook, folder = ROOT / "notebooks" / "claims.ipynb", tmp_path / "nbval"
+    spring = ROOT / "data" / "spring_test.csv"
+    log = json.dumps({"file": str(spring), "sha256": hashlib.sha256(spring.read_bytes()).hexdigest()}) + "\n"
+    log += json.dumps({"setting": "zeta", "value": 0.25}) + "\n" + json.dumps({"warning": "shown"}) + "\n"
+    assert book_build.nbval_execution(folder, notebook) is None  # nothing kept
+    _kept(folder, notebook, log)
+    shown, record = book_build.nbval_execution(folder, notebook)
+    assert shown["metadata"]["mystnb"] == {"execution_mode": "off"}  # not executed again
+    assert shown["cells"] == json.loads(notebook.read_text())["cells"] and record["log"] == log
+    for changes in (
+        {"notebook": "0" * 64},  # the notebook was edited after nbval ran
+        {"package": "0" * 64},  # so was the package
+        {"log": log.replace(hashlib.sha256(spring.read_bytes()).hexdigest(), "0" * 64)},  # a data file
+        {"log": log.replace('"value": 0.25', '"value": 0.3')},  # a setting
+    ):
+        _kept(folder, notebook, log, changes)
+        assert book_build.nbval_execution(folder, notebook) is None, changes
+    _kept(folder, notebook, log)
+    (folder / "claims.ipynb").unlink()  # a record without its notebook
+    assert book_build.nbval_execution(folder, notebook) is None

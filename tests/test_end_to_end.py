@@ -19,6 +19,7 @@ notebooks of one clean build.
 """
 
 import html.parser
+import importlib.util
 import os
 import pathlib
 import re
@@ -152,6 +153,13 @@ def _build(out, **switch):
     return run.stdout
 
 
+def _book_build():
+    spec = importlib.util.spec_from_file_location("book_build", ROOT / "book" / "_ext" / "book_build.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
 def _reexecuted(log):
     return set(re.findall(r"re-executing (\S+?):", log))
 
@@ -251,6 +259,12 @@ def test_a_killed_build_is_followed_by_a_complete_one(switched):
     log = _build(out)
     assert "the last build did not finish: building from scratch" in log
     assert not marker.exists()
+    # on the committed data again, the notebooks nbval executed (in make test) are not executed again
+    book_build = _book_build()
+    for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        kept = book_build.nbval_execution(out / "_build" / "nbval", path) is not None
+        assert (f"not executing notebooks/{path.stem}:" in log) == kept, path.stem
+        assert (f"{path}: Executing notebook" in log) != kept, path.stem
     html_dir = out / "_build" / "html"
     pages = sorted(p.relative_to(HTML).as_posix() for p in HTML.rglob("*.html") if "_static" not in p.parts)
     assert (

@@ -1,10 +1,11 @@
 """The notebooks as a regression suite: committed executed, deterministic, and able to fail.
 
-`make test` also runs ``pytest --nbval --nbval-current-env notebooks``, which re-executes every
+`make test` first runs ``pytest --nbval --nbval-current-env notebooks``, which re-executes every
 notebook and compares each cell's stored text outputs. The tests here make sure that suite means
-something: that there are outputs to compare, that the strict build's execution reproduces them
-exactly (figures and pasted values included, which nbval skips), and that nbval does report a
-changed number. Each notebook is executed twice by ``make test``: by the build and by nbval.
+something: that there are outputs to compare, that the execution the strict build shows reproduces
+them exactly (figures and pasted values included, which nbval skips), and that nbval does report a
+changed number. Each notebook is executed once by ``make test``: nbval's execution is kept
+(``tests/nbval_record.py``) and the build shows it (``book/_ext/book_build.py``).
 """
 
 import base64
@@ -164,7 +165,7 @@ def _stale(built):
 
 @pytest.fixture(scope="module")
 def executed():
-    """Each notebook as the strict build executed it (``make test`` builds the book first).
+    """Each notebook as the strict build shows it: nbval's execution in ``make test``, else its own.
 
     The build's kernels start with Python's own random hash seed, not the one the committed
     outputs were made with, so a set's order or an unseeded random number shows as a difference.
@@ -261,13 +262,15 @@ def test_the_comparison_with_the_build_fails_on_each_kind_of_change(executed, ch
         compare(committed, *executed[path.name], change)
 
 
-def _nbval(path, env=None):
+def _nbval(path, env=None, record=None):
+    """nbval on one notebook; with ``record``, keeping its execution there (tests/nbval_record.py)."""
+    keep = ["-p", "tests.nbval_record", "--nbval-record", str(record)] if record else []
     return subprocess.run(
-        [sys.executable, "-m", "pytest", "--nbval", "--nbval-current-env", "-p", "no:cacheprovider", "-q", str(path)],
+        [sys.executable, "-m", "pytest", "--nbval", "--nbval-current-env", "-p", "no:cacheprovider", "-q", *keep, path],
         capture_output=True,
         text=True,
         cwd=path.parent,
-        env={**os.environ, **(env or {})},
+        env={**os.environ, "PYTHONPATH": str(ROOT), **(env or {})},
     )
 
 
@@ -278,9 +281,16 @@ def _copy(tmp_path, name):
     return target / name
 
 
-def test_nbval_passes_on_an_unchanged_copy(tmp_path):
-    result = _nbval(_copy(tmp_path, "claims.ipynb"))
+def test_nbval_passes_on_an_unchanged_copy_and_keeps_its_execution_for_the_build(tmp_path):
+    """The kept notebook has nbval's outputs, the committed ones; the record names its inputs."""
+    path = _copy(tmp_path, "claims.ipynb")
+    result = _nbval(path, record=tmp_path / "kept")
     assert result.returncode == 0, result.stdout[-2000:]
+    compare(_read(path), *_split_glue(_read(tmp_path / "kept" / "claims.ipynb")), "kept")
+    record = json.loads((tmp_path / "kept" / "claims.json").read_text())
+    assert list(record["notebook"]) == [str(path)] and "suspension/model.py" in record["package"]
+    assert json.dumps({"setting": "spring_csv", "value": str(ROOT / "data" / "spring_test.csv")}) in record["log"]
+    assert sorted(p.name for p in (tmp_path / "kept").iterdir()) == ["claims.ipynb", "claims.json"]
 
 
 def test_nbval_reports_a_changed_stored_number(tmp_path):
@@ -292,9 +302,13 @@ def test_nbval_reports_a_changed_stored_number(tmp_path):
     assert "3065.8 N/m" in stream.text
     stream.text = stream.text.replace("3065.8 N/m", "3065.9 N/m")
     nbformat.write(nb, path)
-    result = _nbval(path)
+    kept = tmp_path / "kept"
+    kept.mkdir()
+    (kept / "spring_test.json").write_text("{}")  # an earlier run's record: a failed run removes it
+    result = _nbval(path, record=kept)
     assert result.returncode != 0
     assert "3065.9" in result.stdout and "3065.8" in result.stdout
+    assert list(kept.iterdir()) == []  # nothing kept for the build, which executes it itself
 
 
 def test_nbval_reports_a_changed_input_value(tmp_path):

@@ -12,9 +12,14 @@
    missing file stops the build with a message naming the variable.
 2. **This project's code.** The build stops if the ``suspension`` it imports is not the one in
    the folder being built (a copied project whose environment still points at the original).
-3. **Data warnings.** A notebook's warnings about its data (``suspension.inputs.warn``) are
+3. **One execution per notebook in make test.** ``make test`` runs nbval before the build, and
+   keeps nbval's execution of each notebook (``tests/nbval_record.py``: ``_build/nbval``). A
+   notebook is then shown as nbval executed it, not executed again, if the notebook file, every
+   file of the package and every input that execution recorded are still what they were. The
+   execution table names the method ``nbval``.
+4. **Data warnings.** A notebook's warnings about its data (``suspension.inputs.warn``) are
    printed in the build log as they are shown in the book.
-4. Jupyter Book 1 always loads sphinx-thebe, which writes an inline script naming a CDN copy of
+5. Jupyter Book 1 always loads sphinx-thebe, which writes an inline script naming a CDN copy of
    thebe into every page (twice, which raises "Identifier 'THEBE_JS_URL' has already been
    declared" in the browser). This book has no live-code buttons, so those scripts are dropped,
    and any other script registered twice is kept once.
@@ -28,6 +33,7 @@ import re
 import shutil
 import tempfile
 
+from myst_nb.sphinx_ import NbMetadataCollector
 from sphinx.errors import ConfigError
 from sphinx.util import logging
 from sphinx.util.console import bold, red
@@ -64,9 +70,32 @@ def _check(app):
     except inputs.InputError as err:
         raise ConfigError(f"input of the book: {err}") from None
     app.suspension_logs = tempfile.mkdtemp(prefix="suspension-inputs-")
+    app.suspension_nbval = {}
     for attribute in ("suspension_inputs", "suspension_glue"):
         if not hasattr(app.env, attribute):
             setattr(app.env, attribute, {})
+
+
+def nbval_execution(folder, path):
+    """nbval's execution of the notebook ``path`` kept in ``folder``, if it still holds, else None.
+
+    Returns ``(notebook, record)``: the executed notebook (a dict, marked not to be executed again)
+    and its record (``tests/nbval_record.py``).
+    """
+    try:
+        record = json.loads((folder / f"{path.stem}.json").read_text())
+        notebook = json.loads((folder / f"{path.stem}.ipynb").read_text())
+    except (OSError, ValueError):
+        return None
+    root = PACKAGE.parent
+    now = {p.relative_to(root).as_posix(): inputs.sha256(p) for p in [path, *package_files()]}
+    if {**record["notebook"], **record["package"]} != now:
+        return None
+    records = [json.loads(line) for line in record["log"].splitlines() if line.strip()]
+    if inputs.changed([r for r in records if "warning" not in r]):
+        return None
+    notebook.setdefault("metadata", {}).setdefault("mystnb", {})["execution_mode"] = "off"
+    return notebook, record
 
 
 def _log_path(app, docname):
@@ -77,12 +106,21 @@ def _source_read(app, docname, source):
     env = app.env
     env.suspension_glue[docname] = glue_sources(docname, source[0])
     os.environ.pop(inputs.LOG_VARIABLE, None)
-    if pathlib.Path(env.doc2path(docname)).suffix == ".ipynb":
-        for path in package_files():
-            env.note_dependency(str(path))
+    path = pathlib.Path(env.doc2path(docname))
+    app.suspension_nbval.pop(docname, None)
+    if path.suffix == ".ipynb":
+        for package_file in package_files():
+            env.note_dependency(str(package_file))
         log = _log_path(app, docname)
-        log.write_text("")
-        os.environ[inputs.LOG_VARIABLE] = str(log)  # the kernel, started after this, inherits it
+        executed = nbval_execution(pathlib.Path(app.outdir).parent / "nbval", path)
+        if executed is None:
+            log.write_text("")
+            os.environ[inputs.LOG_VARIABLE] = str(log)  # the kernel, started after this, inherits it
+        else:
+            source[0] = json.dumps(executed[0])
+            log.write_text(executed[1]["log"])  # its inputs, as if it had been executed here
+            app.suspension_nbval[docname] = executed[1]
+            LOGGER.info(bold(f"not executing {docname}: ") + "nbval executed it in make test, on the same inputs")
 
 
 def _doctree_read(app, doctree):
@@ -103,6 +141,20 @@ def _doctree_read(app, doctree):
         if "warning" in record:
             LOGGER.info(bold(red(f"data warning ({docname}): {record['warning']}")))
     env.suspension_inputs[docname] = [r for r in records if "warning" not in r]
+    record = app.suspension_nbval.get(docname)
+    if record is not None:
+        NbMetadataCollector.set_exec_data(
+            env,
+            docname,
+            {
+                "mtime": record["finished"],
+                "runtime": record["runtime"],
+                "method": "nbval",
+                "succeeded": True,
+                "error": None,
+                "traceback": None,
+            },
+        )
 
 
 def _outdated(app, env, added, changed, removed):

@@ -27,6 +27,10 @@ def zeta(m):
 
 
 # Independent values of every reproduced number, and the verdict each claim must have.
+# a_w on each road (m/s^2), typed: the claims take the ride chapter's judgement, not its model
+RIDE = {"A": 0.045, "B": 0.089, "C": 0.179}
+
+
 EXPECTED = {
     "m_critical": ((float(c**2 / (4 * k)),), "reproduced"),
     "roots_30": ((roots(30)[1].real, roots(30)[0].real), "reproduced"),
@@ -37,16 +41,12 @@ EXPECTED = {
     "regime_50": ((zeta(50),), "reproduced"),
     "m_zeta_025": ((float(c**2 / (4 * k * sp.Rational(1, 4) ** 2)),), "reproduced"),
     "x_640": ((float(c / (2 * 640)), roots(640)[1].imag), "reproduced"),
-    "comfort_640": ((0.179,), "unsupported"),  # the largest of RIDE's a_w, under 0.315 m/s^2
+    "comfort_640": ((max(RIDE.values()),), "unsupported"),  # the largest a_w, under 0.315 m/s^2
     "zeta_automotive": (
         (float(c**2 / (4 * k * sp.Rational(3, 10) ** 2)), float(c**2 / (4 * k * sp.Rational(2, 10) ** 2))),
         "unsupported",
     ),
 }
-
-
-# a_w on each road (m/s^2), typed: the claims take the ride chapter's judgement, not its model
-RIDE = {"A": 0.045, "B": 0.089, "C": 0.179}
 
 
 @pytest.fixture(scope="module")
@@ -216,10 +216,14 @@ def test_the_30_kg_erratum_is_judged_by_the_rounding_of_the_printed_roots(c_valu
 
 
 def test_a_value_half_a_unit_away_still_rounds_to_the_printed_one():
-    """The tolerance is inclusive: 45 kg printed as "40" (tolerance 5 kg) is reproduced; 45.5 is not."""
-    at_edge = claims_mod._rounding("x", "Sec. 1", "s", "40", ("40",), (45.0,), "kg", "")
-    beyond = claims_mod._rounding("x", "Sec. 1", "s", "40", ("40",), (45.5,), "kg", "")
-    assert (at_edge.verdict, beyond.verdict) == ("reproduced", "differs")
+    """The tolerance is inclusive: a critical mass of 45 kg (c = 30, k = 5: 900/20 exactly) printed as
+    "40" (tolerance 5 kg) is reproduced; 45.5 kg (c^2 = 910) is not."""
+    verdicts = []
+    for c_value in (30.0, 910.0**0.5):
+        (row,) = [r for r in claims_mod.claims(c=c_value, k=5.0) if r.key == "m_critical"]
+        verdicts.append((row.reproduced[0], row.verdict))
+    assert verdicts[0] == (45.0, "reproduced")
+    assert verdicts[1][0] == pytest.approx(45.5, rel=1e-15) and verdicts[1][1] == "differs"
 
 
 def test_an_interval_contains_its_end_points():

@@ -23,6 +23,10 @@ def test_configured_values_are_the_papers_and_the_scenarios():
     assert (now.x0, now.v0) == (paper.X0, paper.V0)
     assert now.speed_kmh == scenario.SPEED_KMH and now.roads == scenario.ROAD_CLASSES
     assert now.rear_shocks == scenario.REAR_SHOCKS and now.seed == scenario.SEED
+    # the scenario as suspension/scenario.py documents it: 50 km/h on classes A to C, two shocks,
+    # a 150 kN/m tyre, the random roads seeded with 2023
+    assert (now.speed_kmh, now.roads, now.rear_shocks) == (50.0, ("A", "B", "C"), 2)
+    assert (now.tyre_stiffness, now.seed) == (150e3, 2023)
     # (100 + 70) kg x 0.6 - 15 kg, over two shocks
     assert now.mass_per_shock == pytest.approx(43.5, rel=1e-15)
     assert now.speed == pytest.approx(50 / 3.6, rel=1e-15)

@@ -72,9 +72,13 @@ def test_settling_time_at_light_damping_with_an_initial_velocity(zeta, v0):
     assert got == pytest.approx(_settling_reference(M, c, K, 0.1, 0.02, v0), rel=1e-10)
 
 
-def test_the_default_band_is_two_percent():
-    assert measures.settling_time(M, _c(0.25), K) == measures.settling_time(M, _c(0.25), K, band=0.02)
-    assert measures.settling_time(M, _c(0.25), K) != measures.settling_time(M, _c(0.25), K, band=0.022)
+def test_the_defaults_are_the_paper_s_start_and_a_two_percent_band():
+    c = _c(0.25)
+    assert measures.settling_time(M, c, K) == measures.settling_time(M, c, K, band=0.02)
+    assert measures.settling_time(M, c, K) != measures.settling_time(M, c, K, band=0.022)
+    # x0 = 0.1 m: released from rest the settling time does not depend on x0, pushed it does
+    assert measures.settling_time(M, c, K, v0=-1.0) == measures.settling_time(M, c, K, 0.1, -1.0)
+    assert measures.settling_time(M, c, K, v0=-1.0) != measures.settling_time(M, c, K, 0.11, -1.0)
 
 
 @pytest.mark.parametrize(("x0", "v0"), [(1.0, 0.0), (1.0, -3.0), (-1.0, 0.5), (1.0, -1.0)])

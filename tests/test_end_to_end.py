@@ -63,6 +63,7 @@ FALSE_FOR_OTHER_DATA = [
     "lies inside the 95 % confidence interval",
     "rebound damping is",
     "the asymmetry assumed in the reconstruction",
+    "which lie on the line",  # the paper's k and c beside the fitted ones, in the captions of Figures 4 and 5
 ]
 
 pytestmark = pytest.mark.skipif(not (HTML / "index.html").exists(), reason="build the book first: make book")

@@ -459,7 +459,7 @@ def response_figure(t, curves, title=None, reference=None):
     bottom = ax
     if diff is not None:
         _reference_line(diff)
-        diff.set_ylabel("x - x_critical (mm)")
+        diff.set_ylabel(r"$x - x_\mathrm{critical}$ (mm)")
         bottom = diff
     bottom.set_xlabel("time t (s)")
     return fig
@@ -767,7 +767,7 @@ def ride_figure(ride, title=None, mass="per shock"):
     top.legend(loc="upper right")
     unweighted = f"body acceleration (r.m.s. {ride['rms']:.3f} m/s²)"
     bottom.plot(t, ride["acc"], color=colour, alpha=0.45, lw=0.7, label=unweighted, **dense)
-    weighted = f"W_k weighted (r.m.s. {ride['rms_w']:.3f} m/s²)"
+    weighted = f"$W_k$ weighted (r.m.s. {ride['rms_w']:.3f} m/s²)"
     bottom.plot(t, ride["acc_w"], color=colour, lw=0.8, label=weighted, **dense)
     bottom.set_ylabel("m/s²")
     bottom.set_xlabel("time t (s)")

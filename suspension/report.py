@@ -371,7 +371,11 @@ class Table:
 
     def _repr_html_(self):
         def cell(tag, text, numeric):
-            style = ' style="text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap"'
+            # a number keeps its line; a header, or a cell of words after its number, may wrap, so
+            # that a wide table's columns stay in view
+            words = " " in (text[0] if isinstance(text, tuple) else text)
+            style = ' style="text-align: right; font-variant-numeric: tabular-nums'
+            style += '; white-space: nowrap"' if tag == "td" and not words else '"'
             if isinstance(text, tuple):
                 main, detail = (typeset(part) for part in text)
                 content = f'{main}<br><small style="opacity: 0.8">{detail}</small>'

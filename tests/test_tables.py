@@ -160,3 +160,14 @@ def test_text_columns_of_numbers_are_right_aligned_by_their_first_line():
     assert t.numeric == [True, True, False, False]
     first = re.findall(r"<td([^>]*)>", t._repr_html_())[:4]
     assert ["text-align: right" in attributes for attributes in first] == [True, True, False, False]
+
+
+def test_a_number_keeps_its_line_and_words_and_headers_may_wrap():
+    t = report.Table(pd.DataFrame({"a_w (m/s^2)": [0.179, 0.05], "nearest edge": ["43 % below the edge", "7 %"]}))
+    html = t._repr_html_()
+    headers, cells = re.findall(r"<th ([^>]*)>", html), re.findall(r"<td ([^>]*)>", html)
+    assert all("text-align: right" in h and "nowrap" not in h for h in headers)
+    assert "nowrap" in cells[0] and "nowrap" in cells[2]  # 0.179 and 0.050
+    assert "text-align: right" in cells[1] and "nowrap" not in cells[1]  # a number, then words
+    pair = report.Table(pd.DataFrame({"k (N/m)": [("3065", "fitted slope")]}))._repr_html_()
+    assert "nowrap" in re.findall(r"<td ([^>]*)>", pair)[0]  # the number, over words in small type

@@ -64,7 +64,7 @@ lint: $(STAMP)  ## ruff lint and format check; numpydoc validation of the packag
 	$(BIN)/ruff format --check .
 	$(BIN)/python -m numpydoc lint suspension/*.py
 
-# Not part of `make test`: every mutant, about 26 minutes on two cores (MUTATION_ARGS="--every 6": a sample).
+# Not part of `make test`: every mutant, about 36 minutes on two cores (MUTATION_ARGS="--every 6": a sample).
 MUTATION_ARGS ?=
 mutation: $(STAMP)  ## Mutation testing of suspension/ against the fast tier; prints the kill rate and every survivor.
 	nice $(BIN)/python tests/mutation.py --jobs 2 $(MUTATION_ARGS)

@@ -12,7 +12,7 @@ build executes it itself.
 """
 
 import copy
-import hashlib
+import importlib.util
 import json
 import os
 import pathlib
@@ -29,15 +29,15 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 _runs = {}  # notebook node id -> what its run has given so far
 
 
-def digests(paths):
-    """SHA-256 of each file, by its path relative to the project."""
-    named = {(p.relative_to(ROOT).as_posix() if p.is_relative_to(ROOT) else str(p)): p for p in sorted(paths)}
-    return {name: hashlib.sha256(p.read_bytes()).hexdigest() for name, p in named.items()}
+def _book_build():
+    """The book's extension, which reads what this plugin keeps: one definition of the record."""
+    spec = importlib.util.spec_from_file_location("book_build", ROOT / "book" / "_ext" / "book_build.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
-def package_files():
-    """The files of the ``suspension`` package: every notebook depends on them."""
-    return sorted((ROOT / "suspension").glob("*.py"))
+book_build = _book_build()
 
 
 def pytest_addoption(parser):
@@ -63,8 +63,7 @@ def pytest_runtest_setup(item):
             "path": path,
             "out": out,
             "log": log,
-            "notebook": digests([path]),
-            "package": digests(package_files()),
+            **book_build.execution_digests(path),
             "cells": [],
             "failed": False,
             "start": time.monotonic(),

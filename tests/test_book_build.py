@@ -160,11 +160,13 @@ def test_a_copied_project_runs_its_own_code(tmp_path):
 
 def _kept(folder, notebook, log, changes=None):
     """A record of nbval's execution of ``notebook`` as tests/nbval_record.py keeps it."""
-    from tests import nbval_record
+
+    def sha256(path):
+        return hashlib.sha256(path.read_bytes()).hexdigest()
 
     record = {
-        "notebook": nbval_record.digests([notebook]),
-        "package": nbval_record.digests(nbval_record.package_files()),
+        "notebook": {f"notebooks/{notebook.name}": sha256(notebook)},
+        "package": {f"suspension/{p.name}": sha256(p) for p in sorted((ROOT / "suspension").glob("*.py"))},
         "log": log,
         "runtime": 1.0,
         "finished": 0.0,

@@ -51,6 +51,25 @@ def package_files():
     return sorted(PACKAGE.glob("*.py"))
 
 
+def execution_digests(path):
+    """What an execution of the notebook ``path`` is made from, besides the inputs it reads.
+
+    ``{"notebook": {name: sha256}, "package": {name: sha256}}``: the SHA-256 of the notebook file
+    and of each file of the package, named by their paths in the project. tests/nbval_record.py
+    keeps it with nbval's execution, and :func:`nbval_execution` shows that execution only while
+    it still holds.
+    """
+    root = PACKAGE.parent
+
+    def named(paths):
+        return {
+            (p.resolve().relative_to(root).as_posix() if p.resolve().is_relative_to(root) else str(p)): inputs.sha256(p)
+            for p in paths
+        }
+
+    return {"notebook": named([path]), "package": named(package_files())}
+
+
 def glue_sources(docname, text):
     """The notebooks (as docnames) whose results the page ``docname`` pastes."""
     folder = posixpath.dirname(docname)
@@ -87,9 +106,7 @@ def nbval_execution(folder, path):
         notebook = json.loads((folder / f"{path.stem}.ipynb").read_text())
     except (OSError, ValueError):
         return None
-    root = PACKAGE.parent
-    now = {p.relative_to(root).as_posix(): inputs.sha256(p) for p in [path, *package_files()]}
-    if {**record["notebook"], **record["package"]} != now:
+    if {key: record.get(key) for key in ("notebook", "package")} != execution_digests(path):
         return None
     records = [json.loads(line) for line in record["log"].splitlines() if line.strip()]
     if inputs.changed([r for r in records if "warning" not in r]):

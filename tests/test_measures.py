@@ -18,6 +18,14 @@ def _c(zeta, m=M, k=K):
     return float(zeta * 2 * np.sqrt(m * k))
 
 
+def _bisect(g, lo, hi):
+    """The root of g between lo, where g > 0, and hi, where g <= 0: 200 halvings at the working precision."""
+    for _ in range(200):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if g(mid) > 0 else (lo, mid)
+    return lo
+
+
 def _settling_reference(m, c, k, x0, band, v0=0.0):
     """Last time |x| = band |x0|, from the exact extremes of x = R e^{-at} cos(wt - phi).
 
@@ -49,10 +57,7 @@ def _settling_reference(m, c, k, x0, band, v0=0.0):
         def g(t):
             return abs(r * mpmath.exp(-a * t) * mpmath.cos(w * t - phi)) - level
 
-        for _ in range(200):
-            mid = (lo + hi) / 2
-            lo, hi = (mid, hi) if g(mid) > 0 else (lo, mid)
-        return float((lo + hi) / 2)
+        return float(_bisect(g, lo, hi))
 
 
 @pytest.mark.parametrize("zeta", ZETAS)
@@ -65,8 +70,8 @@ def test_settling_time_at_light_damping(zeta, band):
 
 @pytest.mark.parametrize("zeta", [1e-3, 1e-2, 0.25, 0.9])
 @pytest.mark.parametrize("v0", [-3.0, -0.5, 0.5])
-def test_settling_time_at_light_damping_with_an_initial_velocity(zeta, v0):
-    """Pushed at the start: the extremes are shifted in time, the first possibly inside the band."""
+def test_settling_time_of_an_underdamped_push(zeta, v0):
+    """Pushed at the start, light to heavy damping: the extremes shift, the first possibly inside the band."""
     c = _c(zeta)
     got = measures.settling_time(M, c, K, 0.1, v0)
     assert got == pytest.approx(_settling_reference(M, c, K, 0.1, 0.02, v0), rel=1e-10)
@@ -93,10 +98,7 @@ def test_settling_time_at_exactly_critical_damping(x0, v0, band):
         # x' = e^{-t} (v0 - (v0 + x0) t); v0 = -x0: x = x0 e^{-t}, no extreme after t = 0
         extreme = max(mpmath.mpf(0), mpmath.mpf(v0) / (v0 + x0)) if v0 + x0 else mpmath.mpf(0)
         lo, hi = (extreme, mpmath.mpf(60)) if excess(extreme) > 0 else (mpmath.mpf(0), extreme)
-        for _ in range(200):  # |x| falls monotonically from lo to hi
-            mid = (lo + hi) / 2
-            lo, hi = (mid, hi) if excess(mid) > 0 else (lo, mid)
-        expected = float(lo)
+        expected = float(_bisect(excess, lo, hi))  # |x| falls monotonically from lo to hi
     assert measures.settling_time(1.0, 2.0, 1.0, x0, v0, band) == pytest.approx(expected, rel=1e-12)
 
 
@@ -125,10 +127,7 @@ def _overdamped_settling_reference(m, c, k, x0, v0, band):
             lo, hi = max(extreme, mpmath.mpf(0)), mpmath.mpf(1)
             while g(hi) > 0:
                 hi *= 2
-        for _ in range(200):
-            mid = (lo + hi) / 2
-            lo, hi = (mid, hi) if g(mid) > 0 else (lo, mid)
-        return float(lo)
+        return float(_bisect(g, lo, hi))
 
 
 @pytest.mark.parametrize("band", [0.02, 0.18, 0.52, 0.88])

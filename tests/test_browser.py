@@ -222,26 +222,32 @@ def test_the_book_is_built():
     assert len(PAGES) >= 10
 
 
-# Each page is opened five times: at 1280 px (rendering, then the code widths), at 400 px and at
-# 800 px in the light theme, at 400 and 1280 px in the dark one. Each test collects what is wrong
-# and reports it all at once.
+# Each page is opened five times: at 1280 px (rendering, the header, then the code widths), at
+# 400 px and at 800 px in the light theme, at 400 and 1280 px in the dark one. Each test collects
+# what is wrong and reports it all at once.
 
 
-@pytest.mark.parametrize("page_path", PAGES, ids=IDS)
-def test_page_renders_offline(browser, shots, page_path):
-    with opened(browser, page_path, DESKTOP) as (page, problems):
-        state = page.evaluate(WAIT_FOR_MATHJAX)
-        page.screenshot(path=shots / shot_name(page_path, DESKTOP, "light"), full_page=True)
-
-    assert problems["outside"] == [], f"requests outside file://: {problems['outside']}"
-    assert problems["failed"] == [], f"files that failed to load: {problems['failed']}"
-    assert problems["console"] == [], f"console errors: {problems['console']}"
-    assert problems["page"] == [], f"page errors: {problems['page']}"
-    assert state["broken"] == [], f"images that did not load: {state['broken']}"
-    if state["math"]:
-        assert state["mathjax"], "the page has math but MathJax did not load"
-        assert state["raw"] == [], f"math left as raw TeX: {state['raw']}"
-    assert state["leftover"] == 0, "TeX delimiters left in the page text"
+def rendering(problems, state):
+    """What is wrong with how the page loaded and rendered, offline."""
+    wrong = [
+        f"{what}: {problems[key]}"
+        for key, what in (
+            ("outside", "requests outside file://"),
+            ("failed", "files that failed to load"),
+            ("console", "console errors"),
+            ("page", "page errors"),
+        )
+        if problems[key]
+    ]
+    if state["broken"]:
+        wrong.append(f"images that did not load: {state['broken']}")
+    if state["math"] and not state["mathjax"]:
+        wrong.append("the page has math but MathJax did not load")
+    if state["math"] and state["raw"]:
+        wrong.append(f"math left as raw TeX: {state['raw']}")
+    if state["leftover"]:
+        wrong.append("TeX delimiters left in the page text")
+    return wrong
 
 
 @pytest.mark.parametrize("width", [PHONE, DESKTOP])
@@ -272,13 +278,23 @@ def click_opens(page, button, panel):
     if len(buttons) != 1:
         return [f"{len(buttons)} visible {button} buttons"]
     buttons[0].click()
-    page.wait_for_timeout(400)  # the dialog's opening transition
-    state = page.evaluate(PANEL, panel)
-    if not state["open"]:
-        return [f"{button} did not open {panel}: {state['why']}"]
+    if not becomes(page, panel, True):  # within the dialog's opening transition
+        return [f"{button} did not open {panel}: {page.evaluate(PANEL, panel)['why']}"]
     page.keyboard.press("Escape")
-    page.wait_for_timeout(300)
-    return [f"{panel} did not close on Escape"] if page.evaluate(PANEL, panel)["open"] else []
+    return [] if becomes(page, panel, False) else [f"{panel} did not close on Escape"]
+
+
+def becomes(page, panel, is_open, seconds=2.0):
+    """Whether ``panel`` is open (or closed) within ``seconds``, as ``PANEL`` judges it."""
+    from playwright.sync_api import TimeoutError as Timeout
+
+    try:
+        page.wait_for_function(
+            f"(s) => ({PANEL})(s).open === {str(is_open).lower()}", arg=panel, timeout=seconds * 1000
+        )
+    except Timeout:
+        return False
+    return True
 
 
 def panels(page):
@@ -312,11 +328,14 @@ def test_on_a_tablet(browser, page_path):
 
 
 @pytest.mark.parametrize("page_path", PAGES, ids=IDS)
-def test_on_the_desktop(browser, page_path):
-    """At 1280 px: one header, one search, and no line of code or output cut off (folded cells opened)."""
-    with opened(browser, page_path, DESKTOP) as (page, _):
+def test_on_the_desktop(browser, shots, page_path):
+    """At 1280 px, offline: it renders, one header, one search, no line of code or output cut off."""
+    with opened(browser, page_path, DESKTOP) as (page, problems):
+        state = page.evaluate(WAIT_FOR_MATHJAX)
+        page.screenshot(path=shots / shot_name(page_path, DESKTOP, "light"), full_page=True)
         wrong = header_and_search(page)
-        blocks = page.evaluate(CUT_OFF)
+        blocks = page.evaluate(CUT_OFF)  # opens the folded cells: after the screenshot
+    wrong += rendering(problems, state)
     wrong += [
         f"{block['where']} cut off, {len(line)} > {block['fits']} characters: {line.strip()}"
         for block in blocks
@@ -332,11 +351,9 @@ def test_menu_button_hides_and_shows_the_sidebar_on_the_desktop(browser):
         assert page.evaluate(PANEL, sidebar)["open"], "the sidebar is not shown on the desktop"
         assert page.evaluate(PANEL, ".bd-sidebar-secondary")["open"], "the contents are not shown"
         page.locator(".primary-toggle").first.click()
-        page.wait_for_timeout(400)
-        assert not page.evaluate(PANEL, sidebar)["open"], "the menu button did not hide the sidebar"
+        assert becomes(page, sidebar, False), "the menu button did not hide the sidebar"
         page.locator(".primary-toggle").first.click()
-        page.wait_for_timeout(400)
-        assert page.evaluate(PANEL, sidebar)["open"], "the menu button did not show the sidebar again"
+        assert becomes(page, sidebar, True), "the menu button did not show the sidebar again"
 
 
 def test_allowed_long_lines_are_where_they_are_said_to_be():
@@ -387,3 +404,30 @@ def test_pages_with_math_and_figures_have_them(browser):
         state = page.evaluate(WAIT_FOR_MATHJAX)
         assert state[kind] >= at_least, f"{rel}: {state[kind]} {kind}, expected at least {at_least}"
     context.close()
+
+
+def test_the_checks_report_a_broken_page(browser, tmp_path):
+    """What the page tests look for, on a page that has each fault: every one is reported."""
+    page_path = tmp_path / "broken.html"
+    page_path.write_text(
+        "<html><body><p>$$ x $$</p><div class='math'>\\(x^2\\)</div>"
+        "<img src='missing.png'><img src='https://example.org/figure.png'>"
+        "<script>console.error('boom'); throw new Error('bad');</script></body></html>"
+    )
+    with opened(browser, page_path, DESKTOP) as (page, problems):
+        state = page.evaluate(WAIT_FOR_MATHJAX)
+        never = becomes(page, "#no-such-panel", True, seconds=0.2)
+        closed = becomes(page, "#no-such-panel", False, seconds=0.2)
+    wrong = "\n".join(rendering(problems, state))
+    for fault in (
+        "requests outside file://: ['https://example.org/figure.png']",
+        "files that failed to load: ['" + (tmp_path / "missing.png").as_uri(),
+        "page errors: ['bad']",
+        "images that did not load",
+        "the page has math but MathJax did not load",
+        "math left as raw TeX: ['\\\\(x^2\\\\)']",
+        "TeX delimiters left in the page text",
+    ):
+        assert fault in wrong, (fault, wrong)
+    assert any(line.startswith("console errors:") and "'boom'" in line for line in wrong.split("\n")), wrong
+    assert (never, closed) == (False, True)

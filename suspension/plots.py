@@ -423,7 +423,8 @@ def response_figure(t, curves, title=None, reference=None):
     -------
     BookFigure
         Top: x(t) of each curve (mm); with ``reference``, below it each curve's x(t) less the
-        reference's (mm).
+        reference's (mm), but for a curve equal to the reference: that is the zero line, and a
+        curve close to it stays in view.
 
     Examples
     --------
@@ -447,7 +448,7 @@ def response_figure(t, curves, title=None, reference=None):
         index = printed.index(curve) if curve.get("printed") else 0
         style = _curve_style(curve, index, len(printed), len(t))
         ax.plot(t, x * 1e3, label=curve.get("label"), **style)
-        if diff is not None:
+        if diff is not None and not np.array_equal(x, x_ref):  # the reference itself is the zero line
             diff.plot(t, (x - x_ref) * 1e3, **style)
     _reference_line(ax)
     ax.set_ylabel("displacement x (mm)")
@@ -775,7 +776,7 @@ def ride_figure(ride, title=None, mass="per shock"):
     return fig
 
 
-def quarter_car_gain_figure(f, one_mass, quarter, hop, band, title=None, parting=None, mass="per shock"):
+def quarter_car_gain_figure(f, one_mass, quarter, hop, band, title=None, parting=None, apart=0.1, mass="per shock"):
     """Body-acceleration gain of the one-mass model and of the quarter car against frequency.
 
     Both curves have the colour of the sprung mass: solid, the one-mass model (the paper's);
@@ -797,7 +798,9 @@ def quarter_car_gain_figure(f, one_mass, quarter, hop, band, title=None, parting
     title : str, optional
         As in :func:`response_figure`.
     parting : float, optional
-        A frequency (Hz) from which the two curves differ (such as by 10 %), marked dotted if given.
+        The frequency (Hz) where the two curves first differ by ``apart``, marked dotted if given.
+    apart : float
+        The relative difference of the two gains at ``parting`` (0.1: 10 %), for its legend entry.
     mass : float or str
         The key of the curves' colour for :func:`mass_colour`.
 
@@ -824,9 +827,8 @@ def quarter_car_gain_figure(f, one_mass, quarter, hop, band, title=None, parting
         _band(ax, *band, "road band", "road band (ISO 8608) at this speed", vertical=True)
         ax.axvline(hop, color=ROLE_COLOURS["wheel hop"], lw=1.0, ls="-.", label=f"wheel hop, {hop:.1f} Hz")
         if parting is not None:
-            ax.axvline(
-                parting, color=ROLE_COLOURS["threshold"], lw=1.0, ls=":", label=f"the curves part, {parting:.2g} Hz"
-            )
+            label = f"{100 * apart:g} % apart, {parting:.2g} Hz"
+            ax.axvline(parting, color=ROLE_COLOURS["threshold"], lw=1.0, ls=":", label=label)
     top.loglog(f, one_mass, "-", color=colour, lw=2.2, label="one mass (the paper's model)")
     top.loglog(f, quarter, "--", color=colour, lw=1.4, label="quarter car")
     top.set_ylabel("body acceleration / road\n((m/s²)/m)")

@@ -52,9 +52,12 @@ def test_figure_4_curves_are_the_exact_responses():
     t = np.linspace(0, 2, 81)
     curves = [dict(m=m, c=C, k=K, x0=0.1, v0=0.0, label=f"{m} kg") for m in (30.0, 40.0, 50.0)]
     reference = dict(m=C * C / (4 * K), c=C, k=K, x0=0.1, v0=0.0)
-    fig = plots.response_figure(t, curves, reference=reference)
+    fig = plots.response_figure(t, [*curves, dict(reference, label="critical")], reference=reference)
     top, bottom = fig.axes
     x_ref = response(t, reference["m"], C, K, 0.1, 0.0)
+    # below: the three differences and the zero line, not the reference's own difference over it
+    assert len(top.get_lines()) == 5 and len(bottom.get_lines()) == 4
+    assert [line.get_xydata()[:, 1].tolist() for line in bottom.get_lines()[3:]] == [[0.0, 0.0]]
     for m, line, diff in zip((30.0, 40.0, 50.0), top.get_lines(), bottom.get_lines(), strict=False):
         ref = response(t, m, C, K, 0.1, 0.0)
         assert relative_error(line.get_ydata() / 1e3, ref) < 1e-12
@@ -124,9 +127,10 @@ def test_the_quarter_car_figure_plots_both_gains_and_their_ratio():
     one = forced.acceleration_gain(f, 43.5, 700.0, 3065.0)
     quarter = quarter_car.body_acceleration_gain(f, 43.5, 7.5, 3065.0, 700.0, 75e3)
     hop = float(quarter_car.wheel_hop_frequency(7.5, 3065.0, 75e3))
-    fig = plots.quarter_car_gain_figure(f, one, quarter, hop, (0.2, 40.0), parting=2.0)
+    fig = plots.quarter_car_gain_figure(f, one, quarter, hop, (0.2, 40.0), parting=2.0, apart=0.05)
     top, bottom = fig.axes
     curves = {line.get_label(): line.get_ydata() for line in top.get_lines()}
+    assert "5 % apart, 2 Hz" in curves
     np.testing.assert_array_equal(curves["one mass (the paper's model)"], one)
     np.testing.assert_array_equal(curves["quarter car"], quarter)
     assert f"wheel hop, {hop:.1f} Hz" in curves

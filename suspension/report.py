@@ -173,18 +173,58 @@ def interval_sentence(fit, printed, unit, what):
     >>> interval_sentence(SimpleNamespace(slope_ci=(19800.0, 20400.0), level=0.95), 3065, "N/m", "k")
     "The paper's k = 3065 N/m lies outside the 95 % confidence interval: these data do not give the paper's value."
     """
+    return intervals_sentence([(fit, printed, unit, what)])
+
+
+def _inside(fit, printed):
     lo, hi = fit.slope_ci
-    level = f"{100 * fit.level:g} %"
     slack = 1e-9 * max(abs(lo), abs(hi), abs(printed))  # rounding of an interval of zero width
-    if lo - slack <= printed <= hi + slack:
-        return f"The paper's {what} = {printed:g} {unit} lies inside the {level} confidence interval."
-    return (
-        f"The paper's {what} = {printed:g} {unit} lies outside the {level} confidence interval: "
-        "these data do not give the paper's value."
-    )
+    return lo - slack <= printed <= hi + slack
 
 
-def curvature_sentence(test, bends_up, bends_down, alpha):
+def intervals_sentence(items):
+    """:func:`interval_sentence` for several fitted slopes, as one sentence where they agree.
+
+    Parameters
+    ----------
+    items : sequence of tuple
+        ``(fit, printed, unit, what)`` for each slope, as the arguments of
+        :func:`interval_sentence`; the fits have the same ``level``.
+
+    Returns
+    -------
+    str
+        One sentence if every printed value lies inside its interval, or every one outside;
+        otherwise one sentence per slope.
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace
+    >>> k_fit = SimpleNamespace(slope_ci=(3059.3, 3072.3), level=0.95)
+    >>> c_fit = SimpleNamespace(slope_ci=(696.0, 703.0), level=0.95)
+    >>> intervals_sentence([(k_fit, 3065, "N/m", "k"), (c_fit, 700, "N s/m", "c")])
+    "The paper's k = 3065 N/m and c = 700 N s/m lie inside the 95 % confidence intervals of their fits."
+    """
+    levels = {fit.level for fit, *_ in items}
+    if len(levels) != 1:
+        raise ValueError(f"the fits have different confidence levels: {sorted(levels)}")
+    level = f"{100 * levels.pop():g} %"
+    inside = [_inside(fit, printed) for fit, printed, *_ in items]
+    if len(set(inside)) > 1:
+        return " ".join(intervals_sentence([item]) for item in items)
+    values = [f"{what} = {printed:g} {unit}".rstrip() for _, printed, unit, what in items]
+    where = "inside" if inside[0] else "outside"
+    if len(items) == 1:
+        text = f"The paper's {values[0]} lies {where} the {level} confidence interval"
+    else:
+        listed = f"{', '.join(values[:-1])} and {values[-1]}"
+        text = f"The paper's {listed} lie {where} the {level} confidence intervals of their fits"
+    if not inside[0]:
+        text += ": these data do not give the paper's " + ("value" if len(items) == 1 else "values")
+    return text + "."
+
+
+def curvature_sentence(test, bends_up, bends_down, alpha, generated_linear=False):
     """The curvature test of a line fit (:func:`suspension.fit.curvature`), in words.
 
     Parameters
@@ -196,6 +236,9 @@ def curvature_sentence(test, bends_up, bends_down, alpha):
         ``"progressive: it stiffens as it is loaded"``.
     alpha : float
         The significance level.
+    generated_linear : bool, optional
+        Whether the data were generated from a line (the committed reconstruction): a
+        significant bend is then said to be a false positive of the test.
 
     Returns
     -------
@@ -207,19 +250,23 @@ def curvature_sentence(test, bends_up, bends_down, alpha):
     >>> from suspension.fit import curvature
     >>> test = curvature([0.0, 1.0, 2.0, 3.0, 4.0], [0.0, 1.0, 2.1, 2.9, 4.0])
     >>> curvature_sentence(test, "bent up", "bent down", 0.05)[:30]
-    'The residuals show no trend by'
+    'The residuals show no signific'
     """
     name = "the t-test of a quadratic term fitted beside the line"
     if not test.significant:
         return (
-            f"The residuals show no trend by {name} ({p_value(test.p_value)}, not below {alpha:g}): "
-            "a straight line describes these data."
+            f"The residuals show no significant bend by {name} ({p_value(test.p_value)}, not below "
+            f"{alpha:g}): a straight line is enough for these data."
         )
     shape = bends_up if test.q > 0 else bends_down
-    return (
-        f"The residuals bow: by {name} the bend is significant ({p_value(test.p_value)} < {alpha:g}). "
-        f"Over the tested range the data are {shape}, and the slope of a line is an average over it."
-    )
+    found = f"The residuals bow: by {name} the bend is significant ({p_value(test.p_value)} < {alpha:g}). "
+    if generated_linear:
+        return found + (
+            f"These data were generated from a line, so the bend is a false positive, which the test "
+            f"gives one time in {1 / alpha:.0f} by design; in measured data it would mean that they "
+            f"are {shape}."
+        )
+    return found + f"Over the tested range the data are {shape}, and the slope of a line is an average over it."
 
 
 # --- tables ---------------------------------------------------------------------------------

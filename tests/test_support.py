@@ -70,6 +70,27 @@ def test_interval_sentence_follows_the_interval():
     assert "outside" in report.interval_sentence(SimpleNamespace(slope_ci=(700.01, 700.02), level=0.95), 700, "", "c")
 
 
+def test_intervals_sentence_joins_slopes_that_agree_and_parts_those_that_do_not():
+    from types import SimpleNamespace
+
+    k_in, k_out = (SimpleNamespace(slope_ci=ci, level=0.95) for ci in ((3000.0, 3100.0), (20000.0, 21000.0)))
+    c_in, c_out = (SimpleNamespace(slope_ci=ci, level=0.95) for ci in ((690.0, 710.0), (1480.0, 1530.0)))
+    k, c = (3065, "N/m", "k"), (700, "N s/m", "c")
+    assert report.intervals_sentence([(k_in, *k), (c_in, *c)]) == (
+        "The paper's k = 3065 N/m and c = 700 N s/m lie inside the 95 % confidence intervals of their fits."
+    )
+    assert report.intervals_sentence([(k_out, *k), (c_out, *c)]) == (
+        "The paper's k = 3065 N/m and c = 700 N s/m lie outside the 95 % confidence intervals of their fits: "
+        "these data do not give the paper's values."
+    )
+    assert report.intervals_sentence([(k_in, *k), (c_out, *c)]) == (
+        "The paper's k = 3065 N/m lies inside the 95 % confidence interval. The paper's c = 700 N s/m lies "
+        "outside the 95 % confidence interval: these data do not give the paper's value."
+    )
+    with pytest.raises(ValueError, match=r"different confidence levels: \[0.9, 0.95\]"):
+        report.intervals_sentence([(k_in, *k), (SimpleNamespace(slope_ci=(690.0, 710.0), level=0.9), *c)])
+
+
 def test_curvature_sentence_follows_the_test():
     from suspension.fit import ALPHA, curvature
 
@@ -77,8 +98,17 @@ def test_curvature_sentence_follows_the_test():
     straight = curvature(x, [0.0, 30.1, 59.8, 90.2, 119.9, 150.1, 180.0])
     bowed = curvature(x, [0.0, 30.5, 62.0, 94.5, 128.0, 162.5, 198.0])
     say = lambda test: report.curvature_sentence(test, "progressive", "degressive", ALPHA)  # noqa: E731
-    assert not straight.significant and "no trend" in say(straight) and "progressive" not in say(straight)
-    assert bowed.significant and bowed.q > 0 and "progressive" in say(bowed) and "no trend" not in say(bowed)
+    assert not straight.significant and "no significant bend" in say(straight) and "progressive" not in say(straight)
+    assert bowed.significant and bowed.q > 0 and "progressive" in say(bowed) and "no significant" not in say(bowed)
+    assert "false positive" not in say(bowed)
+    # on data generated from a line, a significant bend is the test's false positive, and said to be one
+    made = report.curvature_sentence(bowed, "progressive", "degressive", ALPHA, generated_linear=True)
+    assert (
+        "false positive, which the test gives one time in 20" in made and "would mean that they are progressive" in made
+    )
+    assert report.curvature_sentence(straight, "progressive", "degressive", ALPHA, generated_linear=True) == say(
+        straight
+    )
 
 
 def test_the_package_exposes_its_public_modules():

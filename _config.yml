@@ -52,4 +52,5 @@ sphinx:
       default_mode: light   # without it the theme logs "Got invalid theme mode" as a console error
     nb_mime_priority_overrides: [["html", "text/latex", 0]]   # sympy output as typeset LaTeX, not PNG
     nb_merge_streams: true   # a printed line split by the kernel is shown whole, as nbval compares it
+    html_use_index: false   # no general index page: the book has no index entries, and it would be empty
     suppress_warnings: []   # none: every warning fails the build (-W)

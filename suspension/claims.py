@@ -387,7 +387,7 @@ def _comfort(judgement, how):
         "differs" if judgement.contradicted else "unsupported",
         f"the paper computes no comfort measure; with its k and c, {how}, the largest a_w is "
         f"{judgement.largest:.4g} m/s^2 (class {judgement.road}): {found}; whether one shock can carry "
-        "the mass is apart",
+        "the mass is a separate question (the ride-comfort chapter)",
         quantity="largest a_w (640 kg, the paper's k and c)",
     )
 

@@ -103,3 +103,14 @@ def test_every_reference_is_cited_and_every_citation_listed():
     }
     assert cited <= keys, f"cited but not listed: {sorted(cited - keys)}"
     assert keys <= cited, f"listed but never cited: {sorted(keys - cited)}"
+
+
+@built
+def test_a_count_of_nothing_is_written_none():
+    """The claims tally on the home page: "none differs", not "0 differ"."""
+    pages = sorted(HTML.glob("book/*.html")) + sorted(HTML.glob("notebooks/*.html"))
+    for page in pages:
+        text = re.sub(r"<[^>]+>", "", page.read_text())
+        found = re.findall(r"\b0 (?:differ|are|reproduce|lie)\b", text)
+        assert not found, f"{page.name}: {found}"
+    assert "none differs" in (HTML / "book" / "index.html").read_text()  # the committed data: no row differs

@@ -554,6 +554,8 @@ def reading(table, digits=5):
     ('39.967 kg', 'difference −0.033 kg; tolerance ±5 kg')
     >>> rows.loc["x_30", "This book"], rows.loc["x_30", "Verdict and reason"][0]
     ("x'(0) = −1.1667 m/s", '✗ erratum')
+    >>> rows.loc["roots_50", "This book"][0]  # printed as a complex pair, shown as one
+    '−7 ± 3.5071i 1/s'
     """
     import pandas as pd
 
@@ -567,6 +569,9 @@ def reading(table, digits=5):
         checked = bool(row["values"])
         numeric = checked and re.fullmatch(r"[-+\d., ±i]+", row["paper"]) is not None
         found = numbers(row["reproduced"], unit, digits)
+        if re.fullmatch(r"\S+ ± \S+i", row["paper"]) and len(row["reproduced"]) == 2:  # a complex pair
+            real, imaginary = (numbers([x], "", digits) for x in row["reproduced"])
+            found = f"{real} ± {imaginary}i {unit}"
         if row["quantity"] and found != "–":
             found = f"{row['quantity']} = {found}"
         difference = numbers(row["difference"], unit, 2) if checked else ""

@@ -431,3 +431,17 @@ def test_the_checks_report_a_broken_page(browser, tmp_path):
         assert fault in wrong, (fault, wrong)
     assert any(line.startswith("console errors:") and "'boom'" in line for line in wrong.split("\n")), wrong
     assert (never, closed) == (False, True)
+
+
+@pytest.mark.parametrize("mode", ["light", "dark"])
+def test_captions_are_in_the_colour_of_the_text(browser, mode):
+    """book/_static/layout.css: a figure's caption is as dark (or light) as the paragraphs, not muted."""
+    with opened(browser, HTML / "notebooks" / "free_response.html", DESKTOP, mode) as (page, _):
+        colours = page.evaluate(
+            """() => ({
+                caption: [...document.querySelectorAll('.bd-article figcaption')].map(el => getComputedStyle(el).color),
+                text: getComputedStyle(document.querySelector('.bd-article p')).color,
+            })"""
+        )
+    assert colours["caption"], "no figure caption on the page"
+    assert set(colours["caption"]) == {colours["text"]}, colours

@@ -268,12 +268,12 @@ def spring_figure(spring_test, fit, source="data/spring_test.csv", paper_k=None)
         Name of the data, shown in the legend as it is given.
     paper_k : float, optional
         The paper's printed spring rate (N/m): if given, the line ``F = paper_k x`` is drawn
-        dashed, for comparison.
+        dashed, for comparison, and below, dashed, its difference from the fitted line.
 
     Returns
     -------
     BookFigure
-        Top: the data and the line; bottom: the residuals.
+        Top: the data and the line; bottom: the residuals (and the paper's line less the fitted one).
 
     Examples
     --------
@@ -309,6 +309,8 @@ def spring_figure(spring_test, fit, source="data/spring_test.csv", paper_k=None)
     main.legend(loc="upper left")
     resid.axhline(0, color=ROLE_COLOURS["fit"], lw=1)
     resid.plot(x_mm, fit.residuals, "o", color=ROLE_COLOURS["data"], markersize=4)
+    if paper_k is not None:  # on the scale of the residuals, where the two lines part
+        resid.plot(line, (paper_k - fit.slope) * line / 1e3 - fit.intercept, "--", color=ROLE_COLOURS["paper"])
     resid.set_xlabel("deflection x (mm)")
     resid.set_ylabel("residual (N)")
     return fig
@@ -331,7 +333,8 @@ def damper_figure(damper_test, fits, source="data/damper_test.csv", paper_c=None
         Name of the data, shown in the legend as it is given.
     paper_c : float, optional
         The paper's printed rebound coefficient (N s/m): if given, ``F = paper_c v`` is drawn
-        dashed over the rebound speeds, for comparison.
+        dashed over the rebound speeds, for comparison, and below, dashed, its difference from
+        the rebound line.
 
     Returns
     -------
@@ -377,6 +380,7 @@ def damper_figure(damper_test, fits, source="data/damper_test.csv", paper_c=None
                 color=ROLE_COLOURS["paper"],
                 label=f"the paper's printed c = {paper_c:g} N s/m",
             )
+            resid.plot(span, (paper_c - fit.slope) * span - fit.intercept, "--", color=ROLE_COLOURS["paper"])
     main.axhline(0, color=ROLE_COLOURS["reference"], lw=0.8)
     main.axvline(0, color=ROLE_COLOURS["reference"], lw=0.8)
     main.set_ylabel("damper force F (N)")

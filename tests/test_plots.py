@@ -35,6 +35,35 @@ def test_figure_2_plots_the_csv_and_its_least_squares_line():
     np.testing.assert_allclose(residuals, df.force_N - (slope * df.displacement_m + intercept), atol=1e-9)
 
 
+def test_the_paper_s_lines_are_drawn_against_the_fits_on_the_scale_of_the_residuals():
+    """Figures 2 and 3: the printed slope's line less the fitted line, dashed under the residuals."""
+    spring = load_spring_test(DATA / "spring_test.csv")
+    (resid_line,) = [
+        line
+        for line in plots.spring_figure(spring, spring_rate(spring), paper_k=K).axes[1].get_lines()
+        if line.get_linestyle() == "--"
+    ]
+    slope, intercept, *_ = exact_fit(spring.displacement_m, spring.force_N)
+    x = resid_line.get_xdata() / 1e3
+    np.testing.assert_allclose(resid_line.get_ydata(), K * x - (float(slope) * x + float(intercept)), atol=1e-9)
+    assert resid_line.get_xdata()[0] == 0.0 and resid_line.get_xdata()[-1] >= spring.displacement_m.max() * 1e3
+    damper = load_damper_test(DATA / "damper_test.csv")
+    (resid_line,) = [
+        line
+        for line in plots.damper_figure(damper, damping_coefficients(damper), paper_c=C).axes[1].get_lines()
+        if line.get_linestyle() == "--"
+    ]
+    rebound = damper[damper.stroke == "rebound"]
+    slope, intercept, *_ = exact_fit(rebound.velocity_m_per_s, rebound.force_N)
+    v = resid_line.get_xdata()
+    np.testing.assert_allclose(resid_line.get_ydata(), C * v - (float(slope) * v + float(intercept)), atol=1e-9)
+    assert v.max() >= rebound.velocity_m_per_s.max() and v.min() == 0.0
+    # without the paper's values, no such line
+    assert not [
+        ln for ln in plots.spring_figure(spring, spring_rate(spring)).axes[1].get_lines() if ln.get_linestyle() == "--"
+    ]
+
+
 def test_figure_3_plots_both_strokes_with_their_lines():
     df = load_damper_test(DATA / "damper_test.csv")
     fig = plots.damper_figure(df, damping_coefficients(df))

@@ -84,7 +84,7 @@ EQUIVALENT = {
     "fit:268:0.0 -> 1.0": "in the q_se == 0 branch, which float data do not reach",
     "fit:268:0 -> 1 #2": "in the q_se == 0 branch, which float data do not reach",
     # a significant bend has |t| = |q| / q_se large, so q != 0
-    "report:258:> -> >=": "q == 0 is never significant: > 0 and >= 0 agree on significant bends",
+    "report:261:> -> >=": "q == 0 is never significant: > 0 and >= 0 agree on significant bends",
     # --- a numerical setting whose change no result shows --------------------------------------
     # comfort.weighted_rms: the natural frequency and the corners only place breakpoints of quad
     "comfort:545:/ -> *": "a breakpoint of quad moved: a_w changes by 1e-15 relative (measured down to zeta = 0.0026)",
@@ -161,7 +161,7 @@ EQUIVALENT = {
     "quarter_car:351:1 -> 2": "threads or a loop compute the same blocks into their own rows (tested equal)",
     "quarter_car:270:1 -> 2": "two threads by default instead of one: the same blocks, the same rows (tested equal)",
     "damper:199:drop raise": "DOP853 does not fail on this smooth system: no input reaches the raise",
-    "claims:573:2 -> 3": "a tolerance 5 * 10^n prints alike to 2 and to 3 significant digits",
+    "claims:578:2 -> 3": "a tolerance 5 * 10^n prints alike to 2 and to 3 significant digits",
     "report:181:1e-09 -> 1.1000000000000001e-09": "a zero-width interval's slack 10 % wider: no input sits between",
 }
 

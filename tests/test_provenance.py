@@ -114,3 +114,12 @@ def test_a_count_of_nothing_is_written_none():
         found = re.findall(r"\b0 (?:differ|are|reproduce|lie)\b", text)
         assert not found, f"{page.name}: {found}"
     assert "none differs" in (HTML / "book" / "index.html").read_text()  # the committed data: no row differs
+
+
+@built
+def test_the_references_are_in_the_order_of_their_authors():
+    """book/_ext/citations.py: "{Anonymous}" and "{ISO}" sort among the names, not after them."""
+    text = re.sub(r"<[^>]+>", "", (HTML / "book" / "references.html").read_text())
+    labels = re.findall(r"\[([A-Z][^\]]{1,40}) (?:\d{4}|n\.d\.)\]", text)
+    assert len(labels) >= 7, labels
+    assert labels == sorted(labels, key=str.lower), labels

@@ -5,7 +5,8 @@ The text cites by author and year in round brackets, "Rusianto (2023)" and "(ISO
 with round brackets (its own are square) and references in one bracket separated by ";".
 Its list would otherwise carry numbers ([1]) from pybtex's ``plain`` style; this registers a
 pybtex label style that labels each entry by its first author's last name and year, and a
-formatting style ``authoryear`` (``plain`` with those labels), which ``_config.yml`` selects as
+formatting style ``authoryear`` (``plain`` with those labels, sorted by author with the braces of
+a corporate or anonymous author, ``{ISO}``, left out), which ``_config.yml`` selects as
 ``bibtex_default_style``.
 """
 
@@ -15,6 +16,7 @@ import pybtex.plugin
 import sphinxcontrib.bibtex.plugin
 from pybtex.style.formatting.plain import Style as Plain
 from pybtex.style.labels import BaseLabelStyle
+from pybtex.style.sorting.author_year_title import SortingStyle
 from sphinxcontrib.bibtex.style.referencing import BracketStyle
 from sphinxcontrib.bibtex.style.referencing.author_year import AuthorYearReferenceStyle
 
@@ -33,8 +35,16 @@ class AuthorYearLabels(BaseLabelStyle):
             yield f"{who.strip('{}')} {entry.fields.get('year', 'n.d.')}"
 
 
+class AuthorYearSorting(SortingStyle):
+    """pybtex's author-year-title order, with "{ISO}" sorted as ISO: braces sort after every letter."""
+
+    def person_key(self, person):
+        return super().person_key(person).replace("{", "").replace("}", "")
+
+
 class AuthorYear(Plain):
     default_label_style = "authoryear"
+    default_sorting_style = "authoryear"
 
 
 def _round():
@@ -56,6 +66,7 @@ sphinxcontrib.bibtex.plugin.register_plugin(
     "sphinxcontrib.bibtex.style.referencing", "author_year_round", RoundAuthorYear
 )
 pybtex.plugin.register_plugin("pybtex.style.labels", "authoryear", AuthorYearLabels)
+pybtex.plugin.register_plugin("pybtex.style.sorting", "authoryear", AuthorYearSorting)
 pybtex.plugin.register_plugin("pybtex.style.formatting", "authoryear", AuthorYear)
 
 

@@ -107,3 +107,13 @@ def test_an_unknown_input_is_refused_by_name():
 
     with pytest.raises(AttributeError, match=r"no input named 'springs_csv'; the inputs are spring_csv, "):
         _ = inputs.current({}).springs_csv
+
+
+def test_every_mutant_shown_equivalent_is_one_the_harness_makes_today():
+    """EQUIVALENT is keyed by module, line and change: an edit that moves a line must move its key."""
+    from . import mutation
+
+    modules = sorted({key.split(":")[0] for key in mutation.EQUIVALENT})
+    listed = {mutant["key"] for mutant in mutation.mutants(modules)}
+    gone = sorted(key for key in mutation.EQUIVALENT if key not in listed)
+    assert gone == [], f"equivalent mutants the package no longer has (update their line numbers): {gone}"

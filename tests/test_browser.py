@@ -445,3 +445,29 @@ def test_captions_are_in_the_colour_of_the_text(browser, mode):
         )
     assert colours["caption"], "no figure caption on the page"
     assert set(colours["caption"]) == {colours["text"]}, colours
+
+
+@pytest.mark.parametrize("mode", ["light", "dark"])
+def test_a_wide_table_keeps_its_first_column_in_view_as_it_scrolls(browser, mode):
+    """book/_static/layout.css: on a phone the claims table scrolls; the statements stay, on an opaque ground."""
+    with opened(browser, HTML / "notebooks" / "claims.html", PHONE, mode) as (page, _):
+        state = page.evaluate(
+            """() => {
+                const box = [...document.querySelectorAll('.bd-article .pst-scrollable-table-container')]
+                    .find(b => b.scrollWidth > b.clientWidth + 20);
+                if (!box) return null;
+                const cells = [...box.querySelectorAll('tr')].map(tr => tr.firstElementChild);
+                const second = () => box.querySelector('tbody tr').children[1].getBoundingClientRect().left;
+                const before = cells.map(c => c.getBoundingClientRect().left), secondBefore = second();
+                box.scrollLeft = box.scrollWidth;
+                const after = cells.map(c => c.getBoundingClientRect().left);
+                return {before, after, scrolled: secondBefore - second(),
+                        grounds: cells.map(c => getComputedStyle(c).backgroundColor)};
+            }"""
+        )
+    assert state, "no table on the claims page scrolls at 400 px"
+    moved = [round(a - b, 1) for a, b in zip(state["after"], state["before"], strict=True) if abs(a - b) > 1]
+    assert moved == [], f"the first column moved as the table scrolled: {moved} px"
+    assert state["scrolled"] > 20, "the table did not scroll"
+    transparent = [g for g in state["grounds"] if g in ("transparent", "rgba(0, 0, 0, 0)") or g.startswith("rgba")]
+    assert transparent == [], f"first-column cells that the scrolled columns show through: {transparent}"

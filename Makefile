@@ -19,7 +19,7 @@ export PYTHONPATH := $(CURDIR)$(if $(PYTHONPATH),:$(PYTHONPATH))
 # writes "findfont" warnings to stderr, which fail the notebook checks.
 export MPLCONFIGDIR := $(abspath $(VENV))/mplconfig
 
-.PHONY: book pdf test lint bench notebooks mutation clean
+.PHONY: book pdf test check lint bench notebooks mutation clean
 
 # The pinned environment, rebuilt when the pins change.
 $(STAMP): requirements.txt pyproject.toml
@@ -57,6 +57,14 @@ test: $(STAMP) lint  ## The whole suite: lint, nbval, strict book and PDF builds
 	$(MAKE) --no-print-directory pdf || exit 1; \
 	$(PYTEST) -n auto --dist loadscope -m "not timing" tests suspension || status=1; \
 	$(PYTEST) -m timing || status=1; \
+	exit $$status
+
+# The fast tier, for a quick run while working: no build, no PDF, no browser (the tests that read
+# a build skip without one). make test runs all of it and the rest.
+check: $(STAMP) lint  ## Lint, nbval, unit tests and doctests: the tests that need no build (about 1.5 minutes).
+	@status=0; \
+	$(PYTEST) -n auto --dist loadscope --nbval --nbval-current-env notebooks || status=1; \
+	$(PYTEST) -n auto --dist loadscope -m "not slow and not browser and not timing" tests suspension || status=1; \
 	exit $$status
 
 lint: $(STAMP)  ## ruff lint and format check; numpydoc validation of the package's docstrings.

@@ -117,3 +117,20 @@ def test_every_mutant_shown_equivalent_is_one_the_harness_makes_today():
     listed = {mutant["key"] for mutant in mutation.mutants(modules)}
     gone = sorted(key for key in mutation.EQUIVALENT if key not in listed)
     assert gone == [], f"equivalent mutants the package no longer has (update their line numbers): {gone}"
+
+
+def test_make_check_leaves_out_the_modules_that_build_and_no_other():
+    """tests/conftest.py marks ``slow`` exactly the modules outside the fast tier of tests/mutation.py."""
+    from . import conftest, mutation
+
+    class Item:
+        def __init__(self, path):
+            self.fspath, self.marks = path, []
+
+        def add_marker(self, mark):
+            self.marks.append(mark.name)
+
+    items = [Item(mutation.ROOT / path) for path in mutation.FAST_TIER_EXCLUDES]
+    items += [Item(mutation.ROOT / "tests" / "test_model.py"), Item(mutation.ROOT / "suspension" / "model.py")]
+    conftest.pytest_collection_modifyitems(None, items)
+    assert [item.marks for item in items] == [["slow"]] * len(mutation.FAST_TIER_EXCLUDES) + [[], []]

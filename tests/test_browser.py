@@ -471,3 +471,16 @@ def test_a_wide_table_keeps_its_first_column_in_view_as_it_scrolls(browser, mode
     assert state["scrolled"] > 20, "the table did not scroll"
     transparent = [g for g in state["grounds"] if g in ("transparent", "rgba(0, 0, 0, 0)") or g.startswith("rgba")]
     assert transparent == [], f"first-column cells that the scrolled columns show through: {transparent}"
+
+
+@pytest.mark.parametrize("mode", ["light", "dark"])
+def test_a_table_a_cell_prints_sits_on_the_page_without_a_frame(browser, mode):
+    """book/_static/layout.css: no output frame around the plausibility chapter's tables, in either theme."""
+    with opened(browser, HTML / "notebooks" / "plausibility.html", DESKTOP, mode) as (page, _):
+        frames = page.evaluate(
+            """() => [...document.querySelectorAll('.bd-article div.output')]
+                .filter(box => box.querySelector(':scope > .pst-scrollable-table-container'))
+                .map(box => [getComputedStyle(box).backgroundColor, getComputedStyle(box).paddingLeft])"""
+        )
+    assert len(frames) >= 2, "the chapter's two tables were not found"
+    assert set(map(tuple, frames)) == {("rgba(0, 0, 0, 0)", "0px")}, frames

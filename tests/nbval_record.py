@@ -12,7 +12,6 @@ build executes it itself.
 """
 
 import copy
-import importlib.util
 import json
 import os
 import pathlib
@@ -24,20 +23,14 @@ from nbval.plugin import IPyNbCell
 
 from suspension import inputs
 
+from . import load_book_build
+
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 _runs = {}  # notebook node id -> what its run has given so far
 
 
-def _book_build():
-    """The book's extension, which reads what this plugin keeps: one definition of the record."""
-    spec = importlib.util.spec_from_file_location("book_build", ROOT / "book" / "_ext" / "book_build.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-book_build = _book_build()
+book_build = load_book_build()  # the extension reads what this plugin keeps: one definition of the record
 
 
 def pytest_addoption(parser):

@@ -469,8 +469,8 @@ def test_a_wide_table_keeps_its_first_column_in_view_as_it_scrolls(browser, mode
     moved = [round(a - b, 1) for a, b in zip(state["after"], state["before"], strict=True) if abs(a - b) > 1]
     assert moved == [], f"the first column moved as the table scrolled: {moved} px"
     assert state["scrolled"] > 20, "the table did not scroll"
-    transparent = [g for g in state["grounds"] if g in ("transparent", "rgba(0, 0, 0, 0)") or g.startswith("rgba")]
-    assert transparent == [], f"first-column cells that the scrolled columns show through: {transparent}"
+    see_through = [g for g in state["grounds"] if not g.startswith("rgb(")]  # rgba(...): not opaque
+    assert see_through == [], f"first-column cells that the scrolled columns show through: {see_through}"
 
 
 @pytest.mark.parametrize("mode", ["light", "dark"])

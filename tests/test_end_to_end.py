@@ -19,7 +19,6 @@ notebooks of one clean build.
 """
 
 import html.parser
-import importlib.util
 import os
 import pathlib
 import re
@@ -30,6 +29,8 @@ import time
 
 import numpy as np
 import pytest
+
+from . import load_book_build
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 HTML = ROOT / "_build" / "html"
@@ -154,13 +155,6 @@ def _build(out, **switch):
     return run.stdout
 
 
-def _book_build():
-    spec = importlib.util.spec_from_file_location("book_build", ROOT / "book" / "_ext" / "book_build.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def _reexecuted(log):
     return set(re.findall(r"re-executing (\S+?):", log))
 
@@ -261,7 +255,7 @@ def test_a_killed_build_is_followed_by_a_complete_one(switched):
     assert "the last build did not finish: building from scratch" in log
     assert not marker.exists()
     # on the committed data again, the notebooks nbval executed (in make test) are not executed again
-    book_build = _book_build()
+    book_build = load_book_build()
     for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
         kept = book_build.nbval_execution(out / "_build" / "nbval", path) is not None
         assert (f"not executing notebooks/{path.stem}:" in log) == kept, path.stem

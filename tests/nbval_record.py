@@ -23,14 +23,14 @@ from nbval.plugin import IPyNbCell
 
 from suspension import inputs
 
-from . import load_book_build
+from . import load_extension
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 _runs = {}  # notebook node id -> what its run has given so far
 
 
-book_build = load_book_build()  # the extension reads what this plugin keeps: one definition of the record
+book_build = load_extension("book_build")  # the extension reads what this plugin keeps: one definition of the record
 
 
 def pytest_addoption(parser):

@@ -7,7 +7,6 @@ installed): the notebook must import the archive's package and read the archive'
 """
 
 import hashlib
-import importlib.util
 import json
 import os
 import pathlib
@@ -19,11 +18,11 @@ import zipfile
 import nbformat
 import pytest
 
+from . import load_extension
+
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 HTML = ROOT / "_build" / "html"
-_spec = importlib.util.spec_from_file_location("archive", ROOT / "book" / "_ext" / "archive.py")
-archive = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(archive)
+archive = load_extension("archive")
 
 LIMIT = 5e6  # bytes: the archive's budget
 NEEDED = [

@@ -11,7 +11,7 @@ import sys
 
 import pytest
 
-from . import load_book_build
+from . import load_extension
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 JB = pathlib.Path(sys.executable).with_name("jupyter-book")
@@ -48,7 +48,7 @@ def test_a_warning_fails_the_build(tmp_path):
 
 
 def test_pages_that_paste_a_notebook_are_found():
-    book_build = load_book_build()
+    book_build = load_extension("book_build")
     text = (
         "k = {glue:text}`../notebooks/spring_test.ipynb::k_fit:.1f`\n"
         "```{glue} versions\n:doc: ../notebooks/environment.ipynb\n```"
@@ -62,7 +62,7 @@ def test_the_outdated_notebooks_are_those_whose_inputs_changed_and_their_pages(t
 
     from suspension import inputs
 
-    book_build = load_book_build()
+    book_build = load_extension("book_build")
     spring = tmp_path / "spring.csv"
     spring.write_text((ROOT / "data" / "spring_test.csv").read_text())
     monkeypatch.setenv("SUSPENSION_SPRING_CSV", str(spring))
@@ -92,7 +92,7 @@ def test_the_outdated_notebooks_are_those_whose_inputs_changed_and_their_pages(t
 def test_a_notebooks_records_are_kept_and_its_warnings_printed(tmp_path, caplog):
     from types import SimpleNamespace
 
-    book_build = load_book_build()
+    book_build = load_extension("book_build")
     app = SimpleNamespace(
         suspension_logs=str(tmp_path), suspension_nbval={}, env=SimpleNamespace(docname="notebooks/spring_test")
     )
@@ -113,7 +113,7 @@ def test_a_build_of_another_folders_package_is_refused(tmp_path):
 
     from sphinx.errors import ConfigError
 
-    book_build = load_book_build()
+    book_build = load_extension("book_build")
     with pytest.raises(ConfigError, match=r"suspension package is imported from .*not from the project being built"):
         book_build._check(SimpleNamespace(srcdir=str(tmp_path)))
 
@@ -123,7 +123,7 @@ def test_an_empty_input_variable_stops_the_build(monkeypatch):
 
     from sphinx.errors import ConfigError
 
-    book_build = load_book_build()
+    book_build = load_extension("book_build")
     monkeypatch.setenv("SUSPENSION_DAMPER_CSV", "")
     with pytest.raises(ConfigError, match="input of the book: SUSPENSION_DAMPER_CSV is set but empty"):
         book_build._check(SimpleNamespace(srcdir=str(ROOT)))
@@ -173,7 +173,7 @@ def _kept(folder, notebook, log, changes=None):
 
 def test_the_build_shows_nbval_s_execution_while_its_notebook_package_and_inputs_hold(tmp_path):
     """Taken as it is only if the notebook, every package file and every recorded input are unchanged."""
-    book_build = load_book_build()
+    book_build = load_extension("book_build")
     notebook, folder = ROOT / "notebooks" / "claims.ipynb", tmp_path / "nbval"
     spring = ROOT / "data" / "spring_test.csv"
     log = json.dumps({"file": str(spring), "sha256": hashlib.sha256(spring.read_bytes()).hexdigest()}) + "\n"

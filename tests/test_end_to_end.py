@@ -30,7 +30,7 @@ import time
 import numpy as np
 import pytest
 
-from . import load_book_build
+from . import load_extension
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 HTML = ROOT / "_build" / "html"
@@ -255,7 +255,7 @@ def test_a_killed_build_is_followed_by_a_complete_one(switched):
     assert "the last build did not finish: building from scratch" in log
     assert not marker.exists()
     # on the committed data again, the notebooks nbval executed (in make test) are not executed again
-    book_build = load_book_build()
+    book_build = load_extension("book_build")
     for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
         kept = book_build.nbval_execution(out / "_build" / "nbval", path) is not None
         assert (f"not executing notebooks/{path.stem}:" in log) == kept, path.stem

@@ -9,7 +9,6 @@ changed number. Each notebook is executed once by ``make test``: nbval's executi
 """
 
 import base64
-import importlib.util
 import io
 import json
 import os
@@ -23,11 +22,11 @@ import nbformat
 import numpy as np
 import pytest
 
+from . import load_extension
+
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
-_spec = importlib.util.spec_from_file_location("execute", ROOT / "book" / "_ext" / "execute.py")
-execute = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(execute)  # the executor of `make notebooks`: streams merged as the book merges them
+execute = load_extension("execute")  # the executor of `make notebooks`: streams merged as the book merges them
 
 
 def _read(path):

@@ -10,6 +10,7 @@ from suspension import plots
 from suspension.data import load_damper_test, load_spring_test
 from suspension.fit import damping_coefficients, spring_rate
 
+from . import load_extension
 from .reference import relative_error, response
 from .test_fit import exact_fit
 
@@ -474,20 +475,10 @@ def test_every_figure_of_the_book_is_svg_with_its_caption_as_alt_text():
     assert BOOK_FIGURES <= found, f"figures not found in the built book: {sorted(BOOK_FIGURES - found)}"
 
 
-def _figures_extension():
-    import importlib.util
-
-    path = pathlib.Path(__file__).resolve().parents[1] / "book" / "_ext" / "figures.py"
-    spec = importlib.util.spec_from_file_location("figures", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def test_the_alt_text_is_the_captions_first_sentence_with_its_math_as_text():
     from docutils import nodes
 
-    figures = _figures_extension()
+    figures = load_extension("figures")
     caption = nodes.caption(
         "",
         nodes.Text("Free response from "),

@@ -1,13 +1,14 @@
 """Provenance for readers: footer, citation, licences, downloadable data, bold computed numbers."""
 
 import hashlib
-import importlib.util
 import pathlib
 import re
 import subprocess
 import tomllib
 
 import pytest
+
+from . import load_extension
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 HTML = ROOT / "_build" / "html"
@@ -17,10 +18,7 @@ built = pytest.mark.skipif(not (HTML / "book" / "index.html").exists(), reason="
 
 
 def _provenance():
-    spec = importlib.util.spec_from_file_location("provenance", ROOT / "book" / "_ext" / "provenance.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_extension("provenance")
 
 
 def test_the_citation_file_names_this_version_and_the_books_title():

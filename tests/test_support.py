@@ -6,6 +6,8 @@ import pytest
 
 from suspension import report
 
+from . import load_extension
+
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 
@@ -29,13 +31,9 @@ def test_stable_leaves_other_values_alone():
 
 
 def test_book_extension_drops_the_cdn_thebe_script():
-    import importlib.util
-
     from sphinx.builders.html._assets import _JavaScript
 
-    spec = importlib.util.spec_from_file_location("book_build", ROOT / "book" / "_ext" / "book_build.py")
-    book_build = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(book_build)
+    book_build = load_extension("book_build")
     thebe = _JavaScript("", body='const THEBE_JS_URL = "https://unpkg.com/thebe"')
     keep = _JavaScript("_static/a.js")
     context = {

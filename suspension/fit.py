@@ -37,7 +37,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
+from scipy import special  # Student's t: special, not scipy.stats, whose import takes 0.9 s of each kernel
 
 from .data import STROKES, DataError
 
@@ -225,7 +225,7 @@ def _line_fit(x, y, level, source):
     slope_se = _unscaled(slope_se_s, ey - ex, "the slope's standard error", source)
     intercept = _unscaled(intercept_s, ey, "the intercept", source)
     intercept_se = _unscaled(intercept_se_s, ey, "the intercept's standard error", source)
-    half = stats.t.ppf(0.5 + level / 2, x.size - 2)
+    half = special.stdtrit(x.size - 2, 0.5 + level / 2)  # = scipy.stats.t.ppf
     with np.errstate(under="ignore"):
         residuals = np.ldexp(ys - (slope_s * xs + intercept_s), ey)
     return LineFit(
@@ -489,7 +489,7 @@ def curvature(x, y):
     cov = sigma2 * np.linalg.inv(design.T @ design)
     q, q_se = float(coef[2]) / half**2, float(np.sqrt(cov[2, 2])) / half**2
     t = q / q_se if q_se > 0 else (0.0 if q == 0 else float(np.copysign(np.inf, q)))
-    p_value = float(2 * stats.t.sf(abs(t), dof))
+    p_value = float(2 * special.stdtr(dof, -abs(t)))  # = 2 scipy.stats.t.sf(|t|)
     q_unit = ey - 2 * ex  # q and q_se above are in units of y / 2^ey per (x / 2^ex)^2
     q, q_se = (_unscaled(value, q_unit, what, source) for value, what in ((q, "q"), (q_se, "q's standard error")))
     return Curvature(q=q, q_se=q_se, t=t, p_value=p_value, dof=dof)

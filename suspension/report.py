@@ -146,9 +146,27 @@ def paste(name, value):  # numpydoc ignore=EX01
     value : object
         As for :func:`rendered`.
     """
-    from myst_nb import glue as _glue
+    _glue(name, rendered(name, value))
 
-    _glue(name, rendered(name, value), display=False)
+
+#: The prefix MyST-NB gives a glued value's MIME types (``myst_nb.ext.glue.GLUE_PREFIX``).
+GLUE_PREFIX = "application/papermill.record/"
+
+
+def _glue(name, value):
+    """Display ``value`` as ``myst_nb.glue(name, value, display=False)`` does: the same output.
+
+    MyST-NB's module imports nbformat, whose schema checks import jsonschema with its format
+    checkers, and one of them (rfc3987-syntax, which JupyterLab's dependencies bring) compiles
+    its grammars on import: 1.8 s in each notebook's kernel, a third of a short notebook's
+    execution. The output is checked against MyST-NB's own (tests/test_report.py).
+    """
+    from IPython.core.formatters import format_display_data
+    from IPython.display import display
+
+    bundle, metadata = format_display_data(value)
+    metadata["scrapbook"] = {"name": name, "mime_prefix": GLUE_PREFIX}
+    display({GLUE_PREFIX + k: v for k, v in bundle.items()}, raw=True, metadata=metadata)
 
 
 def _interval(value):

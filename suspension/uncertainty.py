@@ -53,7 +53,7 @@ import math
 import numbers
 
 import numpy as np
-from scipy import stats
+from scipy import special
 
 from . import model
 from .measures import G
@@ -405,7 +405,7 @@ def delta_method(f, estimates, gradient=None, level=LEVEL, step=STEP):
     terms = [g * se for g, se in zip(partials, ses, strict=True)]
     sigma = math.hypot(*terms)  # |term| exactly when one term is not 0
     nu = welch_satterthwaite([t * t for t in terms], [e.dof for e in estimates])
-    half = stats.t.ppf(0.5 + level / 2, nu)  # as suspension.fit computes a slope's interval
+    half = special.stdtrit(nu, 0.5 + level / 2)  # t quantile, as suspension.fit computes a slope's interval
     return Interval(
         value=value,
         low=float(value - half * sigma),

@@ -142,6 +142,60 @@ def test_warnings_are_escaped_in_the_page():
     assert repr(shown) == "WARNING: the file <img src=x onerror=alert(1)>.csv: k is 20 N/m"
 
 
+def _displayed(glue, name, value):
+    """The outputs that ``glue(name, value)`` displays in an IPython shell: (data, metadata) pairs."""
+    from IPython.core.interactiveshell import InteractiveShell
+    from IPython.utils.capture import capture_output
+
+    InteractiveShell.instance()
+    with capture_output() as captured:
+        glue(name, value)
+    return [(out.data, out.metadata) for out in captured.outputs]
+
+
+@pytest.mark.parametrize(
+    "value",
+    ["text", "table", "figure"],
+)
+def test_a_pasted_value_is_displayed_as_myst_nb_s_glue_displays_it(value):
+    import pandas as pd
+    from myst_nb import glue
+
+    if value == "text":
+        value = report.Text("3065.8 N/m")
+    elif value == "table":
+        value = report.Table(pd.DataFrame({"m (kg)": [30.0, 640.0], "overdamped": [True, False]}))
+    else:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        value, ax = plt.subplots()
+        ax.plot([0, 1], [0, 1])
+    ours = _displayed(lambda n, v: report._glue(n, v), "key", value)
+    theirs = _displayed(lambda n, v: glue(n, v, display=False), "key", value)
+    assert ours == theirs and ours and all(k.startswith(report.GLUE_PREFIX) for k in ours[0][0])
+
+
+def test_pasting_does_not_import_nbformat():
+    """A kernel that pastes skips nbformat, whose schema checks compile grammars for 1.8 s on import."""
+    import subprocess
+    import sys
+
+    script = """
+import sys
+from IPython.core.interactiveshell import InteractiveShell
+InteractiveShell.instance()
+from suspension import report
+report.paste("k_fit", 3065.7971)
+print(sorted(m for m in ("nbformat", "jsonschema", "myst_nb.ext.glue") if m in sys.modules))
+"""
+    run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=ROOT)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.strip() == "[]"
+
+
 def test_the_numerics_import_without_matplotlib_or_myst_nb():
     """`import suspension` and every chapter's computation need neither: only the book imports them."""
     import subprocess

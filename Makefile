@@ -31,6 +31,9 @@ $(STAMP): requirements.txt pyproject.toml
 
 # Strict: any warning fails the build, and every warning of a build is reported.
 BOOK_FLAGS := -W -n --keep-going
+# `jupyter-book`, without the 1.8 s that an optional dependency of jsonschema takes to import
+# (book/_ext/jupyter_book_cli.py says why nothing checked changes).
+JUPYTER_BOOK := $(BIN)/python book/_ext/jupyter_book_cli.py
 
 # One build at a time in a folder: a build holds $(BUILD)/.lock (flock) from start to end, and a
 # second one waits for it. A marker found by the build that holds the lock was left by a build that
@@ -47,8 +50,8 @@ book: $(STAMP)  ## Build the HTML book in _build/html (executes the notebooks wh
 	if [ -e $(UNFINISHED) ]; then echo "the last build did not finish: building from scratch"; \
 	    rm -rf $(BUILD)/html $(BUILD)/.doctrees $(BUILD)/jupyter_execute; fi; \
 	touch $(UNFINISHED) || { echo "make: cannot write in the build folder $(BUILD)" >&2; exit 1; }; \
-	echo "$(BIN)/jupyter-book build . --path-output $(OUT) $(BOOK_FLAGS)"; \
-	$(BIN)/jupyter-book build . --path-output $(OUT) $(BOOK_FLAGS) && rm -f $(UNFINISHED)
+	echo "jupyter-book build . --path-output $(OUT) $(BOOK_FLAGS)"; \
+	$(JUPYTER_BOOK) build . --path-output $(OUT) $(BOOK_FLAGS) && rm -f $(UNFINISHED)
 
 # The whole book as one PDF: the same build environment and executed notebooks as the HTML
 # (nothing is executed again) on a single page, printed by Debian's chromium (book/_ext/pdf_book.py),
@@ -56,7 +59,7 @@ book: $(STAMP)  ## Build the HTML book in _build/html (executes the notebooks wh
 pdf: book  ## The book as a PDF, _build/pdf/book.pdf, and its paper-length version, paper.pdf; both linked from the HTML book.
 	@$(LOCKED) \
 	touch $(UNFINISHED) && \
-	$(BIN)/jupyter-book build . --path-output $(OUT) --builder singlehtml $(BOOK_FLAGS) && \
+	$(JUPYTER_BOOK) build . --path-output $(OUT) --builder singlehtml $(BOOK_FLAGS) && \
 	rm -f $(UNFINISHED) && \
 	$(BIN)/python book/_ext/pdf_print.py $(BUILD)/singlehtml/book.html $(BUILD)/pdf/book.pdf \
 	    --paper $(BUILD)/pdf/paper.pdf && \

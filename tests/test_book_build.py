@@ -14,12 +14,13 @@ import pytest
 from . import load_extension
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-JB = pathlib.Path(sys.executable).with_name("jupyter-book")
+#: What `make book` runs as `$(JUPYTER_BOOK)`: jupyter-book through its launcher.
+JB = [sys.executable, str(ROOT / "book" / "_ext" / "jupyter_book_cli.py")]
 
 
 def _book_flags():
     makefile = (ROOT / "Makefile").read_text()
-    assert "jupyter-book build . --path-output $(OUT) $(BOOK_FLAGS)" in makefile, "the book target's call changed"
+    assert "$(JUPYTER_BOOK) build . --path-output $(OUT) $(BOOK_FLAGS)" in makefile, "the book target's call changed"
     return re.search(r"^BOOK_FLAGS := (.+)$", makefile, re.M).group(1).split()
 
 
@@ -35,11 +36,26 @@ def test_the_makefile_build_is_strict():
     assert {"-W", "-n", "--keep-going"} <= set(_book_flags())
 
 
+def test_the_launcher_is_jupyter_book_without_rfc3987_syntax():
+    """`$(JUPYTER_BOOK)` is `jupyter-book` (its version report, its arguments), minus one slow import."""
+    makefile = (ROOT / "Makefile").read_text()
+    assert "JUPYTER_BOOK := $(BIN)/python book/_ext/jupyter_book_cli.py" in makefile
+    ours = subprocess.run([sys.executable, "-X", "importtime", *JB[1:], "--version"], capture_output=True, text=True)
+    plain = pathlib.Path(sys.executable).with_name("jupyter-book")
+    theirs = subprocess.run([sys.executable, "-X", "importtime", plain, "--version"], capture_output=True, text=True)
+    assert ours.returncode == theirs.returncode == 0
+    assert ours.stdout == theirs.stdout and "Jupyter Book" in ours.stdout
+    grammars = "rfc3987_syntax.syntax_helpers"  # imported (and its grammars compiled) by a real import only
+    assert grammars in theirs.stderr and grammars not in ours.stderr
+    usage = subprocess.run([*JB, "build", "--no-such-option"], capture_output=True, text=True)
+    assert usage.returncode == 2 and "Usage: jupyter-book build" in usage.stderr
+
+
 def test_a_warning_fails_the_build(tmp_path):
-    good = subprocess.run([JB, "build", _tiny_book(tmp_path / "good", "Fine."), *_book_flags()], capture_output=True)
+    good = subprocess.run([*JB, "build", _tiny_book(tmp_path / "good", "Fine."), *_book_flags()], capture_output=True)
     assert good.returncode == 0, good.stdout[-1500:]
     bad = subprocess.run(
-        [JB, "build", _tiny_book(tmp_path / "bad", "See {numref}`no-such-figure`."), *_book_flags()],
+        [*JB, "build", _tiny_book(tmp_path / "bad", "See {numref}`no-such-figure`."), *_book_flags()],
         capture_output=True,
         text=True,
     )

@@ -601,11 +601,12 @@ def test_the_single_page_build_executes_no_notebook(tmp_path):
     if not (BUILD / ".doctrees" / "environment.pickle").exists():
         pytest.fail("no build environment: build the book first (make pdf)")
     shutil.copytree(BUILD, tmp_path / "_build", symlinks=True, ignore=shutil.ignore_patterns("screenshots", "pdf"))
-    (command,) = [line for line in _make_recipe("pdf") if "jupyter-book build" in line]
+    (command,) = [line for line in _make_recipe("pdf") if "$(JUPYTER_BOOK) build" in line]
     assert "--builder singlehtml" in command
     flags = re.search(r"^BOOK_FLAGS := (.+)$", (ROOT / "Makefile").read_text(), re.M).group(1)
     command = command.replace("$(BOOK_FLAGS)", flags).split("&&")[0]
-    args = command.replace("$(BIN)/jupyter-book", str(JB)).replace("$(OUT)", str(tmp_path)).split()
+    launcher = f"{sys.executable} {ROOT / 'book/_ext/jupyter_book_cli.py'}"
+    args = command.replace("$(JUPYTER_BOOK)", launcher).replace("$(OUT)", str(tmp_path)).split()
     done = subprocess.run(args, cwd=ROOT, capture_output=True, text=True)
     assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
     assert "0 added, 0 changed, 0 removed" in done.stdout

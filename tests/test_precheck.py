@@ -72,6 +72,6 @@ def test_the_script_prints_one_line_and_no_traceback():
 def test_make_book_runs_the_check_before_the_build_and_clean_takes_the_lock():
     makefile = (ROOT / "Makefile").read_text()
     book = makefile[makefile.index("\nbook:") :]
-    assert book.index("book/_ext/precheck.py") < book.index("jupyter-book build")
+    assert book.index("book/_ext/precheck.py") < book.index("$(JUPYTER_BOOK) build")
     clean = makefile[makefile.index("\nclean:") :].splitlines()[2]
     assert clean.strip().startswith("@$(LOCKED)")

@@ -201,8 +201,16 @@ function format(value, decimals) {
   return value.toFixed(decimals).replaceAll("-", "−");
 }
 
-// To three significant digits, as the book gives overshoots and settling times.
+const SUPERSCRIPTS = { 0: "⁰", 1: "¹", 2: "²", 3: "³", 4: "⁴", 5: "⁵", 6: "⁶", 7: "⁷", 8: "⁸", 9: "⁹", "-": "⁻" };
+
+// To three significant digits, as the book gives overshoots and settling times; below 10⁻³ as
+// 1.68 × 10⁻¹⁴, as suspension.quantities writes a small number.
 function significant(value) {
+  if (value !== 0 && Math.abs(value) < 1e-3) {
+    const [mantissa, exponent] = value.toExponential(2).split("e");
+    const power = String(Number(exponent)).replace(/[-0-9]/g, (d) => SUPERSCRIPTS[d]);
+    return `${mantissa} × 10${power}`.replaceAll("-", "−");
+  }
   return value.toPrecision(3).replaceAll("-", "−");
 }
 

@@ -186,6 +186,12 @@ TABLES = """
 
 # Every image of the article: its file, its alt text, the size it is drawn at, the caption of its
 # figure (or the paragraph after it, as the home page's figure has), and the link around it.
+#: Each explorer's CSS filter and the background of the output box around it.
+EXPLORERS = """() => Array.from(document.querySelectorAll('.explorer-live'), (e) => ({
+  filter: getComputedStyle(e).filter,
+  box: getComputedStyle(e.closest('div.output')).backgroundColor,
+}))"""
+
 IMAGES = """
 () => [...document.querySelectorAll('.bd-article img')].map(img => {
   const figure = img.closest('figure');
@@ -344,9 +350,12 @@ def test_dark_theme(browser, shots, page_path, width):
         state = page.evaluate(WAIT_FOR_MATHJAX)
         page.screenshot(path=shots / shot_name(page_path, width, "dark"), full_page=True)
         images = page.evaluate(IMAGES)
+        explorers = page.evaluate(EXPLORERS)
     assert state["theme"] == "dark"
     white = [pathlib.Path(i["file"]).name for i in images if "invert" not in i["filter"]]
     assert white == [], f"figures shown as they are drawn, on white, in the dark theme: {white}"
+    # the explorer, drawn by Bokeh on white, is inverted as the figures are, with no grey box around it
+    assert all("invert" in e["filter"] and e["box"] == "rgba(0, 0, 0, 0)" for e in explorers), explorers
     assert problems["console"] == [] and problems["page"] == [], problems
 
 

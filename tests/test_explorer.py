@@ -142,11 +142,14 @@ def mismatch(state):
 
 
 MINUS = "\N{MINUS SIGN}"  # the page prints minus signs as such
-NUMBER = rf"{MINUS}?\d+(?:\.\d+)?(?:e[+{MINUS}]?\d+)?"
+#: A number as the page writes it: 0.662, −8.7221, 1.68 × 10⁻¹⁴ (never 1.68e−14).
+NUMBER = rf"{MINUS}?\d+(?:\.\d+)?(?: × 10[⁻]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+)?"
+_DIGITS = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "0123456789-")
 
 
 def _number(text):
-    return float(text.replace(MINUS, "-"))
+    mantissa, _, power = text.replace(MINUS, "-").partition(" × 10")
+    return float(mantissa) * (10.0 ** int(power.translate(_DIGITS)) if power else 1.0)
 
 
 def _significant(shown, value):
@@ -157,6 +160,7 @@ def _significant(shown, value):
 def check_readout(state):
     """The readout states the damping ratio, regime, roots, damped period, overshoot and settling time."""
     v, text = state["values"], re.sub(r"<[^>]+>", "", state["readout"])
+    assert not re.search(r"\de[+\-−]?\d", text), f"a number in a computer's notation: {text}"
     m, c, k = v["m"], v["c"], v["k"]
     zeta = _number(re.search(rf"ζ = ({NUMBER})", text).group(1))
     assert zeta == pytest.approx(float(model.damping_ratio(m, c, k)), rel=0, abs=5.01e-6), text  # 5 decimals

@@ -515,6 +515,31 @@ def test_the_paper_length_version(pages):
         assert re.search(rf"(^|\n){n}\. ", "\n".join(lines)), f"paper.pdf lacks erratum {n}"
 
 
+def test_the_paper_numbers_its_own_tables_and_figures_and_prints_what_it_cites():
+    """paper.pdf: tables and figures numbered 1, 2, ... as printed, each reference to one it prints,
+    a bibliography of what it cites, and no erratum that leads into a result it leaves out."""
+    lines = [line for text in _pages(PAPER) for line in _lines(text)]
+    body = "\n".join(lines)
+    for kind in ("Table", "Fig."):
+        captions = [int(n) for n in re.findall(rf"^{re.escape(kind)} (\d+) ", body, flags=re.M)]
+        assert captions == list(range(1, len(captions) + 1)), f"paper.pdf numbers its {kind} captions {captions}"
+        referred = {int(n) for n in re.findall(rf"{re.escape(kind)} (\d+)", body)}
+        assert referred <= set(captions), f"paper.pdf refers to {kind} {sorted(referred - set(captions))}"
+    assert len(re.findall(r"^Fig\. \d+ ", body, flags=re.M)) >= 5  # the model and Figures 2 to 5
+    # the bibliography: each entry printed is cited in the text before it, and the book has more
+    text, _, bibliography = " ".join(lines).rpartition("References")
+    labels = re.findall(r"\[([^\[\]]+?) (\d{4}|n\.d\.)\]", bibliography)
+    assert labels, "paper.pdf prints no reference"
+    uncited = [f"{name} {year}" for name, year in labels if f"{name}, {year}" not in text and f"{name} ({year})" not in text]
+    assert uncited == [], f"paper.pdf lists references it does not cite: {uncited}"
+    book = re.findall(r"\[([^\[\]]+?) (\d{4}|n\.d\.)\]", " ".join(_pages(PDF)).rpartition("References")[2])
+    assert len(book) > len(labels), "the book cites no more than the paper: the check above cannot fail"
+    # an erratum whose text ends with "...:" is followed by what it introduces, not the next erratum
+    errata = body[re.search(r"^\d+ Errata$", body, flags=re.M).end() :]
+    dangling = re.findall(r":\n(\d+\. [^\n]{0,40})", errata)
+    assert dangling == [], f"errata that lead into a result paper.pdf does not print: {dangling}"
+
+
 def _table_captions(docname):
     """The numbered table captions of an HTML page ("Table 3 ..."), in order."""
     page = (HTML / f"{docname}.html").read_text()

@@ -137,6 +137,55 @@ def start_pages(texts, headings):
     return found
 
 
+# The page as the paper-length version: html.paper (pdf_book.css), then, on what it prints: a
+# figure that the text refers to from a chapter that the paper leaves out (the model's figure,
+# drawn in the derivation) printed beside the paragraph that first refers to it; the tables and
+# figures numbered from 1 in the order printed (captions and references: the book's Table 21 is
+# the paper's Table 5); and the references that nothing printed cites left out. Returns the
+# figures moved, the numbers changed, the references left out, and the references to a table or
+# figure that the paper does not print (none should be).
+PAPER = """
+() => {
+  document.documentElement.classList.add('paper');
+  const shown = (el) => el.getClientRects().length > 0;
+  const moved = [];
+  for (const ref of document.querySelectorAll('a.reference > span.std-numref')) {
+    const target = document.getElementById(ref.parentElement.getAttribute('href').split('#').pop());
+    if (shown(ref) && target && target.tagName === 'FIGURE' && !shown(target)) {
+      ref.closest('p, li, td').before(target);
+      moved.push(target.id);
+    }
+  }
+  const numbers = {};
+  const counts = {};
+  for (const span of document.querySelectorAll('span.caption-number')) {
+    const found = span.textContent.trim().match(/^(Table|Fig\\.) (\\d+)$/);
+    if (found && shown(span)) {
+      counts[found[1]] = (counts[found[1]] || 0) + 1;
+      numbers[found[0]] = `${found[1]} ${counts[found[1]]}`;
+      span.textContent = `${numbers[found[0]]} `;
+    }
+  }
+  const elsewhere = [];
+  for (const ref of document.querySelectorAll('span.std-numref')) {
+    const key = ref.textContent.trim();
+    if (!shown(ref)) continue;
+    if (key in numbers) { ref.textContent = numbers[key]; } else { elsewhere.push(key); }
+  }
+  const cited = new Set([...document.querySelectorAll('a[href*="#"]')].filter(shown)
+      .map((a) => a.getAttribute('href').split('#').pop()));
+  const uncited = [];
+  for (const entry of document.querySelectorAll('div.citation')) {
+    if (!cited.has(entry.id)) {
+      entry.classList.add('pdf-uncited');
+      uncited.push(entry.querySelector('.label') ? entry.querySelector('.label').textContent : entry.id);
+    }
+  }
+  return { moved, numbers, uncited, elsewhere };
+}
+"""
+
+
 def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
     """Print the HTML file ``page_path`` to ``pdf_path``; returns the page state.
 
@@ -202,7 +251,9 @@ def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
         partial.replace(pdf_path)  # a killed run leaves no half-written book.pdf
         if paper_path is not None:  # the same page, with the paper-length version's style
             paper_path = pathlib.Path(paper_path)
-            page.evaluate("() => document.documentElement.classList.add('paper')")
+            state["paper"] = page.evaluate(PAPER)
+            if state["paper"]["elsewhere"]:
+                raise PrintError(f"{page_path}: paper.pdf refers to what it does not print: {state['paper']['elsewhere']}")
             partial = paper_path.with_suffix(".partial.pdf")
             _print(page, partial)
             partial.replace(paper_path)

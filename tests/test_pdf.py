@@ -530,7 +530,9 @@ def test_the_paper_numbers_its_own_tables_and_figures_and_prints_what_it_cites()
     text, _, bibliography = " ".join(lines).rpartition("References")
     labels = re.findall(r"\[([^\[\]]+?) (\d{4}|n\.d\.)\]", bibliography)
     assert labels, "paper.pdf prints no reference"
-    uncited = [f"{name} {year}" for name, year in labels if f"{name}, {year}" not in text and f"{name} ({year})" not in text]
+    uncited = [
+        f"{name} {year}" for name, year in labels if f"{name}, {year}" not in text and f"{name} ({year})" not in text
+    ]
     assert uncited == [], f"paper.pdf lists references it does not cite: {uncited}"
     book = re.findall(r"\[([^\[\]]+?) (\d{4}|n\.d\.)\]", " ".join(_pages(PDF)).rpartition("References")[2])
     assert len(book) > len(labels), "the book cites no more than the paper: the check above cannot fail"

@@ -253,7 +253,9 @@ def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
             paper_path = pathlib.Path(paper_path)
             state["paper"] = page.evaluate(PAPER)
             if state["paper"]["elsewhere"]:
-                raise PrintError(f"{page_path}: paper.pdf refers to what it does not print: {state['paper']['elsewhere']}")
+                raise PrintError(
+                    f"{page_path}: paper.pdf refers to what it does not print: {state['paper']['elsewhere']}"
+                )
             partial = paper_path.with_suffix(".partial.pdf")
             _print(page, partial)
             partial.replace(paper_path)

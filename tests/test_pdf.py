@@ -515,6 +515,22 @@ def test_the_paper_length_version(pages):
         assert re.search(rf"(^|\n){n}\. ", "\n".join(lines)), f"paper.pdf lacks erratum {n}"
 
 
+def test_the_dropdowns_of_the_web_book_are_printed(pdf_text):
+    """What a web page folds in a dropdown is printed, under its title, in book.pdf (not in paper.pdf)."""
+    titles = []
+    for page in sorted(HTML.rglob("*.html")):
+        for classes, body in re.findall(
+            r'<details class="([^"]*sd-dropdown[^"]*)"[^>]*>(.*?)</summary>', page.read_text(), re.S
+        ):
+            if "pdf-hide" not in classes.split():
+                titles.append(html.unescape(re.sub(r"<[^>]+>", "", body)).strip())
+    assert len(titles) >= 8, titles
+    book = squash(pdf_text)
+    assert [t for t in titles if squash(t) not in book] == [], "dropdowns missing from book.pdf"
+    paper = squash(_run(_tool("pdftotext"), "-enc", "UTF-8", str(PAPER), "-"))
+    assert [t for t in titles if squash(t) in paper] == [], "dropdowns printed in paper.pdf"
+
+
 def test_the_paper_numbers_its_own_tables_and_figures_and_prints_what_it_cites():
     """paper.pdf: tables and figures numbered 1, 2, ... as printed, each reference to one it prints,
     a bibliography of what it cites, and no erratum that leads into a result it leaves out."""

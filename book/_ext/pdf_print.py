@@ -137,6 +137,24 @@ def start_pages(texts, headings):
     return found
 
 
+# The web book's dropdowns (sphinx-design's details.sd-dropdown), unfolded into blocks of the
+# text: a title and the content, with the dropdown's own pdf-* classes (pdf-hide). Chromium
+# prints an opened <details> box as grey raster images; a div is printed as text.
+UNFOLD = """
+() => {
+  for (const dropdown of document.querySelectorAll('details.sd-dropdown')) {
+    const block = document.createElement('div');
+    block.classList.add('pdf-dropdown', ...[...dropdown.classList].filter((c) => c.startsWith('pdf-')));
+    const title = document.createElement('p');
+    title.className = 'pdf-dropdown-title';
+    const text = dropdown.querySelector('summary .sd-summary-text') || dropdown.querySelector('summary');
+    title.textContent = text.textContent.trim();
+    block.append(title, ...dropdown.querySelector('.sd-summary-content').childNodes);
+    dropdown.replaceWith(block);
+  }
+}
+"""
+
 # The page as the paper-length version: html.paper (pdf_book.css), then, on what it prints: a
 # figure that the text refers to from a chapter that the paper leaves out (the model's figure,
 # drawn in the derivation) printed beside the paragraph that first refers to it; the tables and
@@ -227,6 +245,7 @@ def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
         page.emulate_media(media="print")
         page.goto(page_path.as_uri(), wait_until="load")
         page.wait_for_load_state("networkidle")
+        page.evaluate(UNFOLD)  # before the checks: what the dropdowns hold is printed too
         state = page.evaluate(STATE, INTERACTIVE)
         found = problems(state)
         if outside:

@@ -381,7 +381,8 @@ class Table:
 
     Numbers of a column share their decimals and are right-aligned in tabular figures, so
     their decimal points line up; text is typeset with :func:`typeset`. In HTML each cell
-    carries its column's name (``data-label``): on a phone a table of three columns or more is
+    carries its column's name (a ``span.label``, typeset as the header is and hidden from screen
+    readers, which have the header): on a phone a table of three columns or more is
     shown as one card per row, each value under its column's name (``book/_static/layout.css``),
     so that no column hides behind a sideways scroll. The plain-text form, which nbval
     compares, holds the same cells.
@@ -463,9 +464,9 @@ class Table:
             # that a wide table's columns stay in view
             words = " " in (text[0] if isinstance(text, tuple) else text)
             classes = (["number"] if numeric else []) + (["nowrap"] if tag == "td" and numeric and not words else [])
+            if tag == "td" and text in ("", "–"):  # nothing to give: a phone's card leaves the line out
+                classes.append("blank")
             attributes = f' class="{" ".join(classes)}"' if classes else ""
-            if tag == "td":  # the column's name, which a card (layout.css, on a phone) shows beside the cell
-                attributes += f' data-label="{_html.escape(typeset(label, html=False))}"'
             if isinstance(text, tuple):
                 main, detail = (typeset(part) for part in text)
                 if label in self.folded and len(text[1].split()) > LONG_DETAIL:  # folded on a phone only
@@ -475,8 +476,9 @@ class Table:
                     content = f'{main}<br><small class="detail">{detail}</small>'
             else:
                 content = _shown(text)
-            if tag == "td":  # one box beside the name on a card, whatever the cell holds
-                content = f'<span class="value">{content}</span>'
+            if tag == "td":  # one box beside the column's name, which a phone's card shows (layout.css)
+                name = f'<span class="label" aria-hidden="true">{_shown(label)}</span>'
+                content = f'{name}<span class="value">{content}</span>'
             return f"<{tag}{attributes}>{content}</{tag}>"
 
         columns = list(zip(self.columns, self.numeric, strict=True))

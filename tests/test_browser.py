@@ -620,9 +620,12 @@ CARDS = """
 () => {
   const table = document.querySelector('.bd-article .numbered-table table.cards');
   const heads = [...table.querySelectorAll('thead th')].map(th => th.textContent.trim());
+  const headsHtml = [...table.querySelectorAll('thead th')].map(th => th.innerHTML);
   const rows = [...table.querySelectorAll('tbody tr')];
   const cell = td => ({
-    label: getComputedStyle(td, '::before').content.replace(/^"|"$/g, ''),
+    label: td.querySelector(':scope > .label').checkVisibility() ? td.querySelector(':scope > .label').textContent : '',
+    labelHtml: td.querySelector(':scope > .label').innerHTML,
+    blank: td.classList.contains('blank'),
     display: getComputedStyle(td).display,
   });
   const reasons = [...table.querySelectorAll('details.detail')].map(d => ({
@@ -630,7 +633,7 @@ CARDS = """
     shown: d.querySelector('small').checkVisibility(),
   }));
   return {
-    heads, headShown: getComputedStyle(table.querySelector('thead')).display !== 'none',
+    heads, headsHtml, headShown: getComputedStyle(table.querySelector('thead')).display !== 'none',
     rows: rows.map(tr => ({display: getComputedStyle(tr).display, cells: [...tr.children].map(cell)})),
     reasons, width: table.getBoundingClientRect().width, viewport: document.documentElement.clientWidth,
   };
@@ -649,10 +652,16 @@ def test_on_a_phone_the_claims_table_is_a_list_of_cards(browser, mode):
     assert len(phone["rows"]) >= 10 and phone["width"] <= phone["viewport"]
     assert not phone["headShown"] and {row["display"] for row in phone["rows"]} == {"block"}
     for row in phone["rows"]:  # the first cell names the card; the others carry their column's name
-        assert [c["label"] for c in row["cells"][1:]] == phone["heads"][1:], row
-        assert row["cells"][0]["label"] in ("none", "normal", ""), row
+        shown = [
+            (c["label"], head) for c, head in zip(row["cells"][1:], phone["heads"][1:], strict=True) if not c["blank"]
+        ]
+        assert shown and all(label == head for label, head in shown), row
+        assert all(c["display"] == "none" for c in row["cells"] if c["blank"]), row  # a "–" left out
+        assert row["cells"][0]["label"] == "", row
+        assert [c["labelHtml"] for c in row["cells"]] == phone["headsHtml"], row  # sub- and superscripts kept
     assert phone["reasons"] and all(not r["open"] and r["summary"] > 0 and not r["shown"] for r in phone["reasons"])
     assert desktop["headShown"] and {row["display"] for row in desktop["rows"]} == {"table-row"}
+    assert {c["label"] for row in desktop["rows"] for c in row["cells"]} == {""}  # the header names the columns
     assert all(r["summary"] == 0 and r["shown"] for r in desktop["reasons"]), desktop["reasons"]
 
 

@@ -145,9 +145,11 @@ def _texts():
         parsed.feed(path.read_text())
         texts[path.relative_to(HTML).as_posix()] = re.sub(r"\s+", " ", "".join(parsed.text))
     if PDF.exists() and shutil.which("pdftotext"):
-        texts["book.pdf"] = subprocess.run(
-            ["pdftotext", "-layout", str(PDF), "-"], capture_output=True, text=True
-        ).stdout
+        pdf = subprocess.run(["pdftotext", "-layout", str(PDF), "-"], capture_output=True, text=True).stdout
+        # "The file as read" (a web page's dropdown) lists the bench file's rows as the file gives
+        # them: data, not a quantity of the book. In the HTML pages a minus sign keeps its number
+        # (−1.2020 is not 1.2020); pdftotext sets it apart in a table's right-aligned column.
+        texts["book.pdf"] = re.sub(r"\nThe file as read\n.*?(?=\n\s*\d+\.\d+ +[A-Z])", "\n", pdf, flags=re.S)
     return texts
 
 

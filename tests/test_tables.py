@@ -12,7 +12,7 @@ from suspension import claims, report
 def cells(html):
     """The text of every body cell of a Table's HTML, row by row."""
     body = html.split("<tbody>")[1]
-    value = r'<td[^>]*><span class="value">(.*?)</span></td>'
+    value = r'<td[^>]*><span class="label"[^>]*>.*?</span><span class="value">(.*?)</span></td>'
     return [re.findall(value, row) for row in body.split("</tr>") if "<td" in row]
 
 
@@ -42,7 +42,9 @@ def test_numbers_are_right_aligned_and_text_left():
 
 def test_every_cell_carries_its_column_name_for_the_cards_of_a_phone():
     html = report.Table(pd.DataFrame({"omega_d (1/s)": [1.0], 'a "b" <c>': ["x"], "z": ["y"]}))._repr_html_()
-    assert re.findall(r'data-label="([^"]*)"', html) == ["ω_d (1/s)", "a &quot;b&quot; &lt;c&gt;", "z"]
+    labels = re.findall(r'<td[^>]*><span class="label" aria-hidden="true">(.*?)</span>', html)
+    assert labels == ["ω<sub>d</sub> (1/s)", 'a "b" &lt;c&gt;', "z"]  # typeset (and escaped) as the header is
+    assert re.findall(r"<th(?: [^>]*)?>(.*?)</th>", html) == labels
     assert 'class="table book-table cards"' in html and "--columns: 3" in html
 
 
@@ -194,3 +196,10 @@ def test_a_number_keeps_its_line_and_words_and_headers_may_wrap():
     assert 'class="number"' in cells[1] and "nowrap" not in cells[1]  # a number, then words
     pair = report.Table(pd.DataFrame({"k (N/m)": [("3065", "fitted slope")]}))._repr_html_()
     assert "nowrap" in re.findall(r"<td ([^>]*)>", pair)[0]  # the number, over words in small type
+
+
+def test_a_blank_cell_is_marked_so_that_a_phone_s_card_leaves_it_out():
+    frame = pd.DataFrame({"quantity": ["k", "n"], "symbol": ["k", ""], "interval": ["1 to 2", "–"]})
+    rows = report.Table(frame)._repr_html_().split("<tbody>")[1].split("</tr>")
+    marks = [["blank" in c for c in re.findall(r"<td([^>]*)>", row)] for row in rows if "<td" in row]
+    assert marks == [[False, False, False], [False, True, True]]

@@ -465,3 +465,28 @@ def test_the_build_reads_the_inputs_without_importing_scipy_or_pandas():
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     assert run.returncode == 0, run.stderr
     assert run.stdout.split("\n")[:2] == ["[]", "True"]  # none of them, until a module is named
+
+
+def test_an_edited_stylesheet_reaches_the_output_when_no_page_is_out_of_date(tmp_path):
+    """book_build._copy_static: Sphinx copies static files only when it writes a page."""
+    import types
+
+    book_build = load_extension("book_build")
+    (tmp_path / "static" / "img").mkdir(parents=True)
+    (tmp_path / "out" / "_static").mkdir(parents=True)
+    (tmp_path / "static" / "layout.css").write_text("new")
+    (tmp_path / "static" / "img" / "a.svg").write_text("<svg/>")
+    (tmp_path / "static" / "page.html_t").write_text("{{ template }}")
+    (tmp_path / "out" / "_static" / "layout.css").write_text("old")
+    app = types.SimpleNamespace(
+        builder=types.SimpleNamespace(format="html"),
+        outdir=str(tmp_path / "out"),
+        confdir=str(tmp_path),
+        config=types.SimpleNamespace(html_static_path=["static"]),
+    )
+    book_build._copy_static(app, RuntimeError("the build failed"))
+    assert (tmp_path / "out" / "_static" / "layout.css").read_text() == "old"  # nothing after a failure
+    book_build._copy_static(app, None)
+    out = tmp_path / "out" / "_static"
+    assert (out / "layout.css").read_text() == "new" and (out / "img" / "a.svg").read_text() == "<svg/>"
+    assert not (out / "page.html_t").exists()  # a template is Sphinx's to render

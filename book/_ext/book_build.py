@@ -366,6 +366,30 @@ def _clean_scripts(app, pagename, templatename, context, doctree):
     context["script_files"] = kept
 
 
+def _copy_static(app, exception):
+    """Copy the book's own static files (``html_static_path``) that the output lacks or holds older.
+
+    Sphinx copies them when it writes pages; a build in which no page is out of date writes none
+    and stops early ("no targets are out of date"), so that an edit of ``book/_static/layout.css``
+    alone would not reach ``_build/html/_static`` until some page changed. Only plain files are
+    copied (a ``_t`` template needs Sphinx); a file that is the same is left as it is.
+    """
+    if exception is not None or app.builder.format != "html":
+        return
+    target = pathlib.Path(app.outdir) / "_static"
+    if not target.is_dir():
+        return
+    for folder in app.config.html_static_path:
+        source = pathlib.Path(app.confdir) / folder
+        for path in sorted(source.rglob("*")) if source.is_dir() else []:
+            if not path.is_file() or path.name.endswith("_t"):
+                continue
+            out = target / path.relative_to(source)
+            if not out.exists() or out.read_bytes() != path.read_bytes():
+                out.parent.mkdir(parents=True, exist_ok=True)
+                shutil.copyfile(path, out)
+
+
 def setup(app):
     app.setup_extension("provenance")  # version, commit, date and licences in every page
     app.setup_extension("citations")  # author and year, in the text and in the list
@@ -378,4 +402,5 @@ def setup(app):
     app.connect("html-page-context", _clean_scripts, priority=900)
     app.connect("build-finished", _remove_logs)  # the folder of the input logs, emptied by then
     app.connect("build-finished", _report_write_error)  # a read-only or full output folder, by its path
+    app.connect("build-finished", _copy_static)  # an edited stylesheet, when no page was out of date
     return {"parallel_read_safe": False, "parallel_write_safe": True}

@@ -361,8 +361,8 @@ def _new_figure(figsize, rows=1, **kwargs):
     return fig, axes
 
 
-def _two_panels():
-    fig, (main, resid) = _new_figure((WIDTH, 4.2), 2, sharex=True, height_ratios=(3, 1))
+def _two_panels(height=4.2):
+    fig, (main, resid) = _new_figure((WIDTH, height), 2, sharex=True, height_ratios=(3, 1))
     return fig, main, resid
 
 
@@ -509,10 +509,11 @@ def damper_figure(damper_test, fits, source="data/damper_test.csv", paper_c=None
     ...     }
     ... )
     >>> fig = damper_figure(test, damping_coefficients(test), source="bench")
-    >>> len(fig.axes), [text.get_text() for text in fig.axes[0].get_legend().get_texts()][::2]
-    (2, ['rebound (bench)', 'compression (bench)'])
+    >>> (legend,) = fig.legends  # above the panels
+    >>> len(fig.axes), fig.axes[0].get_legend(), [text.get_text() for text in legend.get_texts()][::3]
+    (2, None, ['rebound (bench)', 'compression (bench)'])
     """
-    fig, main, resid = _two_panels()
+    fig, main, resid = _two_panels(height=5.6)  # 1.4 in of it for the legend above
     for stroke, fit in fits.items():
         rows = damper_test[damper_test["stroke"] == stroke]
         v, f = rows["velocity_m_per_s"].to_numpy(), rows["force_N"].to_numpy()
@@ -543,7 +544,9 @@ def damper_figure(damper_test, fits, source="data/damper_test.csv", paper_c=None
     main.axhline(0, color=ROLE_COLOURS["reference"], lw=0.8)
     main.axvline(0, color=ROLE_COLOURS["reference"], lw=0.8)
     main.set_ylabel("damper force F (N)")
-    main.legend(loc="upper left")
+    # above the panels, one entry a line: inside, its five entries covered the rebound points near
+    # zero speed, and a user's bench file may fill any corner of the panel
+    fig.legend(*main.get_legend_handles_labels(), loc="outside upper left", ncols=1)
     resid.axhline(0, color=ROLE_COLOURS["fit"], lw=1)
     resid.set_xlabel("piston velocity v (m/s)")
     resid.set_ylabel("residual (N)")
@@ -941,7 +944,8 @@ def ride_figure(ride, title=None, mass="per shock"):
     # the legends above their panels: the ride fills each panel from side to side
     top.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncols=2, borderaxespad=0.2)
     unweighted = f"body acceleration (r.m.s. {quantities.text('a_rms_ride', ride['rms'])})"
-    bottom.plot(t, ride["acc"], color=colour, alpha=0.45, lw=0.7, label=unweighted, **dense)
+    # unweighted in grey, opaque: a pale (translucent) trace was lost in the dark theme's inversion
+    bottom.plot(t, ride["acc"], color=ROLE_COLOURS["paper"], lw=0.6, label=unweighted, **dense)
     weighted = f"$W_k$ weighted (r.m.s. {quantities.text('aw', ride['rms_w'])})"
     bottom.plot(t, ride["acc_w"], color=colour, lw=0.8, label=weighted, **dense)
     bottom.set_ylabel("m/s²")

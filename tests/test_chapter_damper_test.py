@@ -280,7 +280,8 @@ def test_figure_3_names_the_file_literally_and_renders_c_through_the_quantities(
     strokes = _read(COMMITTED)
     r = _results(_write(tmp_path / "a $b$ file.csv", strokes))
     fig = plots.damper_figure(r.data, r.fits, source=r.damper_csv, paper_c=paper.C)
-    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    (legend,) = fig.legends  # above the panels
+    labels = [t.get_text() for t in legend.get_texts()]
     escaped = r"a \$b\$ file.csv"  # the file's name without its folders (the page gives the path), $ escaped
     assert f"rebound ({escaped})" in labels and f"compression ({escaped})" in labels
     assert "rebound: c = 697.8 N s/m\n(95 % CI 692.3 to 703.3 N s/m)" in labels

@@ -543,7 +543,8 @@ def test_a_file_name_in_a_legend_is_drawn_literally(name):
     ]
     for fig in figures:
         fig.to_svg()  # draws every text: mathtext would raise on the lone \frac
-        shown = [t._preprocess_math(t.get_text()) for t in fig.axes[0].get_legend().get_texts()]
+        (legend,) = fig.legends or [fig.axes[0].get_legend()]  # Figure 3's is above its panels
+        shown = [t._preprocess_math(t.get_text()) for t in legend.get_texts()]
         drawn = [(text, math) for text, math in shown if name in text]
         assert drawn and all(math is False for _, math in drawn), shown  # drawn as text, the name as it is
 
@@ -616,10 +617,48 @@ def test_a_long_bench_path_gives_a_short_legend_and_a_laid_out_figure(recwarn):
     path = "/tmp/bk/home/alice/bench-data/2024-05-12 rear shock/a rather long damper test name.csv"
     fig = damper_figure(test, damping_coefficients(test), source=path)
     fig.to_svg()
-    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    (legend,) = fig.legends  # above the panels
+    labels = [t.get_text() for t in legend.get_texts()]
     names = [
         label.split("(", 1)[1].split(")", 1)[0] for label in labels if label.startswith(("rebound (", "compression ("))
     ]
     assert names and all(len(name) == LEGEND_NAME_LENGTH and "…" in name and "/" not in name for name in names)
     assert names[0].startswith("a rather long") and names[0].endswith("name.csv")
     assert not [w for w in recwarn if "constrained_layout" in str(w.message)]
+
+
+def test_the_bench_figures_legends_cover_no_data_point():
+    """Figures 2 and 3: no measured point lies under a legend (Figure 3's once covered the rebound points)."""
+    import pathlib
+
+    import numpy as np
+
+    from suspension import plots
+    from suspension.data import load_damper_test, load_spring_test
+    from suspension.fit import damping_coefficients, spring_rate
+
+    root = pathlib.Path(__file__).resolve().parents[1]
+    spring = load_spring_test(root / "data" / "spring_test.csv")
+    damper = load_damper_test(root / "data" / "damper_test.csv")
+    figures = {
+        "Figure 2": plots.spring_figure(spring, spring_rate(spring), paper_k=3065.0),
+        "Figure 3": plots.damper_figure(damper, damping_coefficients(damper), paper_c=700.0),
+    }
+    for name, fig in figures.items():
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        renderer = FigureCanvasAgg(fig).get_renderer()
+        fig.draw(renderer)
+        boxes = [
+            legend.get_window_extent(renderer)
+            for legend in [*fig.legends, *(a.get_legend() for a in fig.axes)]
+            if legend
+        ]
+        assert boxes, name
+        for ax in fig.axes:
+            for line in ax.get_lines():
+                if line.get_linestyle() not in ("None", "none", ""):
+                    continue  # a line, not measured points
+                points = ax.transData.transform(np.column_stack(line.get_data()))
+                covered = [tuple(p) for p in points for box in boxes if box.contains(*p)]
+                assert covered == [], f"{name}: points of {line.get_label()!r} under a legend: {covered[:3]}"

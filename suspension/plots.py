@@ -96,6 +96,7 @@ ROLE_COLOURS = {
     "threshold": "#6E6E6E",  # a derived frequency or level, dotted
     "reference": "#B0B0B0",  # zero lines, T = 1 and other axes furniture
     "model": "#3C3C3C",  # a curve over all masses, such as the static sag m g / k
+    "unweighted": "#7A7A7A",  # a signal beneath its weighted version (Figure 10's acceleration)
 }
 
 #: One colour per shaded band (drawn with alpha 0.45 on the white background).
@@ -510,7 +511,7 @@ def damper_figure(damper_test, fits, source="data/damper_test.csv", paper_c=None
     ... )
     >>> fig = damper_figure(test, damping_coefficients(test), source="bench")
     >>> (legend,) = fig.legends  # above the panels
-    >>> len(fig.axes), fig.axes[0].get_legend(), [text.get_text() for text in legend.get_texts()][::3]
+    >>> len(fig.axes), fig.axes[0].get_legend(), [text.get_text() for text in legend.get_texts()][::2]
     (2, None, ['rebound (bench)', 'compression (bench)'])
     """
     fig, main, resid = _two_panels(height=5.6)  # 1.4 in of it for the legend above
@@ -945,7 +946,7 @@ def ride_figure(ride, title=None, mass="per shock"):
     top.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncols=2, borderaxespad=0.2)
     unweighted = f"body acceleration (r.m.s. {quantities.text('a_rms_ride', ride['rms'])})"
     # unweighted in grey, opaque: a pale (translucent) trace was lost in the dark theme's inversion
-    bottom.plot(t, ride["acc"], color=ROLE_COLOURS["paper"], lw=0.6, label=unweighted, **dense)
+    bottom.plot(t, ride["acc"], color=ROLE_COLOURS["unweighted"], lw=0.6, label=unweighted, **dense)
     weighted = f"$W_k$ weighted (r.m.s. {quantities.text('aw', ride['rms_w'])})"
     bottom.plot(t, ride["acc_w"], color=colour, lw=0.8, label=weighted, **dense)
     bottom.set_ylabel("m/s²")

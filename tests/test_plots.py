@@ -257,7 +257,8 @@ def _book_figures():
 
     ride = comfort.simulate_ride(M_SHOCK, C, K, "A", duration=3.0)
     fig = plots.ride_figure(ride)
-    figures.append(("ride", fig, {"per shock": [fig.axes[0].get_lines()[1], *fig.axes[1].get_lines()]}))
+    # the body's displacement and its weighted acceleration (the unweighted one beneath is grey)
+    figures.append(("ride", fig, {"per shock": [fig.axes[0].get_lines()[1], fig.axes[1].get_lines()[1]]}))
 
     f = np.geomspace(0.1, 100.0, 200)
     one = forced.acceleration_gain(f, M_SHOCK, C, K)

@@ -14,8 +14,10 @@ with an optional Coulomb (seal) friction of magnitude :math:`F_r` or :math:`F_c`
 motion on each stroke. The equation is linear between the instants where the velocity changes
 sign: each half cycle is a linear oscillator about the offset equilibrium :math:`-F_r/k` (rebound)
 or :math:`+F_c/k` (compression). It is integrated with scipy's ``solve_ivp``, stopping at each zero
-of the velocity (an event). There the mass restarts on the other stroke if the spring force
-:math:`|kx|` exceeds the friction of that stroke, and otherwise sticks, at rest, for good.
+of the velocity (an event): by DOP853, or by the implicit Radau on a stroke so overdamped
+(:data:`STIFF_ZETA`) that an explicit method would crawl. There the mass restarts on the other
+stroke if the spring force :math:`|kx|` exceeds the friction of that stroke, and otherwise sticks,
+at rest, for good.
 
 :func:`half_cycles` gives the same motion in closed form, half cycle by half cycle, without an
 integrator: the times of the zeros of the velocity, the positions there, and where the mass sticks.
@@ -29,7 +31,13 @@ from scipy.integrate import solve_ivp
 
 from ._validate import check_increasing, check_nonnegative, check_positive, scalar
 
-__all__ = ["BilinearResponse", "HalfCycles", "bilinear_response", "count_reversals", "half_cycles"]
+#: The damping ratio of a stroke beyond which it is integrated by Radau, not DOP853: an explicit method's steps are
+#: bounded by the fast time m/c, and an overdamped stroke creeps over the slow time c/k, about 4 zeta^2 fast times
+#: (zeta = 223, a 50 kg mass on 1 kN/m and 100 kN s/m, took DOP853 over a minute; Radau takes 0.5 s, to 1e-13 m). Radau
+#: is given the exact Jacobian of the linear equation.
+STIFF_ZETA = 10.0
+
+__all__ = ["STIFF_ZETA", "BilinearResponse", "HalfCycles", "bilinear_response", "count_reversals", "half_cycles"]
 
 
 class BilinearResponse(tuple):  # numpydoc ignore=EX01
@@ -130,8 +138,8 @@ def bilinear_response(t, m, c_rebound, c_compression, k, x0=0.1, v0=0.0, rtol=1e
     x0, v0 : float, optional
         Initial displacement (m, upward) and velocity (m/s).
     rtol, atol : float, optional
-        Tolerances of the integrator (DOP853), positive; ``atol`` is scaled by the initial
-        amplitude.
+        Tolerances of the integrator (DOP853, or Radau on a stroke whose damping ratio exceeds
+        :data:`STIFF_ZETA`), positive; ``atol`` is scaled by the initial amplitude.
     friction : pair of float, optional
         ``(F_rebound, F_compression)``, the magnitudes (N, non-negative) of a Coulomb friction
         opposing the motion on each stroke; none by default. At rest the mass sticks when
@@ -191,11 +199,13 @@ def bilinear_response(t, m, c_rebound, c_compression, k, x0=0.1, v0=0.0, rtol=1e
                 stuck_time, stuck_at = hold(float(state[0]), float(start))
                 break
         c, friction_force = (cr, fr) if direction > 0 else (cc, -fc)
+        # the exact Jacobian: Radau's finite differences of it failed to converge against a large friction force
+        stiff = {"method": "Radau", "jac": [[0.0, 1.0], [-k / m, -c / m]]}
         sol = solve_ivp(
             _rhs(m, c, k, friction_force),
             (start, max(end, start)),
             state,
-            method="DOP853",
+            **(stiff if c > 2 * STIFF_ZETA * math.sqrt(m * k) else {"method": "DOP853"}),
             events=_velocity_zero(-direction),
             dense_output=True,
             rtol=rtol,

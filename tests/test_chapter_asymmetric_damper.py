@@ -412,3 +412,51 @@ def test_every_pasted_field_is_a_key_quantity_or_a_short_phrase(tmp_path, damper
             "635.2 kg (Figure 5)",
             "43.5 kg (per shock)",
         ]
+
+
+def _write_spring(path, k):
+    """A spring file of F = k x at 0 ... 0.1 m, exactly."""
+    path.write_text("force_N,displacement_m\n" + "".join(f"{k * x / 100:.6f},{x / 100:.4f}\n" for x in range(11)))
+    return path
+
+
+def _half_period(m, c, k):
+    zeta = c / (2 * math.sqrt(m * k))
+    return math.pi / (math.sqrt(k / m) * math.sqrt(1 - zeta**2))
+
+
+@pytest.mark.timeout(120)
+def test_a_lightly_damped_mass_bounds_the_span_to_its_most_half_cycles(tmp_path):
+    """k = 1 MN/m and c = 10 N s/m (the plausible ranges' corner): the mass per shock, zeta = 7.6e-4, would reverse
+    about 2000 times before the 1000 kg mass decays, at some 4 ms each; the span stops at MOST_HALF_CYCLES of its
+    half periods (10.4 s, not 54 s). Fails (by the timeout, or the span) if _span loses that bound."""
+    spring = _write_spring(tmp_path / "stiff.csv", 1e6)
+    damper_csv = _write_damper(tmp_path / "light.csv", [("rebound", 10.0, 0.0), ("compression", 10.0, 0.0)])
+    r = _results(damper_csv, spring_csv=spring, masses="1000")
+    shock = r.mass_per_shock
+    assert r.response_span == pytest.approx(chapter.MOST_HALF_CYCLES * _half_period(shock, 10.0, 1e6), rel=1e-9)
+    assert r.reversals_span_linear["shock"] <= chapter.MOST_HALF_CYCLES
+    assert r.reversals_span_linear["fig4"] < chapter.MOST_HALF_CYCLES  # the slower mass binds nothing
+    assert len(r.t) == int(chapter.RATE * r.response_span) + 1
+
+
+@pytest.mark.timeout(120)
+def test_a_long_span_is_drawn_on_at_most_most_points(tmp_path):
+    """Overdamped far beyond critical (k = 1 kN/m, c = 100 kN s/m): Figure 5's mass, c^2 / (4 k 0.25^2) = 4e7 kg,
+    decays over an hour, and 200 points a second would be 780,000 of them for each response. Fails if the grid
+    loses its MOST_POINTS bound (or, by the timeout, if the 50 kg mass's stiff creep is integrated by DOP853)."""
+    spring = _write_spring(tmp_path / "soft.csv", 1e3)
+    damper_csv = _write_damper(tmp_path / "hard.csv", [("rebound", 1e5, 0.0), ("compression", 1e5, 0.0)])
+    r = _results(damper_csv, spring_csv=spring)
+    m_fig5 = 1e5**2 / (4 * 1e3 * 0.25**2)
+    assert r.m_fig5 == pytest.approx(m_fig5, rel=1e-9)
+    assert r.response_span == math.ceil(1.25 * math.log(50) / (1e5 / (2 * m_fig5)))  # 3913 s
+    assert len(r.t) == chapter.MOST_POINTS and r.t[-1] == r.response_span
+
+
+def test_the_committed_spans_bound_nothing():
+    """With the committed files no mass rings past MOST_HALF_CYCLES (zeta >= 0.25): the span is the decay's, 9 s."""
+    r = _results()
+    assert r.response_span == 9.0 and len(r.t) == 9 * chapter.RATE + 1
+    for key in KEYS:
+        assert r.reversals_span_linear[key] < chapter.MOST_HALF_CYCLES

@@ -1,5 +1,7 @@
 """The bilinear damper with Coulomb friction, against closed-form half cycles."""
 
+import math
+
 import numpy as np
 import pytest
 
@@ -223,3 +225,44 @@ def test_a_creep_onto_the_friction_band_ends_instead_of_restarting_forever():
     assert closed.outcome == "creeps" and closed.x_end[-1] == pytest.approx(-f_r / k, rel=1e-9)
     assert result.stuck_at == pytest.approx(-f_r / k, rel=1e-6) and result.stuck_time < 9.0
     assert np.all(result.x[t >= result.stuck_time] == result.stuck_at) and np.all(result.v[t >= result.stuck_time] == 0)
+
+
+def _creep(t, m, c, k, x0, equilibrium):
+    """The overdamped creep from rest at x0 towards ``equilibrium``, in closed form (the two real roots)."""
+    sigma, mu = c / (2 * m), math.sqrt((c / (2 * m)) ** 2 - k / m)
+    slow, fast = -sigma + mu, -sigma - mu
+    y0 = x0 - equilibrium
+    return equilibrium + y0 * (fast * np.exp(slow * t) - slow * np.exp(fast * t)) / (fast - slow)
+
+
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize("friction", [(0.0, 0.0), (2.2e6, 4.3e6)])
+def test_a_stroke_overdamped_far_beyond_critical_is_integrated_in_seconds(friction):
+    """zeta = 222 (50 kg on 1e9 N/m and 1e8 N s/m, a corner of the fits' limits): DOP853 took minutes for the stiff
+    creep, and Radau with finite differences of the Jacobian did not converge against a friction of 4.3 MN. Fails
+    (by the timeout) if STIFF_ZETA's switch to Radau, or its exact Jacobian, is lost; and if the creep is wrong."""
+    m, k, c = 50.0, 9.9e8, 9.9e7
+    assert c / (2 * math.sqrt(m * k)) > damper.STIFF_ZETA
+    t = np.linspace(0.0, 4.0, 801)
+    result = damper.bilinear_response(t, m, c, c, k, 0.1, 0.0, friction=friction)
+    equilibrium = friction[1] / k  # compression (the spring pushes down from x0 > 0): about +F_c/k
+    np.testing.assert_allclose(result.x, _creep(t, m, c, k, 0.1, equilibrium), rtol=0, atol=1e-9 * 0.1)
+    assert damper.half_cycles(m, c, c, k, 0.1, 0.0, friction=friction).outcome == "creeps"
+
+
+def test_a_stroke_just_below_the_stiff_ratio_is_integrated_by_dop853_as_before(monkeypatch):
+    """The default book never reaches STIFF_ZETA (its strokes have zeta <= 1.2): their integration is unchanged."""
+    methods = []
+    real = damper.solve_ivp
+
+    def spy(*args, **kwargs):
+        methods.append(kwargs["method"])
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(damper, "solve_ivp", spy)
+    m, k = 50.0, K
+    c = 2 * damper.STIFF_ZETA * math.sqrt(m * k)
+    damper.bilinear_response(np.linspace(0.0, 1.0, 11), m, c, c, k)
+    damper.bilinear_response(np.linspace(0.0, 1.0, 11), m, C, C_COMP, k)
+    damper.bilinear_response(np.linspace(0.0, 1.0, 11), m, c * (1 + 1e-12), c * (1 + 1e-12), k)
+    assert set(methods[:-1]) == {"DOP853"} and methods[-1] == "Radau"

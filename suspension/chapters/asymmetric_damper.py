@@ -51,6 +51,14 @@ MASSES = (
 )
 #: Points per second of the time grid of the figure and of the largest differences.
 RATE = 200
+#: The most points of that grid: over a longer span (hours, with bench data far from the paper's) it is sparser.
+MOST_POINTS = 20_001
+#: The most half cycles a mass makes in the span: a lightly damped one (zeta = 1.6e-4, a 1000 kg mass on 1 MN/m and
+#: 10 N s/m, reverses some 10^4 times before it decays to 2 %) shortens the span, since the integrator takes about
+#: 4 ms a half cycle.
+MOST_HALF_CYCLES = 500
+# A swing decays to rounding (1e-15 of x0) after ln(1e15) / decrement half cycles, where the integrator stops.
+_ROUNDING = math.log(1e15)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -523,10 +531,23 @@ def stick_entries(closed):
     return "without end", "never", "never"
 
 
-def _span(masses, c, k):
-    """Long enough for the slowest one-coefficient response to decay to 2 %, with a margin (s)."""
+def _span(masses, c, k, c_lighter=None):
+    """Long enough for the slowest one-coefficient response to decay to 2 %, with a margin (s).
+
+    A mass that would still swing after :data:`MOST_HALF_CYCLES` half cycles, on the stroke of the lighter
+    coefficient ``c_lighter`` (default ``c``), bounds the span to that many of its half periods.
+    """
     slowest = min(-float(model.characteristic_roots(m, c, k)[1].real) for m in masses)
-    return float(np.ceil(1.25 * np.log(50) / slowest))
+    span = float(np.ceil(1.25 * np.log(50) / slowest))
+    c_lighter = c if c_lighter is None else c_lighter
+    for m in masses:
+        zeta = float(model.damping_ratio(m, c_lighter, k))
+        if zeta < 1:
+            root = math.sqrt((1 - zeta) * (1 + zeta))
+            if zeta == 0 or _ROUNDING * root / (math.pi * zeta) > MOST_HALF_CYCLES:  # it rings for longer
+                half_period = math.pi / (math.sqrt(k / m) * root)
+                span = min(span, MOST_HALF_CYCLES * half_period)
+    return span
 
 
 def results(inp):  # numpydoc ignore=EX01
@@ -564,8 +585,8 @@ def results(inp):  # numpydoc ignore=EX01
         "fig5": (quantities.text("m_fig5", m_fig5), "Figure 5"),
         "shock": (quantities.text("mass_per_shock", m_shock), "per shock"),
     }
-    span = _span(masses.values(), c_r, k)
-    t = np.linspace(0.0, span, int(RATE * span) + 1)
+    span = _span(masses.values(), c_r, k, c_r if c_c is None else min(c_r, c_c))
+    t = np.linspace(0.0, span, min(int(RATE * span), MOST_POINTS - 1) + 1)
     cases, out = [], {name: {} for name in ("ol", "ob", "of", "diff", "rev", "when", "where", "span_l", "span_b")}
     for key, _, colour in MASSES:
         m = masses[key]

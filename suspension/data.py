@@ -97,6 +97,8 @@ __all__ = [
     "UNITS",
     "SPRING_RATE_RANGE",
     "DAMPING_RANGE",
+    "SPRING_RATE_LIMITS",
+    "DAMPING_LIMITS",
     "MAX_DEFLECTION",
     "MAX_PISTON_SPEED",
     "DataError",
@@ -136,6 +138,14 @@ MAX_PISTON_SPEED = 10.0
 #: Damping coefficients of vehicle dampers (N s/m), from a light scooter damper to a heavy-truck damper: outside it
 #: the numbers most likely carry a unit mistake (forces in kN, or speeds in mm/s, under an SI header, for instance).
 DAMPING_RANGE = (10.0, 1e5)
+# Beyond a factor of 1000 outside those ranges a fit is refused (suspension.fit raises a DataError): no unit slip the
+# loaders know (the largest factor of UNITS is 1000: mm for m, kN for N) takes a vehicle's spring or damper that far,
+# no motorcycle rides on such a spring or damper, and the chapters' time spans and samples, set by the slowest decay,
+# grow without bound. Between a range and its limits a value is possible but unusual, and plausibility() warns.
+#: The spring rates a fit may give (N/m).
+SPRING_RATE_LIMITS = (SPRING_RATE_RANGE[0] / 1e3, SPRING_RATE_RANGE[1] * 1e3)
+#: The damping coefficients a fit may give, on either stroke (N s/m).
+DAMPING_LIMITS = (DAMPING_RANGE[0] / 1e3, DAMPING_RANGE[1] * 1e3)
 
 _NUMBER = re.compile(r"[+-]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][+-]?[0-9]+)?")  # ASCII digits only
 _DECIMAL_COMMA = re.compile(r"[+-]?\d+,\d+")

@@ -30,7 +30,13 @@ the loaders of :mod:`suspension.data`), the parameter otherwise:
   slope that its own confidence interval does not tell from 0 (R^2 at most
   t^2 / (t^2 + n - 2), t the interval's Student quantile), so that the data do
   not determine the spring rate or damping coefficient whose interval the book
-  would print.
+  would print;
+* in the same two, a spring rate outside :data:`suspension.data.SPRING_RATE_LIMITS`
+  (1 to 1e9 N/m) or a damping coefficient outside
+  :data:`suspension.data.DAMPING_LIMITS` (0.01 to 1e8 N s/m): a factor of 1000
+  beyond any vehicle's spring or damper, further than a unit slip takes one
+  (forces scaled by 1e9, a stiffness of 3e12 N/m). Between those limits and the
+  plausible ranges, :func:`suspension.data.plausibility` warns.
 """
 
 import math
@@ -39,7 +45,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import special  # Student's t: special, not scipy.stats, whose import takes 0.9 s of each kernel
 
-from .data import STROKES, DataError
+from .data import DAMPING_LIMITS, DAMPING_RANGE, SPRING_RATE_LIMITS, SPRING_RATE_RANGE, STROKES, DataError
 
 # A line with a standard error: two parameters and at least one residual degree of freedom.
 _MIN_POINTS = 3
@@ -306,6 +312,20 @@ def _determined(line, frame, what, unit, x_name):
         )
 
 
+def _within(line, frame, what, unit, limits, plausible, columns):
+    """Raise if the slope lies outside ``limits``: ``what`` is no rate of a vehicle's spring or damper (see data)."""
+    low, high = limits
+    if not low <= line.slope <= high:
+        where = frame.attrs.get("path", "the data") if hasattr(frame, "attrs") else "the data"
+        conversions = frame.attrs.get("conversions", ()) if hasattr(frame, "attrs") else ()
+        named = [next((o for o, si, _ in conversions if si == column), column) for column in columns]
+        raise DataError(
+            f"{where}: {what} is {line.slope:.3g} {unit}, outside the range allowed, {low:g} to {high:g} {unit}: "
+            f"1000 times beyond any vehicle's ({plausible[0]:g} to {plausible[1]:g} {unit}); check the units of "
+            f"{named[0]!r} and {named[1]!r}"
+        )
+
+
 def spring_rate(spring_test, level=0.95):
     """The spring rate k: slope of force against displacement (paper, Figure 2).
 
@@ -324,9 +344,10 @@ def spring_rate(spring_test, level=0.95):
     Raises
     ------
     suspension.data.DataError
-        If the fit is near-singular or overflows (see :func:`line_fit`), or
-        the slope's confidence interval holds 0 (an R^2 near 0: the forces
-        do not determine a spring rate); the message names the file.
+        If the fit is near-singular or overflows (see :func:`line_fit`), the
+        slope's confidence interval holds 0 (an R^2 near 0: the forces do not
+        determine a spring rate), or the rate is outside
+        :data:`suspension.data.SPRING_RATE_LIMITS`; the message names the file.
 
     Examples
     --------
@@ -338,6 +359,8 @@ def spring_rate(spring_test, level=0.95):
     """
     line = line_fit(spring_test["displacement_m"], spring_test["force_N"], level)
     _determined(line, spring_test, "the spring rate k", "N/m", "displacements")
+    columns = ("force_N", "displacement_m")
+    _within(line, spring_test, "the spring rate k", "N/m", SPRING_RATE_LIMITS, SPRING_RATE_RANGE, columns)
     return line
 
 
@@ -363,7 +386,8 @@ def damping_coefficients(damper_test, level=0.95):
     ------
     suspension.data.DataError
         If a stroke's fit is near-singular or overflows (see :func:`line_fit`),
-        or its slope's confidence interval holds 0 (an R^2 near 0); the
+        its slope's confidence interval holds 0 (an R^2 near 0), or its
+        coefficient is outside :data:`suspension.data.DAMPING_LIMITS`; the
         message names the file and the stroke.
 
     Examples
@@ -381,7 +405,10 @@ def damping_coefficients(damper_test, level=0.95):
             on = f" on the {stroke} stroke"
             v, f = rows["velocity_m_per_s"], rows["force_N"]
             line = _line_fit(v, f, level, _Source.of(v, f, on))
-            _determined(line, damper_test, f"the {stroke} damping coefficient", "N s/m", f"velocities{on}")
+            what = f"the {stroke} damping coefficient"
+            _determined(line, damper_test, what, "N s/m", f"velocities{on}")
+            columns = ("force_N", "velocity_m_per_s")
+            _within(line, damper_test, what, "N s/m", DAMPING_LIMITS, DAMPING_RANGE, columns)
             out[stroke] = line
     return out
 

@@ -69,9 +69,11 @@ def test_tiny_displacements_give_no_zero_division(x):
 
 
 def test_forces_of_1e300_have_a_finite_standard_error(tmp_path):
-    """The issue's infinite standard error: forces of 1e300 overflowed the sums of squares."""
+    """The issue's infinite standard error: forces of 1e300 overflowed the sums of squares. (spring_rate refuses
+    such a spring, 3e303 N/m, as no vehicle's, below; the line itself is finite.)"""
     path = _spring(tmp_path, X, F * 1e300)
-    line = fit.spring_rate(load_spring_test(path))
+    spring = load_spring_test(path)
+    line = fit.line_fit(spring["displacement_m"], spring["force_N"])
     ordinary = fit.line_fit(X, F)
     assert np.isfinite(line.slope_se) and line.slope_se > 0
     assert line.slope == pytest.approx(ordinary.slope * 1e300, rel=1e-14)
@@ -192,11 +194,12 @@ def test_forces_that_do_not_follow_the_displacements_are_refused(tmp_path):
 
 
 def test_a_small_slope_is_refused_only_if_its_interval_holds_0(tmp_path):
-    """k = 1 N/m within 0.01: the interval holds 1, not 0, and k is determined (however implausible); flat forces
-    scattered by 0.01 N give a standard error below 1 N/m, and an interval that holds 0."""
+    """k = 10 N/m within 0.01: the interval holds 10, not 0, and k is determined (however implausible: a rate
+    below 1 N/m is refused as no vehicle's, below); flat forces scattered by 0.01 N give
+    a standard error below 1 N/m, and an interval that holds 0."""
     x = np.arange(6.0)
-    small = fit.spring_rate(load_spring_test(_spring(tmp_path, x, 100 + x + [0.01, -0.01, 0.0, 0.01, -0.01, 0.0])))
-    assert small.slope_ci[0] < 1 < small.slope_ci[1] and small.slope_ci[0] > 0
+    small = fit.spring_rate(load_spring_test(_spring(tmp_path, x, 100 + 10 * x + [0.01, -0.01, 0.0, 0.01, -0.01, 0])))
+    assert small.slope_ci[0] < 10 < small.slope_ci[1] and small.slope_ci[0] > 0
     path = _spring(tmp_path, X, [100.0, 100.01, 99.99, 100.0, 100.01, 99.99])
     spring = load_spring_test(path)
     line = fit.line_fit(spring["displacement_m"], spring["force_N"])
@@ -282,3 +285,95 @@ def test_the_committed_compression_stroke_is_plausible():
 
     damper = load_damper_test(ROOT / "data" / "damper_test.csv")
     assert plausibility(damper=damper) == []
+
+
+# --- a spring or damper that no vehicle has (issue 25: forces scaled by 1e9 or 1e-6 hung later chapters) ------
+
+
+def _scaled_spring(tmp_path, k, header="force_N,displacement_m", factor=1.0):
+    """A spring file of F = k x (in N), 0 to 0.1 m, with a scatter of 0.1 % of the largest force; forces written
+    divided by ``factor`` (1000 under a force_kN header)."""
+    x = np.linspace(0.0, 0.1, 11)
+    force = k * x * (1 + 1e-3 * np.array([0, 1, -1, 1, -1, 1, -1, 1, -1, 1, -1]))
+    rows = "".join(f"{float(f / factor)!r},{float(d)!r}\n" for f, d in zip(force, x, strict=True))
+    return _write(tmp_path, f"{header}\n" + rows, name=f"spring {k:g}.csv")
+
+
+def _scaled_damper(tmp_path, c_rebound, c_compression=None):
+    c_compression = c_rebound if c_compression is None else c_compression
+    v = np.linspace(0.1, 1.0, 10)
+    scatter = 1 + 1e-3 * np.tile([1, -1], 5)
+    rows = [f"rebound,{float(s)!r},{float(c_rebound * s * e)!r}" for s, e in zip(v, scatter, strict=True)]
+    rows += [f"compression,{float(-s)!r},{float(-c_compression * s * e)!r}" for s, e in zip(v, scatter, strict=True)]
+    return _write(tmp_path, "stroke,velocity_m_per_s,force_N\n" + "\n".join(rows) + "\n", name="damper.csv")
+
+
+def test_the_fits_limits_are_a_factor_of_1000_beyond_the_plausible_ranges():
+    from suspension import data
+
+    assert data.SPRING_RATE_LIMITS == (1.0, 1e9) and data.DAMPING_LIMITS == (0.01, 1e8)
+    assert data.SPRING_RATE_LIMITS == (data.SPRING_RATE_RANGE[0] / 1e3, data.SPRING_RATE_RANGE[1] * 1e3)
+    assert data.DAMPING_LIMITS == (data.DAMPING_RANGE[0] / 1e3, data.DAMPING_RANGE[1] * 1e3)
+    assert max(max(units.values()) for units in data.UNITS.values()) == 1e3  # the largest unit slip, kN for N
+
+
+@pytest.mark.parametrize(
+    ("k", "shown"),
+    [(3065.0 * 1e9, "3.06e+12"), (3e12, "3e+12"), (3065.0 * 1e-6, "0.00306"), (0.99, "0.99"), (1.01e9, "1.01e+09")],
+)
+def test_a_spring_rate_beyond_the_limits_is_a_data_error_naming_the_file_the_value_and_the_range(tmp_path, k, shown):
+    """The committed spring's forces scaled by 1e9 or 1e-6, the issue's 3e12 N/m, and 1 % beyond each limit. Fails if
+    spring_rate loses its check (the value is accepted), or the limits are loosened."""
+    path = _scaled_spring(tmp_path, k)
+    with pytest.raises(DataError) as err:
+        fit.spring_rate(load_spring_test(path))
+    assert str(err.value).startswith(
+        f"{path}: the spring rate k is {shown} N/m, outside the range allowed, 1 to 1e+09 N/m: 1000 times beyond any "
+        "vehicle's (1000 to 1e+06 N/m); check the units of 'force_N' and 'displacement_m'"
+    )
+
+
+@pytest.mark.parametrize("k", [1.01, 500.0, 2e6, 0.99e9])
+def test_a_spring_rate_within_the_limits_but_no_vehicles_is_fitted_and_warned_of(tmp_path, k):
+    """Between the plausible range and the limits a spring exists, and a unit slip is the likely cause: a warning,
+    not an error. Fails if the limits are drawn at the plausible range."""
+    spring = load_spring_test(_scaled_spring(tmp_path, k))
+    line = fit.spring_rate(spring)
+    assert line.slope == pytest.approx(k, rel=1e-2)
+    (warning, *_) = plausibility(spring=spring, k=line.slope)
+    assert "softer than any vehicle suspension spring" in warning or "stiffer than any" in warning
+
+
+def test_the_message_names_the_columns_as_the_file_writes_them(tmp_path):
+    """Kilonewtons under force_kN, converted: the message names force_kN, the column a reader fixes."""
+    path = _scaled_spring(tmp_path, 3e12, header="force_kN,displacement_m", factor=1e3)
+    with pytest.raises(DataError, match=r"check the units of 'force_kN' and 'displacement_m'$"):
+        fit.spring_rate(load_spring_test(path))
+
+
+@pytest.mark.parametrize(
+    ("c_rebound", "c_compression", "message"),
+    [
+        (700.0 * 1e9, 336.0, "the rebound damping coefficient is 7e+11 N s/m"),
+        (700.0 * 1e-6, 336.0, "the rebound damping coefficient is 0.0007 N s/m"),
+        (700.0, 0.0099, "the compression damping coefficient is 0.0099 N s/m"),
+        (700.0, 1.01e8, "the compression damping coefficient is 1.01e+08 N s/m"),
+    ],
+)
+def test_a_damping_coefficient_beyond_the_limits_is_a_data_error_naming_the_stroke(
+    tmp_path, c_rebound, c_compression, message
+):
+    """Either stroke, either limit. Fails if damping_coefficients loses its check or checks the rebound alone."""
+    path = _scaled_damper(tmp_path, c_rebound, c_compression)
+    with pytest.raises(DataError) as err:
+        fit.damping_coefficients(load_damper_test(path))
+    assert str(err.value).startswith(
+        f"{path}: {message}, outside the range allowed, 0.01 to 1e+08 N s/m: 1000 times beyond any vehicle's "
+        "(10 to 100000 N s/m); check the units of 'force_N' and 'velocity_m_per_s'"
+    )
+
+
+@pytest.mark.parametrize("c", [0.0101, 5.0, 2e5, 0.99e8])
+def test_a_damping_coefficient_within_the_limits_is_fitted(tmp_path, c):
+    fits = fit.damping_coefficients(load_damper_test(_scaled_damper(tmp_path, c)))
+    assert [fits[stroke].slope for stroke in ("rebound", "compression")] == pytest.approx([c, c], rel=1e-2)

@@ -25,7 +25,10 @@ environment variable that overrides it:
 A relative path is taken from the project folder (the folder of the ``Makefile``, where
 ``make`` runs), in the book build and in every kernel alike, whatever the working directory.
 An empty variable, a missing file or a bad value raises :class:`InputError` naming the
-variable and the value.
+variable and the value. Each numeric setting has a :class:`Range` (:data:`RANGES`, the
+README's table of the settings): a value outside it, the physics of no motorcycle, is refused
+with the range and why, and so is a scenario that leaves a rear shock a sprung mass outside
+:data:`MASS`.
 
 When the environment variable ``SUSPENSION_INPUT_LOG`` names a file, every input a kernel
 uses is appended to it, one JSON record a line: each setting read (``{"setting": name,
@@ -41,6 +44,7 @@ import json
 import math
 import os
 import pathlib
+import re
 
 from . import paper, scenario
 
@@ -50,6 +54,10 @@ __all__ = [
     "SETTINGS",
     "InputError",
     "Inputs",
+    "MASS",
+    "MOST_MASSES",
+    "RANGES",
+    "Range",
     "Setting",
     "Source",
     "bench_files",
@@ -96,31 +104,107 @@ def _path(text, variable):
     return path
 
 
-def _number(text, variable, low=None, high=None, low_open=True, integer=False):
+#: The most characters of a value that a message quotes: a longer one is cut, and its length given.
+SHOWN = 60
+
+
+def _shown(text):
+    """``text`` quoted for a message, cut to :data:`SHOWN` characters (a setting may be megabytes long)."""
+    text = str(text)
+    if len(text) <= SHOWN:
+        return repr(text)
+    return f"{text[:SHOWN]!r}... ({len(text)} characters)"
+
+
+def _g(value):
+    """A bound as a message and the README write it: ``400``, ``0.05``, ``1e-6``, ``1e4``."""
+    return re.sub(r"e([+-])0*(\d)", lambda m: "e" + m[1].replace("+", "") + m[2], f"{value:.4g}")
+
+
+@dataclasses.dataclass(frozen=True)
+class Range:
+    """The values a numeric setting may take, both ends included, and why: the physics of a motorcycle.
+
+    Outside these ranges a value describes no motorcycle, and some chapters would stop with a
+    traceback, or compute for hours, on it (a riding speed of 1e-300 km/h, a subnormal x0). Each
+    range is generous: the paper's and the scenario's values lie well inside
+    (``tests/test_inputs.py`` checks it; ``tests/test_range_ends.py``, that the chapters finish at the
+    range ends).
+
+    Attributes
+    ----------
+    low, high : float
+        The smallest and the largest value allowed.
+    unit : str
+        The unit of the value, such as ``"km/h"``; empty for a ratio or a count.
+    why : str
+        Why these bounds, in a few words: the message of a value outside says it.
+    integer : bool
+        True for a whole number (the bounds are written in full).
+    magnitude : bool
+        True when the bounds hold for the value's magnitude, of either sign (``SUSPENSION_X0``).
+
+    Examples
+    --------
+    >>> print(Range(1, 400, "km/h", "a speed"), Range(1e-6, 1, "m", "a displacement", magnitude=True))
+    [1, 400] km/h [-1, -1e-6] or [1e-6, 1] m
+    """
+
+    low: float
+    high: float
+    unit: str
+    why: str
+    integer: bool = False
+    magnitude: bool = False
+
+    def __str__(self):
+        low, high = (str(int(v)) for v in (self.low, self.high)) if self.integer else (_g(self.low), _g(self.high))
+        span = f"[-{high}, -{low}] or [{low}, {high}]" if self.magnitude else f"[{low}, {high}]"
+        return f"{span} {self.unit}" if self.unit else span
+
+    def check(self, value, variable, text):  # numpydoc ignore=EX01
+        """Return ``value`` if it lies in the range, else raise :class:`InputError` naming the variable.
+
+        Parameters
+        ----------
+        value : float or int
+            The parsed value.
+        variable : str
+            The setting's name in the message, such as ``"SUSPENSION_SPEED_KMH"``.
+        text : str
+            The value as given, quoted by the message.
+
+        Returns
+        -------
+        float or int
+            ``value``.
+
+        Raises
+        ------
+        InputError
+            If ``value`` (its magnitude, for a ``magnitude`` range) is outside ``[low, high]``.
+        """
+        size = abs(value) if self.magnitude else value
+        if not self.low <= size <= self.high:
+            raise InputError(f"{variable}={_shown(text)}: must be in {self}: {self.why}")
+        return value
+
+
+def _number(text, variable, allowed=None, integer=False):
     try:
         value = int(text) if integer else float(text)
     except (TypeError, ValueError):
         kind = "a whole number" if integer else "a number"
-        raise InputError(f"{variable}={text!r}: not {kind}") from None
+        raise InputError(f"{variable}={_shown(text)}: not {kind}") from None
     if not math.isfinite(value):
-        raise InputError(f"{variable}={text!r}: not a finite number")
-    if low is not None and (value <= low if low_open else value < low):
-        raise InputError(f"{variable}={text!r}: must be {'>' if low_open else '>='} {low:g}")
-    if high is not None and value > high:
-        raise InputError(f"{variable}={text!r}: must be <= {high:g}")
-    return value
-
-
-def _underdamped(value, variable, text):
-    if value >= 1:
-        raise InputError(f"{variable}={text!r}: must be < 1: Figure 5 shows an underdamped decay and its envelope")
-    return value
+        raise InputError(f"{variable}={_shown(text)}: not a finite number")
+    return value if allowed is None else allowed.check(value, variable, text)
 
 
 def _nonzero(value, variable, text):
     if value == 0:
         raise InputError(
-            f"{variable}={text!r}: must not be 0: the free response starts from a displacement, and "
+            f"{variable}={_shown(text)}: must not be 0: the free response starts from a displacement, and "
             "the decay measures are relative to it"
         )
     return value
@@ -129,27 +213,83 @@ def _nonzero(value, variable, text):
 def _masses(text, variable):
     items = [item.strip() for item in str(text).split(",")]
     if not all(items):
-        raise InputError(f"{variable}={text!r}: give masses in kg separated by commas, such as '30,40,50'")
-    return tuple(_number(item, f"{variable} (item {i + 1})", low=0) for i, item in enumerate(items))
+        raise InputError(f"{variable}={_shown(text)}: give masses in kg separated by commas, such as '30,40,50'")
+    if len(items) > MOST_MASSES:
+        raise InputError(
+            f"{variable}={_shown(text)}: {len(items)} masses, at most {MOST_MASSES} allowed: Figure 4 draws, and "
+            "its tables list, one curve and one row per mass"
+        )
+    return tuple(_number(item, f"{variable} (item {i + 1})", MASS) for i, item in enumerate(items))
 
 
 def _roads(text, variable):
     items = [item.strip().upper() for item in str(text).split(",")]
     bad = [item for item in items if item not in ROAD_CLASSES]
     if bad or not items:
-        raise InputError(f"{variable}={text!r}: road classes are ISO 8608 letters A to H, such as 'A,B,C'")
+        raise InputError(f"{variable}={_shown(text)}: road classes are ISO 8608 letters A to H, such as 'A,B,C'")
+    if len(items) > len(ROAD_CLASSES):
+        raise InputError(
+            f"{variable}={_shown(text)}: {len(items)} classes, at most {len(ROAD_CLASSES)} allowed, one per ISO 8608 "
+            "class A to H"
+        )
     return tuple(items)
+
+
+# The ranges of the numeric settings (see Range). The masses of Figure 4 and the sprung mass per
+# shock that the scenario derives share one: the mass one suspension carries.
+#: Figure 4's masses and the scenario's sprung mass per shock (kg).
+MASS = Range(1.0, 1000.0, "kg", "from 1 kg to more than a heavy motorcycle with two riders weighs")
+#: The most masses of ``SUSPENSION_MASSES``: Figure 4 draws one curve per mass, and its tables list one row each.
+MOST_MASSES = 10
+#: Each numeric setting's range, and why (the README's table of the settings repeats them; a test compares).
+RANGES = {
+    "masses": MASS,
+    # ln(50) / (2 pi zeta) cycles to decay to 2 %: 62 at 0.01
+    "zeta": Range(0.01, 0.99, "", "Figure 5 is an underdamped decay: 0.99 is near critical, 0.01 rings some 60 cycles"),
+    "x0": Range(1e-6, 1.0, "m", "from a micrometre to more than any motorcycle suspension travels", magnitude=True),
+    # suspension.data.MAX_PISTON_SPEED, which inputs cannot import (data imports inputs); a test compares
+    "v0": Range(-10.0, 10.0, "m/s", "no faster than the piston speeds the bench checks accept"),
+    "machine_mass": Range(20.0, 1000.0, "kg", "from a child's motorcycle to more than the heaviest tourers weigh"),
+    "rider_mass": Range(0.0, 300.0, "kg", "from no rider to two heavy riders with luggage"),
+    "rear_share": Range(0.1, 1.0, "", "from a tenth of the weight on the rear wheel to all of it (a wheelie)"),
+    "unsprung_mass": Range(1.0, 100.0, "kg", "from a light wheel to more than a wheel, brake and swing arm weigh"),
+    # a generous 4, so that the scenario's twin shocks lie inside, not at the end
+    "rear_shocks": Range(1, 4, "", "a monoshock or twin shocks, with room for a three-wheeler's", integer=True),
+    "tyre_stiffness": Range(1e4, 1e7, "N/m", "from a nearly flat tyre to a nearly rigid wheel"),
+    "motion_ratio": Range(
+        0.1, 2.0, "", "from a linkage that moves the shock a tenth of the wheel's travel to twice it"
+    ),
+    # 3 m is no motorcycle's shock: it leaves room for the book's question of the paper's Figure 5
+    # mass, 640 kg, whose static sag on the paper's spring is 2.05 m (tests grade it with a 2.5 and a 3 m shock)
+    "shock_length": Range(0.05, 3.0, "m", "from 5 cm to longer than any shock, so that 640 kg may sag 2.05 m on it"),
+    "speed_kmh": Range(1.0, 400.0, "km/h", "from walking pace to beyond any motorcycle's top speed"),
+    "seed": Range(
+        0, 2**32 - 1, "", "a 32-bit whole number, which every random generator accepts as a seed", integer=True
+    ),
+}
+
+
+def _between(allowed, integer=False):
+    return lambda text, variable: _number(text, variable, allowed, integer=integer)
 
 
 @dataclasses.dataclass(frozen=True)
 class Setting:  # numpydoc ignore=EX01
-    """One input: its name, its environment variable, its configured value and its parser."""
+    """One input: its name, its environment variable, its configured value and its parser.
+
+    A numeric setting's parser refuses a value outside its :class:`Range` (:attr:`allowed`).
+    """
 
     name: str
     variable: str
     configured: object
     parse: object
     doc: str
+
+    @property
+    def allowed(self):  # numpydoc ignore=RT01,EX01
+        """The :class:`Range` of a numeric setting (of each mass, for ``masses``), else None."""
+        return RANGES.get(self.name)
 
     def resolve(self, environ=None):  # numpydoc ignore=EX01
         """The value in force: the environment variable if it is set, else the configured value.
@@ -174,9 +314,10 @@ class Setting:  # numpydoc ignore=EX01
         if text is None:
             text, variable = self.configured, f"{self.variable} (not set; configured value)"
         elif not text.strip():
+            allowed = f", in {self.allowed}" if self.allowed else ""
             raise InputError(
                 f"{self.variable} is set but empty: unset it to use the configured value "
-                f"{self.configured!r}, or give {self.doc}"
+                f"{self.configured!r}, or give {self.doc}{allowed}"
             )
         else:
             variable = self.variable
@@ -187,8 +328,8 @@ def _text(value):
     return ",".join(f"{v:g}" if isinstance(v, float) else str(v) for v in value) if isinstance(value, tuple) else value
 
 
-def _between(low, high, **kw):
-    return lambda text, variable: _number(text, variable, low=low, high=high, **kw)
+def _x0(text, variable):
+    return RANGES["x0"].check(_nonzero(_number(text, variable), variable, text), variable, text)
 
 
 #: Every input, in the order of the table above.
@@ -203,52 +344,56 @@ SETTINGS = (
         _masses,
         "masses in kg, such as '30,40,50'",
     ),
+    Setting("zeta", "SUSPENSION_ZETA", paper.FIG5_ZETA, _between(RANGES["zeta"]), "a damping ratio, such as 0.25"),
+    Setting("x0", "SUSPENSION_X0", paper.X0, _x0, "a displacement in m"),
+    Setting("v0", "SUSPENSION_V0", paper.V0, _between(RANGES["v0"]), "an initial velocity in m/s"),
     Setting(
-        "zeta",
-        "SUSPENSION_ZETA",
-        paper.FIG5_ZETA,
-        lambda text, variable: _underdamped(_number(text, variable, low=0), variable, text),
-        "a damping ratio below 1, such as 0.25",
+        "machine_mass",
+        "SUSPENSION_MACHINE_MASS",
+        scenario.MACHINE_MASS,
+        _between(RANGES["machine_mass"]),
+        "a mass in kg",
     ),
-    Setting("x0", "SUSPENSION_X0", paper.X0, lambda t, v: _nonzero(_number(t, v), v, t), "a displacement in m"),
-    Setting("v0", "SUSPENSION_V0", paper.V0, _between(None, None), "an initial velocity in m/s"),
-    Setting("machine_mass", "SUSPENSION_MACHINE_MASS", scenario.MACHINE_MASS, _between(0, None), "a mass in kg"),
-    Setting("rider_mass", "SUSPENSION_RIDER_MASS", scenario.RIDER_MASS, _between(0, None, low_open=False), "kg"),
-    Setting("rear_share", "SUSPENSION_REAR_SHARE", scenario.REAR_SHARE, _between(0, 1), "a share in (0, 1]"),
+    Setting("rider_mass", "SUSPENSION_RIDER_MASS", scenario.RIDER_MASS, _between(RANGES["rider_mass"]), "a mass in kg"),
+    Setting("rear_share", "SUSPENSION_REAR_SHARE", scenario.REAR_SHARE, _between(RANGES["rear_share"]), "a share"),
     Setting(
         "unsprung_mass",
         "SUSPENSION_UNSPRUNG_MASS",
         scenario.REAR_UNSPRUNG_MASS,
-        _between(0, None, low_open=False),
+        _between(RANGES["unsprung_mass"]),
         "a mass in kg",
     ),
     Setting(
         "rear_shocks",
         "SUSPENSION_REAR_SHOCKS",
         scenario.REAR_SHOCKS,
-        lambda text, variable: int(_number(text, variable, low=0, integer=True)),
+        _between(RANGES["rear_shocks"], integer=True),
         "a whole number of shocks, such as 2",
     ),
     Setting(
         "tyre_stiffness",
         "SUSPENSION_TYRE_STIFFNESS",
         scenario.TYRE_STIFFNESS,
-        _between(0, None),
+        _between(RANGES["tyre_stiffness"]),
         "a radial tyre stiffness in N/m",
     ),
     Setting(
-        "motion_ratio", "SUSPENSION_MOTION_RATIO", scenario.MOTION_RATIO, _between(0, None), "a ratio, such as 0.8"
+        "motion_ratio",
+        "SUSPENSION_MOTION_RATIO",
+        scenario.MOTION_RATIO,
+        _between(RANGES["motion_ratio"]),
+        "a ratio, such as 0.8",
     ),
-    Setting("shock_length", "SUSPENSION_SHOCK_LENGTH", scenario.SHOCK_LENGTH, _between(0, None), "a length in m"),
-    Setting("speed_kmh", "SUSPENSION_SPEED_KMH", scenario.SPEED_KMH, _between(0, None), "a speed in km/h"),
-    Setting("roads", "SUSPENSION_ROADS", scenario.ROAD_CLASSES, _roads, "ISO 8608 classes, such as 'A,B,C'"),
     Setting(
-        "seed",
-        "SUSPENSION_SEED",
-        scenario.SEED,
-        lambda text, variable: int(_number(text, variable, low=0, low_open=False, integer=True)),
-        "a whole number",
+        "shock_length",
+        "SUSPENSION_SHOCK_LENGTH",
+        scenario.SHOCK_LENGTH,
+        _between(RANGES["shock_length"]),
+        "a length in m",
     ),
+    Setting("speed_kmh", "SUSPENSION_SPEED_KMH", scenario.SPEED_KMH, _between(RANGES["speed_kmh"]), "a speed in km/h"),
+    Setting("roads", "SUSPENSION_ROADS", scenario.ROAD_CLASSES, _roads, "ISO 8608 classes, such as 'A,B,C'"),
+    Setting("seed", "SUSPENSION_SEED", scenario.SEED, _between(RANGES["seed"], integer=True), "a whole number"),
 )
 _BY_NAME = {setting.name: setting for setting in SETTINGS}
 
@@ -362,14 +507,22 @@ class Inputs:  # numpydoc ignore=EX01
 
     @property
     def mass_per_shock(self):  # numpydoc ignore=RT01,EX01
-        """Sprung mass carried by one rear shock (kg): the rear weight less the unsprung mass, shared."""
+        """Sprung mass carried by one rear shock (kg): the rear weight less the unsprung mass, shared.
+
+        It must lie in :data:`MASS`, the range of the masses of Figure 4, as a mass one suspension carries.
+        """
         total = (self.machine_mass + self.rider_mass) * self.rear_share - self.unsprung_mass
+        formula = f"({self.machine_mass:g} + {self.rider_mass:g}) kg x {self.rear_share:g} - {self.unsprung_mass:g} kg"
         if not total > 0:
+            raise InputError(f"the scenario leaves no sprung mass on the rear shocks: {formula} = {total:g} kg")
+        per_shock = total / self.rear_shocks
+        if not MASS.low <= per_shock <= MASS.high:
             raise InputError(
-                f"the scenario leaves no sprung mass on the rear shocks: ({self.machine_mass:g} + "
-                f"{self.rider_mass:g}) kg x {self.rear_share:g} - {self.unsprung_mass:g} kg = {total:g} kg"
+                f"the scenario's sprung mass per rear shock, ({formula}) / {self.rear_shocks} = {per_shock:.4g} kg, "
+                f"must be in {MASS}: {MASS.why} (set by SUSPENSION_MACHINE_MASS, SUSPENSION_RIDER_MASS, "
+                "SUSPENSION_REAR_SHARE, SUSPENSION_UNSPRUNG_MASS and SUSPENSION_REAR_SHOCKS)"
             )
-        return total / self.rear_shocks
+        return per_shock
 
 
 def resolve(name, environ=None):
@@ -418,10 +571,11 @@ def current(environ=None):
     >>> inputs = current({})
     >>> inputs.spring_csv.relative_to(ROOT).as_posix(), inputs.masses, inputs.mass_per_shock
     ('data/spring_test.csv', (30.0, 40.0, 50.0), 43.5)
-    >>> current({"SUSPENSION_ZETA": "-1"})
-    Traceback (most recent call last):
-    ...
-    suspension.inputs.InputError: SUSPENSION_ZETA='-1': must be > 0
+    >>> try:
+    ...     current({"SUSPENSION_SPEED_KMH": "1e-300"})
+    ... except InputError as err:
+    ...     print(err)
+    SUSPENSION_SPEED_KMH='1e-300': must be in [1, 400] km/h: from walking pace to beyond any motorcycle's top speed
     """
     return Inputs({setting.name: setting.resolve(environ) for setting in SETTINGS})
 

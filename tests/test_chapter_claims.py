@@ -165,8 +165,9 @@ def test_a_rebound_only_damper_file_gives_the_claims(tmp_path):
 
 
 def test_a_heavy_scenario_brings_the_damping_ratio_into_the_papers_range():
-    """zeta = 0.25 needs c^2/(4 k 0.25^2) = 639.5 kg on one shock: a scenario of 1300 kg per shock pair."""
-    env = {"SUSPENSION_MACHINE_MASS": "1500", "SUSPENSION_RIDER_MASS": "0", "SUSPENSION_REAR_SHARE": "0.9"}
+    """zeta = 0.25 needs c^2/(4 k 0.25^2) = 639.5 kg on one shock: a scenario of 1300 kg per shock pair (the
+    heaviest machine and riders the inputs allow, all on the rear wheel: (1000 + 300) kg - 15 kg over 2 shocks)."""
+    env = {"SUSPENSION_MACHINE_MASS": "1000", "SUSPENSION_RIDER_MASS": "300", "SUSPENSION_REAR_SHARE": "1"}
     r = claims.results(inputs.current(env))
     inp = inputs.current(env)
     zeta = float(C / (2 * sp.sqrt(sp.nsimplify(inp.mass_per_shock) * K)))

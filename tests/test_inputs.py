@@ -80,17 +80,21 @@ def test_a_relative_path_is_taken_from_the_project_folder_wherever_python_runs(t
         ("SUSPENSION_SPRING_CSV", "no/such.csv", "SUSPENSION_SPRING_CSV=no/such.csv: no such file"),
         ("SUSPENSION_DAMPER_CSV", "data", "SUSPENSION_DAMPER_CSV=data: is a directory"),
         ("SUSPENSION_MASSES", "30,,50", "SUSPENSION_MASSES='30,,50': give masses in kg"),
-        ("SUSPENSION_MASSES", "30,-4", r"SUSPENSION_MASSES \(item 2\)='-4': must be > 0"),
-        ("SUSPENSION_ZETA", "0", "SUSPENSION_ZETA='0': must be > 0"),
-        ("SUSPENSION_ZETA", "1.5", "SUSPENSION_ZETA='1.5': must be < 1: Figure 5 shows an underdamped decay"),
-        ("SUSPENSION_ZETA", "1", "SUSPENSION_ZETA='1': must be < 1"),
+        ("SUSPENSION_MASSES", "30,-4", r"SUSPENSION_MASSES \(item 2\)='-4': must be in \[1, 1000\] kg"),
+        ("SUSPENSION_ZETA", "0", r"SUSPENSION_ZETA='0': must be in \[0.01, 0.99\]"),
+        (
+            "SUSPENSION_ZETA",
+            "1.5",
+            r"SUSPENSION_ZETA='1.5': must be in \[0.01, 0.99\]: Figure 5 is an underdamped decay",
+        ),
+        ("SUSPENSION_ZETA", "1", r"SUSPENSION_ZETA='1': must be in \[0.01, 0.99\]"),
         ("SUSPENSION_X0", "0", "SUSPENSION_X0='0': must not be 0"),
         ("SUSPENSION_X0", "abc", "SUSPENSION_X0='abc': not a number"),
         ("SUSPENSION_V0", "nan", "SUSPENSION_V0='nan': not a finite number"),
-        ("SUSPENSION_REAR_SHARE", "1.5", "SUSPENSION_REAR_SHARE='1.5': must be <= 1"),
+        ("SUSPENSION_REAR_SHARE", "1.5", r"SUSPENSION_REAR_SHARE='1.5': must be in \[0.1, 1\]"),
         ("SUSPENSION_REAR_SHOCKS", "1.5", "SUSPENSION_REAR_SHOCKS='1.5': not a whole number"),
         ("SUSPENSION_ROADS", "A,Z", "SUSPENSION_ROADS='A,Z': road classes are ISO 8608 letters"),
-        ("SUSPENSION_SEED", "-1", "SUSPENSION_SEED='-1': must be >= 0"),
+        ("SUSPENSION_SEED", "-1", r"SUSPENSION_SEED='-1': must be in \[0, 4294967295\]"),
     ],
 )
 def test_a_bad_input_names_its_variable_and_value(variable, value, message):
@@ -99,8 +103,8 @@ def test_a_bad_input_names_its_variable_and_value(variable, value, message):
 
 
 def test_a_scenario_without_sprung_mass_is_refused():
-    now = inputs.current({"SUSPENSION_MACHINE_MASS": "10", "SUSPENSION_RIDER_MASS": "0"})
-    with pytest.raises(inputs.InputError, match=r"no sprung mass on the rear shocks: \(10 \+ 0\) kg x 0.6 - 15 kg"):
+    now = inputs.current({"SUSPENSION_MACHINE_MASS": "20", "SUSPENSION_RIDER_MASS": "0"})
+    with pytest.raises(inputs.InputError, match=r"no sprung mass on the rear shocks: \(20 \+ 0\) kg x 0.6 - 15 kg"):
         _ = now.mass_per_shock
 
 
@@ -210,27 +214,212 @@ def test_the_quarter_car_takes_each_shock_s_share_of_the_tyre_and_the_unsprung_m
     assert (other.tyre_stiffness_per_shock, other.unsprung_mass_per_shock) == (90e3, 10.0)
 
 
+# --- the ranges of the numeric settings (issue 25: absurd values hung or crashed chapters) ---------
+
+#: The values of the adversarial run that hung or crashed chapters, and a few more of the kind.
+ABSURD = [
+    ("SUSPENSION_SPEED_KMH", "1e-300"),
+    ("SUSPENSION_X0", "1e-320"),  # subnormal
+    ("SUSPENSION_REAR_SHOCKS", "1000000"),
+    ("SUSPENSION_SHOCK_LENGTH", "1e-9"),
+    ("SUSPENSION_TYRE_STIFFNESS", "1e-300"),
+    ("SUSPENSION_TYRE_STIFFNESS", "1e300"),
+    ("SUSPENSION_MASSES", "1e-300"),
+    ("SUSPENSION_MASSES", "1e12"),
+    ("SUSPENSION_MACHINE_MASS", "1e-300"),
+    ("SUSPENSION_MACHINE_MASS", "1e12"),
+    ("SUSPENSION_RIDER_MASS", "1e12"),
+    ("SUSPENSION_UNSPRUNG_MASS", "1e-300"),
+    ("SUSPENSION_UNSPRUNG_MASS", "1e12"),
+    ("SUSPENSION_MOTION_RATIO", "1e-9"),
+    ("SUSPENSION_MOTION_RATIO", "1e9"),
+    ("SUSPENSION_SEED", str(10**30)),
+    ("SUSPENSION_V0", "1e300"),
+    ("SUSPENSION_ZETA", "1e-300"),
+    ("SUSPENSION_REAR_SHARE", "1e-300"),
+]
+NUMERIC = [setting for setting in inputs.SETTINGS if setting.allowed is not None]
+BY_VARIABLE = {setting.variable: setting for setting in inputs.SETTINGS}
+
+
+def _named(setting):
+    """How a message names the setting's value: a mass of SUSPENSION_MASSES by its item."""
+    return f"{setting.variable} (item 1)" if setting.name == "masses" else setting.variable
+
+
+@pytest.mark.parametrize(("variable", "value"), ABSURD)
+def test_an_absurd_value_is_refused_naming_the_variable_the_value_and_the_range(variable, value):
+    """Fails if a bound is removed or widened to the value, or the message stops naming any of the three."""
+    setting = BY_VARIABLE[variable]
+    with pytest.raises(inputs.InputError) as err:
+        inputs.current({variable: value})
+    assert str(err.value) == f"{_named(setting)}={value!r}: must be in {setting.allowed}: {setting.allowed.why}"
+
+
+def _ends(setting):
+    """The values at the ends of a setting's range (both signs for x0), as text, and just beyond them."""
+    allowed = setting.allowed
+    if allowed.integer:
+        inside, outside = [allowed.low, allowed.high], [allowed.low - 1, allowed.high + 1]
+        return [str(v) for v in inside], [str(v) for v in outside]
+    step = 1e-9
+    inside = [allowed.low, allowed.high]
+    outside = [allowed.low - max(abs(allowed.low), 1.0) * step, allowed.high + max(abs(allowed.high), 1.0) * step]
+    if allowed.magnitude:
+        outside = [allowed.low * (1 - step), allowed.high * (1 + step)]
+        inside, outside = inside + [-v for v in inside], outside + [-v for v in outside]
+    return [repr(float(v)) for v in inside], [repr(float(v)) for v in outside]
+
+
+ENDS = [(setting.variable, value) for setting in NUMERIC for value in _ends(setting)[0]]
+BEYOND = [(setting.variable, value) for setting in NUMERIC for value in _ends(setting)[1]]
+
+
+@pytest.mark.parametrize(("variable", "value"), ENDS)
+def test_each_end_of_a_range_is_accepted(variable, value):
+    """Fails if a bound is tightened past its stated end, or an end is excluded (< for <=)."""
+    setting = BY_VARIABLE[variable]
+    resolved = getattr(inputs.current({variable: value}), setting.name)
+    assert resolved == ((float(value),) if setting.name == "masses" else type(resolved)(value))
+
+
+@pytest.mark.parametrize(("variable", "value"), BEYOND)
+def test_a_value_just_beyond_an_end_is_refused(variable, value):
+    """A billionth beyond each end (one beyond, for a whole number): fails if a bound is loosened at all."""
+    setting = BY_VARIABLE[variable]
+    with pytest.raises(
+        inputs.InputError, match=re.escape(f"{_named(setting)}={value!r}: must be in {setting.allowed}")
+    ):
+        inputs.current({variable: value})
+
+
+def _well_inside(value, allowed):
+    """A tenth of the range's width from each end, or a factor of 2 from it (for a range of positive ends)."""
+    low, high = allowed.low, allowed.high
+    size = abs(value) if allowed.magnitude else value
+    linear = min(size - low, high - size) >= 0.1 * (high - low)
+    logarithmic = low > 0 and size >= 2 * low and high >= 2 * size
+    return linear or logarithmic
+
+
+def test_the_papers_and_the_scenarios_values_lie_well_inside_the_ranges():
+    """Fails if a range is drawn so tight that a configured value (or the paper's Figure 5 mass, or the scenario's
+    mass per shock) sits at or near an end. The seed, a label not a quantity, needs only to lie inside."""
+    for setting in NUMERIC:
+        configured = setting.configured if isinstance(setting.configured, tuple) else (setting.configured,)
+        for value in configured:
+            assert setting.allowed.low <= abs(value) if setting.allowed.magnitude else setting.allowed.low <= value
+            assert setting.name == "seed" or _well_inside(value, setting.allowed), (setting.variable, value)
+    assert _well_inside(paper.FIG5_MASS, inputs.MASS) and _well_inside(inputs.current({}).mass_per_shock, inputs.MASS)
+    assert _well_inside(paper.FIG5_ZETA, inputs.RANGES["zeta"])
+
+
+def test_a_setting_with_a_range_says_so_when_set_but_empty():
+    with pytest.raises(inputs.InputError, match=r"or give a speed in km/h, in \[1, 400\] km/h$"):
+        inputs.current({"SUSPENSION_SPEED_KMH": ""})
+
+
+def test_the_initial_velocity_is_bounded_by_the_piston_speeds_the_bench_checks_accept():
+    from suspension import data
+
+    assert inputs.RANGES["v0"].low == -data.MAX_PISTON_SPEED and inputs.RANGES["v0"].high == data.MAX_PISTON_SPEED
+
+
+def test_ten_masses_are_accepted_and_a_long_list_is_refused_at_once_in_one_short_line():
+    """The adversarial run's 10^5 masses: refused by their count, the value quoted cut to SHOWN characters."""
+    ten = ",".join(str(m) for m in range(10, 110, 10))
+    assert inputs.current({"SUSPENSION_MASSES": ten}).masses == tuple(float(m) for m in range(10, 110, 10))
+    with pytest.raises(inputs.InputError, match=r"^SUSPENSION_MASSES='10,20,.*: 11 masses, at most 10 allowed"):
+        inputs.current({"SUSPENSION_MASSES": ten + ",110"})
+    many = ",".join(["50"] * 10**5)
+    with pytest.raises(inputs.InputError) as err:
+        inputs.current({"SUSPENSION_MASSES": many})
+    message = str(err.value)
+    assert message.startswith(f"SUSPENSION_MASSES={many[: inputs.SHOWN]!r}... ({len(many)} characters): 100000 masses")
+    assert "\n" not in message and len(message) < 300
+
+
+def test_eight_road_classes_are_accepted_and_a_ninth_is_refused():
+    assert inputs.current({"SUSPENSION_ROADS": "A,B,C,D,E,F,G,H"}).roads == tuple("ABCDEFGH")
+    with pytest.raises(inputs.InputError, match=r"^SUSPENSION_ROADS='A,B,C,D,E,F,G,H,A': 9 classes, at most 8"):
+        inputs.current({"SUSPENSION_ROADS": "A,B,C,D,E,F,G,H,A"})
+
+
+def test_a_long_value_that_is_no_number_is_quoted_cut():
+    with pytest.raises(inputs.InputError) as err:
+        inputs.current({"SUSPENSION_SEED": "1" * 5000})
+    assert str(err.value) == f"SUSPENSION_SEED={'1' * inputs.SHOWN!r}... (5000 characters): not a whole number"
+
+
+# (machine, rider, share, unsprung, shocks) and the sprung mass per shock they leave
+LIGHTEST = {"MACHINE_MASS": "20", "RIDER_MASS": "0", "REAR_SHARE": "0.1", "UNSPRUNG_MASS": "1", "REAR_SHOCKS": "1"}
+HEAVIEST = {"MACHINE_MASS": "1000", "RIDER_MASS": "100", "REAR_SHARE": "1", "UNSPRUNG_MASS": "100", "REAR_SHOCKS": "1"}
+
+
+def _scenario(values, **changed):
+    return {f"SUSPENSION_{key}": value for key, value in {**values, **changed}.items()}
+
+
+def test_a_sprung_mass_per_shock_at_either_end_of_the_mass_range_is_accepted():
+    """20 kg x 0.1 - 1 kg = 1 kg on one shock; 1100 kg - 100 kg = 1000 kg: the ends of MASS, both taken."""
+    assert inputs.current(_scenario(LIGHTEST)).mass_per_shock == 1.0
+    assert inputs.current(_scenario(HEAVIEST)).mass_per_shock == 1000.0
+
+
 @pytest.mark.parametrize(
-    ("variable", "name"),
+    ("environ", "per_shock"),
     [
-        ("SUSPENSION_MACHINE_MASS", "machine_mass"),
-        ("SUSPENSION_RIDER_MASS", "rider_mass"),
-        ("SUSPENSION_UNSPRUNG_MASS", "unsprung_mass"),
-        ("SUSPENSION_TYRE_STIFFNESS", "tyre_stiffness"),
-        ("SUSPENSION_SPEED_KMH", "speed_kmh"),
+        (_scenario(LIGHTEST, UNSPRUNG_MASS="1.01"), "0.99 kg"),
+        (_scenario(LIGHTEST, REAR_SHOCKS="2"), "0.5 kg"),
+        (_scenario(HEAVIEST, RIDER_MASS="101"), "1001 kg"),
     ],
 )
-def test_a_positive_value_below_one_is_a_value(variable, name):
-    """The ranges are (0, inf) or [0, inf): 0.5 is as good as any positive number."""
-    assert getattr(inputs.current({variable: "0.5"}), name) == 0.5
+def test_a_sprung_mass_per_shock_outside_the_mass_range_is_refused_naming_the_settings(environ, per_shock):
+    """Each setting is in its range, the mass they leave on a shock is not: fails if mass_per_shock loses its check
+    (precheck reads it, so a build stops before any chapter; tests/test_precheck.py)."""
+    now = inputs.current(environ)
+    with pytest.raises(inputs.InputError) as err:
+        _ = now.mass_per_shock
+    message = str(err.value)
+    assert f"= {per_shock}, must be in {inputs.MASS}" in message
+    for variable in ("MACHINE_MASS", "RIDER_MASS", "REAR_SHARE", "UNSPRUNG_MASS", "REAR_SHOCKS"):
+        assert f"SUSPENSION_{variable}" in message
 
 
-def test_a_scenario_leaves_a_sprung_mass_if_any_is_left():
-    """(m_machine + m_rider) x share - m_unsprung: 0.5 kg left is a sprung mass; 0 kg is none."""
-    small = {"SUSPENSION_MACHINE_MASS": "15.5", "SUSPENSION_RIDER_MASS": "0", "SUSPENSION_REAR_SHARE": "1"}
-    assert inputs.current({**small, "SUSPENSION_UNSPRUNG_MASS": "15"}).mass_per_shock == pytest.approx(0.25)
-    with pytest.raises(inputs.InputError, match="no sprung mass"):
-        inputs.current({**small, "SUSPENSION_UNSPRUNG_MASS": "15.5"}).mass_per_shock  # noqa: B018
+def _configured(value):
+    if isinstance(value, tuple):
+        return inputs._text(value)
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+def test_the_readme_tables_every_setting_with_its_configured_value_its_range_and_why():
+    """The README's table of the settings against SETTINGS and RANGES: fails if a range, a reason or a configured
+    value changes on one side only, or a setting is added or removed without its row."""
+    readme = (ROOT / "README.md").read_text()
+    rows = re.findall(r"^\| `(SUSPENSION_\w+)` \| ([^|]+) \| `([^`]*)` \| ([^|]+) \| ([^|]+) \|$", readme, re.MULTILINE)
+    assert [row[0] for row in rows] == [setting.variable for setting in inputs.SETTINGS]
+    for (variable, _, configured, allowed, why), setting in zip(rows, inputs.SETTINGS, strict=True):
+        assert configured == _configured(setting.configured), variable
+        if setting.name == "masses":
+            assert allowed.strip() == f"{setting.allowed} each, at most {inputs.MOST_MASSES}"
+        elif setting.name == "roads":
+            assert allowed.strip() == f"letters A to H, at most {len(inputs.ROAD_CLASSES)}"
+        elif setting.allowed is not None:
+            assert allowed.strip() == str(setting.allowed), variable
+        if setting.allowed is not None:
+            assert why.strip() == setting.allowed.why, variable
+
+
+def test_the_readme_states_the_derived_and_the_fitted_limits():
+    from suspension import data
+
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert f"must lie in the range of the masses, {inputs._g(inputs.MASS.low)} to {inputs._g(inputs.MASS.high)} kg" in (
+        readme
+    )
+    (k_low, k_high), (c_low, c_high) = data.SPRING_RATE_LIMITS, data.DAMPING_LIMITS
+    assert f"spring rate outside {inputs._g(k_low)} to {inputs._g(k_high)} N/m" in readme
+    assert f"outside {inputs._g(c_low)} to {inputs._g(c_high)} N s/m" in readme
 
 
 def test_the_paper_module_holds_the_printed_values():

@@ -4,12 +4,16 @@ import os
 import pathlib
 import subprocess
 import sys
+import time
 
+import pandas as pd
 import pytest
 
 from . import EXTENSIONS, load_extension
+from .test_inputs import ABSURD
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+SPRING, DAMPER = ROOT / "data" / "spring_test.csv", ROOT / "data" / "damper_test.csv"
 precheck = load_extension("precheck")
 
 
@@ -75,3 +79,74 @@ def test_make_book_runs_the_check_before_the_build_and_clean_takes_the_lock():
     assert book.index("book/_ext/precheck.py") < book.index("$(JUPYTER_BOOK) build")
     clean = makefile[makefile.index("\nclean:") :].splitlines()[2]
     assert clean.strip().startswith("@$(LOCKED)")
+
+
+# --- absurd but well-formed values (issue 25): one line, exit 1, before numpy is imported -----------
+
+
+def _run(environ):
+    env = {k: v for k, v in os.environ.items() if not k.startswith("SUSPENSION_") and k != "SOURCE_DATE_EPOCH"}
+    env.update({"PYTHONPATH": str(ROOT), **environ})
+    start = time.perf_counter()
+    run = subprocess.run(
+        [sys.executable, str(EXTENSIONS / "precheck.py")], env=env, capture_output=True, text=True, timeout=120
+    )
+    return run, time.perf_counter() - start
+
+
+@pytest.mark.parametrize(("variable", "value"), ABSURD)
+def test_the_script_names_an_absurd_setting_in_one_line(variable, value):
+    """Fails if a range is lost (the check passes, exit 0), or the message is no longer the InputError's one line."""
+    run, _ = _run({variable: value})
+    assert (run.returncode, run.stdout) == (1, "")
+    (line,) = run.stderr.splitlines()
+    assert line.startswith(f"make: the book cannot be built: {variable}") and f"={value!r}: must be in [" in line
+
+
+def test_a_scenario_that_leaves_a_shock_too_little_mass_stops_the_check():
+    """Every setting in range, their sprung mass per shock (0.5 kg) not: the check reads it, as the chapters do.
+    Fails if precheck stops reading mass_per_shock (the build would then fail inside a notebook)."""
+    environ = {"SUSPENSION_MACHINE_MASS": "20", "SUSPENSION_RIDER_MASS": "0", "SUSPENSION_REAR_SHARE": "0.1"}
+    environ.update({"SUSPENSION_UNSPRUNG_MASS": "1", "SUSPENSION_REAR_SHOCKS": "2"})
+    found = precheck.problem(environ)
+    assert found is not None and found.startswith("the scenario's sprung mass per rear shock") and "= 0.5 kg" in found
+
+
+def test_a_hundred_thousand_masses_are_refused_in_one_short_line():
+    """The adversarial run's 10^5 masses (too long for one variable of a command's environment: 128 KiB)."""
+    found = precheck.problem({"SUSPENSION_MASSES": ",".join(["50"] * 10**5)})
+    assert "100000 masses, at most 10 allowed" in found and len(found) < 300
+
+
+@pytest.mark.parametrize(
+    ("spring_scale", "damper_scale", "message"),
+    [
+        (1e9, 1, "the spring rate k is 3.07e+12 N/m, outside the range allowed, 1 to 1e+09 N/m"),
+        (1e-6, 1, "the spring rate k is 0.00307 N/m, outside the range allowed, 1 to 1e+09 N/m"),
+        (1, 1e9, "the rebound damping coefficient is 6.98e+11 N s/m, outside the range allowed, 0.01 to 1e+08"),
+        (1, 1e-6, "the rebound damping coefficient is 0.000698 N s/m, outside the range allowed, 0.01 to 1e+08"),
+    ],
+)
+def test_bench_forces_scaled_beyond_any_vehicle_stop_the_check_naming_the_file(
+    tmp_path, spring_scale, damper_scale, message
+):
+    """The issue's forces scaled by 1e9 or 1e-6: fitted, they hung or crashed later chapters. Fails if the fits lose
+    their limits (suspension.data.SPRING_RATE_LIMITS, DAMPING_LIMITS)."""
+    environ = {}
+    for name, scale, variable in ((SPRING, spring_scale, "SPRING"), (DAMPER, damper_scale, "DAMPER")):
+        if scale != 1:
+            path = tmp_path / f"scaled {name.name}"
+            frame = pd.read_csv(name)
+            frame["force_N"] = frame["force_N"] * scale
+            frame.to_csv(path, index=False)
+            environ[f"SUSPENSION_{variable}_CSV"] = str(path)
+    found = precheck.problem(environ)
+    assert found is not None and found.startswith(f"{path}: {message}")
+
+
+@pytest.mark.timing
+def test_an_absurd_setting_is_named_in_well_under_a_second():
+    """The settings are checked before numpy, pandas and scipy are imported: about 0.15 s on an idle machine."""
+    for variable, value in ABSURD:
+        run, seconds = _run({variable: value})
+        assert run.returncode == 1 and seconds < 1.0, (variable, value, seconds)

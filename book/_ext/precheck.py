@@ -1,7 +1,8 @@
 """Check the book's inputs before a build, so that a bad one stops it with one message.
 
 ``make book`` runs ``python book/_ext/precheck.py`` before Jupyter Book. It resolves every input
-(:func:`suspension.inputs.current`), loads and fits the two bench files
+(:func:`suspension.inputs.current`, which refuses a number outside its range), derives the
+sprung mass per shock from the scenario, loads and fits the two bench files
 (:func:`suspension.chapters.bench.bench`), checks that the spring test's largest deflection is no
 longer than the shock (``SUSPENSION_SHOCK_LENGTH``, which the sag chapter needs) and reads
 ``SOURCE_DATE_EPOCH`` as the build's footer does (``provenance.build_date``). An ``InputError``, a
@@ -49,11 +50,17 @@ def problem(environ=None):
             os.environ["SOURCE_DATE_EPOCH"] = saved
 
     from suspension import inputs
+
+    try:  # before numpy, pandas and scipy are imported: a bad setting is named in a tenth of a second
+        inp = inputs.current(environ)
+        _ = inp.mass_per_shock  # derived from five settings, and read by the chapters of the scenario
+    except inputs.InputError as err:
+        return str(err)
+
     from suspension.chapters.bench import bench
     from suspension.data import DataError
 
     try:
-        inp = inputs.current(environ)
         tested = bench(inp).tested_deflection
     except (inputs.InputError, DataError) as err:
         return str(err)

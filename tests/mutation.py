@@ -57,6 +57,7 @@ FAST_TIER_EXCLUDES = [
     "tests/test_pdf.py",  # reads the printed PDF, and builds the single page again
     "tests/test_archive.py",  # unpacks the runnable archive and runs a chapter from it
     "tests/test_reader.py",  # starts JupyterLab, and executes every notebook alone
+    "tests/test_range_ends.py",  # reruns the chapters at the ends of the input ranges
 ]
 #: Tests left out besides those marked ``browser`` and ``timing`` (which measure speed, not results).
 NOT_RUN = []

@@ -261,7 +261,9 @@ RANGES = {
     ),
     # 3 m is no motorcycle's shock: it leaves room for the book's question of the paper's Figure 5
     # mass, 640 kg, whose static sag on the paper's spring is 2.05 m (tests grade it with a 2.5 and a 3 m shock)
-    "shock_length": Range(0.05, 3.0, "m", "from 5 cm to longer than any shock, so that 640 kg may sag 2.05 m on it"),
+    "shock_length": Range(
+        0.05, 3.0, "m", "from 5 cm to more than any shock, so that the paper's 640 kg (2.05 m of sag) can be judged"
+    ),
     "speed_kmh": Range(1.0, 400.0, "km/h", "from walking pace to beyond any motorcycle's top speed"),
     "seed": Range(
         0, 2**32 - 1, "", "a 32-bit whole number, which every random generator accepts as a seed", integer=True

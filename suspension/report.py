@@ -66,8 +66,10 @@ class Text(str):
 
         try:
             ast.literal_eval(str(self))
-        except (SyntaxError, ValueError, TypeError, MemoryError, RecursionError):
+        except (SyntaxError, ValueError):  # what MyST-NB catches, keeping the text as it is
             return str(self)
+        except Exception:  # MyST-NB would raise it too: "{[1]: 2}", an unhashable key
+            pass
         return repr(str(self))
 
 

@@ -67,7 +67,21 @@ def _shown(text):
 
 
 @pytest.mark.parametrize(
-    "text", ["697.8 N s/m", "0.24990", "1.00", "13", "−0.03 N", "None", "'quoted'", "1e5", "a b", "1.2 × 10⁻⁷"]
+    "text",
+    [
+        "697.8 N s/m",
+        "0.24990",
+        "1.00",
+        "13",
+        "−0.03 N",
+        "None",
+        "'quoted'",
+        "1e5",
+        "a b",
+        "1.2 × 10⁻⁷",
+        "{[1]: 2}",
+        "{{}: 1}",
+    ],
 )
 def test_a_pasted_text_is_shown_exactly_as_it_was_pasted(text):
     assert _shown(report.Text(text)) == text

@@ -663,13 +663,20 @@ def describe(path):
     Source
         Its path, SHA-256, whether it is the reconstruction, and its name relative to the project.
 
+    Raises
+    ------
+    suspension.data.DataError
+        If the file cannot be read (missing, unreadable, not a regular file), naming it.
+
     Examples
     --------
     >>> describe(ROOT / "data" / "spring_test.csv").reconstruction
     True
     """
+    from .data import _read_bytes  # here: suspension.data imports this module
+
     path = pathlib.Path(path).resolve()
-    digest = sha256(path)
+    digest = hashlib.sha256(_read_bytes(path)).hexdigest()  # a file that cannot be read: a DataError naming it
     hashes = {r.get("hash", "") for r in json.loads(DATAPACKAGE.read_text())["resources"]}
     try:
         name = path.relative_to(ROOT).as_posix()

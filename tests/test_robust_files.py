@@ -321,3 +321,19 @@ def test_an_empty_column_inside_the_header_is_still_a_column(tmp_path):
     frame = load_spring_test(_write(tmp_path, "force_N,,displacement_m\n0,a,0\n1,b,1\n2,c,2\n3,d,3\n"))
     assert list(frame.columns) == ["force_N", "", "displacement_m"]
     assert data.DataError is DataError
+
+
+@pytest.mark.parametrize("what", ["unreadable", "a folder", "missing"])
+def test_describing_a_bench_file_that_cannot_be_read_is_a_data_error_that_names_it(tmp_path, monkeypatch, what):
+    """inputs.describe, which a chapter's results call before loading: no raw OSError."""
+    from suspension import inputs
+
+    path = _write(tmp_path, SPRING_OK)
+    if what == "unreadable":
+        _failing_open(monkeypatch, path, PermissionError(errno.EACCES, "Permission denied", str(path)))
+    elif what == "a folder":
+        path = tmp_path
+    else:
+        path = tmp_path / "no such.csv"
+    with pytest.raises(DataError, match=re.escape(str(path.resolve()))):
+        inputs.describe(path)

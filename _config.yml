@@ -51,7 +51,7 @@ sphinx:
     bibtex_reference_style: author_year_round  # in the text: "Rusianto (2023)" (book/_ext/citations.py)
     bibtex_default_style: authoryear      # the list: "Rusianto 2023", sorted by author (book/_ext/citations.py)
     html_context:
-      default_mode: light   # without it the theme logs "Got invalid theme mode" as a console error
+      default_mode: auto    # the reader's system scheme until the theme button sets one (and, given, no "Got invalid theme mode" console error)
     nb_mime_priority_overrides: [["html", "text/latex", 0]]   # sympy output as typeset LaTeX, not PNG
     nb_merge_streams: true   # a printed line split by the kernel is shown whole, as nbval compares it
     html_use_index: false   # no general index page: the book has no index entries, and it would be empty

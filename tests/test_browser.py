@@ -701,3 +701,29 @@ def test_the_figure_checks_report_a_bad_alt_text_and_small_text(tmp_path):
         ]
     )
     assert [f.split(": ", 1)[1][:20] for f in faults] == ["no alt text", "a file name as alt t", "the alt text is the "]
+
+
+@pytest.mark.parametrize("scheme", ["light", "dark"])
+def test_a_first_visit_follows_the_reader_s_system_colour_scheme(browser, scheme):
+    """No theme chosen yet (nothing stored): the page takes the system's scheme, as _config.yml asks."""
+    context = browser.new_context(viewport={"width": DESKTOP, "height": 900}, color_scheme=scheme)
+    context.route("**/*", lambda r: r.continue_() if r.request.url.startswith("file://") else r.abort())
+    try:
+        page = context.new_page()
+        page.goto((HTML / "book" / "introduction.html").as_uri(), wait_until="load")
+        theme = page.evaluate("() => document.documentElement.dataset.theme")
+    finally:
+        context.close()
+    assert theme == scheme
+
+
+@pytest.mark.parametrize("page_path", PAGES, ids=IDS)
+def test_at_1280_px_no_table_hides_columns_behind_a_sideways_scroll(browser, page_path):
+    """layout.css: a wide table is set smaller on a desktop, a checksum breaks; none overflows its box."""
+    with opened(browser, page_path, DESKTOP) as (page, _):
+        wider = page.evaluate(
+            """() => [...document.querySelectorAll('.bd-article .pst-scrollable-table-container')]
+                .filter(box => box.scrollWidth > box.clientWidth + 1)
+                .map(box => [box.closest('.numbered-table')?.id, box.scrollWidth, box.clientWidth])"""
+        )
+    assert wider == [], f"tables wider than the text column at {DESKTOP} px: {wider}"

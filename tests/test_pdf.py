@@ -515,6 +515,19 @@ def test_the_paper_length_version(pages):
         assert re.search(rf"(^|\n){n}\. ", "\n".join(lines)), f"paper.pdf lacks erratum {n}"
 
 
+def test_the_pdfs_link_within_themselves_not_to_files_of_the_building_machine():
+    """A link to a part of the page is a link within the PDF; none names a file:// of the build."""
+    for pdf in (PDF, PAPER):
+        data = pdf.read_bytes()
+        assert b"file://" not in data, f"{pdf.name} links files of the machine that built it"
+        assert data.count(b"/Dest") >= 20, f"{pdf.name} has no links within itself"  # figures, equations, citations
+    paper = " ".join(_run(_tool("pdftotext"), "-enc", "UTF-8", str(PAPER), "-").split())
+    # a chapter that only the book prints is named as such, not linked to an unrelated page
+    for title in ("Static sag and decay measures", "Forced response: the resonance"):
+        assert f"{title} in the book" in paper, title
+    assert "comfortable?" in paper and "comfortable?." not in paper  # no full stop after a question
+
+
 def test_the_dropdowns_of_the_web_book_are_printed(pdf_text):
     """What a web page folds in a dropdown is printed, under its title, in book.pdf (not in paper.pdf)."""
     titles = []

@@ -155,6 +155,29 @@ UNFOLD = """
 }
 """
 
+# Links in the PDF: one to a place of this page (the single page links its parts as files of the
+# build, book/index.html#id6) becomes a link within the PDF (#id6); one to another file of the
+# build (a bench file's download) loses its link, which would name a file of the building machine.
+# Links to the web (https) stay. Returns how many of each.
+LINKS = """
+() => {
+  const counts = { internal: 0, unlinked: 0 };
+  for (const a of document.querySelectorAll('a[href]')) {
+    const url = new URL(a.getAttribute('href'), document.baseURI);
+    if (url.protocol !== 'file:') continue;
+    const id = decodeURIComponent(url.hash.slice(1));
+    if (id && document.getElementById(id)) {
+      a.setAttribute('href', '#' + id);
+      counts.internal += 1;
+    } else {
+      a.removeAttribute('href');
+      counts.unlinked += 1;
+    }
+  }
+  return counts;
+}
+"""
+
 # The page as the paper-length version: html.paper (pdf_book.css), then, on what it prints: a
 # figure that the text refers to from a chapter that the paper leaves out (the model's figure,
 # drawn in the derivation) printed beside the paragraph that first refers to it; the tables and
@@ -166,6 +189,10 @@ PAPER = """
 () => {
   document.documentElement.classList.add('paper');
   const shown = (el) => el.getClientRects().length > 0;
+  // an erratum's run-in heading gets a full stop after it, unless it ends with one ("...comfortable?")
+  for (const h of document.querySelectorAll('.pdf-doc-notebooks-errata > section > h3')) {
+    if (/[.?!:]$/.test(h.textContent.replace(/#$/, '').trim())) h.classList.add('pdf-punctuated');
+  }
   const moved = [];
   for (const ref of document.querySelectorAll('a.reference > span.std-numref')) {
     const target = document.getElementById(ref.parentElement.getAttribute('href').split('#').pop());
@@ -190,6 +217,18 @@ PAPER = """
     if (!shown(ref)) continue;
     if (key in numbers) { ref.textContent = numbers[key]; } else { elsewhere.push(key); }
   }
+  // a link to what only the book prints (a chapter beyond the paper) is not a link of the paper:
+  // a chapter's title says "in the book" after it; other words ("scenario") stay plain text
+  const bookOnly = [];
+  for (const a of document.querySelectorAll('a[href^="#"]')) {
+    let target = document.getElementById(decodeURIComponent(a.getAttribute('href').slice(1)));
+    if (target && target.id.startsWith('document-')) target = target.nextElementSibling;  // a chapter's mark
+    if (!shown(a) || !target || shown(target) || a.closest('.citation')) continue;
+    a.removeAttribute('href');
+    const text = a.textContent.trim();
+    if (a.querySelector('span.doc') && /^[A-Z]/.test(text)) a.append(' in the book');
+    bookOnly.push(text);
+  }
   const cited = new Set([...document.querySelectorAll('a[href*="#"]')].filter(shown)
       .map((a) => a.getAttribute('href').split('#').pop()));
   const uncited = [];
@@ -199,7 +238,7 @@ PAPER = """
       uncited.push(entry.querySelector('.label') ? entry.querySelector('.label').textContent : entry.id);
     }
   }
-  return { moved, numbers, uncited, elsewhere };
+  return { moved, numbers, uncited, elsewhere, bookOnly };
 }
 """
 
@@ -246,7 +285,9 @@ def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
         page.goto(page_path.as_uri(), wait_until="load")
         page.wait_for_load_state("networkidle")
         page.evaluate(UNFOLD)  # before the checks: what the dropdowns hold is printed too
+        links = page.evaluate(LINKS)
         state = page.evaluate(STATE, INTERACTIVE)
+        state["links"] = links
         found = problems(state)
         if outside:
             found.append(f"requests outside file:// (refused): {outside[:5]}")

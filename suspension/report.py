@@ -365,8 +365,8 @@ def _cell_text(value):
 
 def _shown(text, html=True):
     """A cell's text as the table shows it: a :class:`Name` literally (escaped), else :func:`typeset`."""
-    if isinstance(text, Name):
-        return _html.escape(text, quote=False) if html else str(text)
+    if isinstance(text, Name):  # a line may break after an underscore (SUSPENSION_<wbr>MACHINE_<wbr>MASS)
+        return _html.escape(text, quote=False).replace("_", "_<wbr>") if html else str(text)
     return typeset(text, html=html)
 
 
@@ -376,6 +376,10 @@ def _decimals(values, significant=3, most=6):
     if not finite:
         return 0
     return int(min(most, max(0, significant - 1 - np.floor(np.log10(min(finite))))))
+
+
+#: A table of this many columns or more is set smaller on a desktop (``wide``, layout.css).
+WIDE = 7
 
 
 class Table:
@@ -468,6 +472,9 @@ class Table:
             classes = (["number"] if numeric else []) + (["nowrap"] if tag == "td" and numeric and not words else [])
             if tag == "td" and text in ("", "–"):  # nothing to give: a phone's card leaves the line out
                 classes.append("blank")
+            main = text[0] if isinstance(text, tuple) else text
+            if tag == "td" and max(map(len, str(main).split()), default=0) > 24:  # a checksum, a path
+                classes.append("breakable")  # may break anywhere (layout.css)
             attributes = f' class="{" ".join(classes)}"' if classes else ""
             if isinstance(text, tuple):
                 main, detail = (typeset(part) for part in text)
@@ -492,6 +499,8 @@ class Table:
         # a table of three columns or more becomes a list of cards on a phone (layout.css); its
         # column count sets its least width on a wider screen
         kind = "book-table cards" if len(self.columns) >= 3 else "book-table"
+        if len(self.columns) >= WIDE:  # set smaller on a desktop, to fit the text column (layout.css)
+            kind += " wide"
         return (
             '<div class="pst-scrollable-table-container">'
             f'<table class="table {kind}" style="--columns: {len(self.columns)}">'

@@ -246,5 +246,6 @@ def test_a_table_shows_a_name_as_it_is_and_typesets_the_rest():
 
     table = report.Table(pd.DataFrame({"variable": [Name("SUSPENSION_SPEED_KMH <b>")], "symbol": ["omega_d"]}))
     html = table._repr_html_()
-    assert "SUSPENSION_SPEED_KMH &lt;b&gt;" in html and "<sub>" in html.split("SUSPENSION")[1]  # ω<sub>d</sub>
+    # the name escaped and as it is, a line break allowed after each underscore; the symbol typeset
+    assert "SUSPENSION_<wbr>SPEED_<wbr>KMH &lt;b&gt;" in html and "<sub>" in html.split("SUSPENSION")[1]
     assert "SPEED<sub>" not in html and "SUSPENSION_SPEED_KMH <b>" in repr(table)

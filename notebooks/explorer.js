@@ -433,7 +433,9 @@ if (typeof source !== "undefined") {
     const s = settings();
     const keep = pins.m.length >= MAX_PINNED ? 1 : 0;
     const column = (name) => [...pins[name].slice(keep), s[name]];
-    pinnedSource.data = { xs: [], ys: [], m: column("m"), c: column("c"), k: column("k"), x0: column("x0"), v0: column("v0") };
+    const m = column("m");
+    const empty = m.map(() => []); // every column as long as the others, until update() draws them
+    pinnedSource.data = { xs: empty, ys: empty, m, c: column("c"), k: column("k"), x0: column("x0"), v0: column("v0") };
     update();
   } else if (action === "clear") {
     pinnedSource.data = { xs: [], ys: [], m: [], c: [], k: [], x0: [], v0: [] };

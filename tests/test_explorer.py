@@ -81,25 +81,27 @@ def browser():
 
 
 def _open(browser, width=1280):
-    """The explorer page, offline, ready; and the list its console errors are collected in."""
+    """The explorer page, offline, ready; and the list that collects, for as long as the page is
+    used, its console errors and warnings (Bokeh warns of a data source whose columns differ in
+    length) and any request outside file://."""
     context = browser.new_context(viewport={"width": width, "height": 900}, service_workers="block")
-    errors, outside = [], []
+    problems = []
 
     def route(request_route):
         url = request_route.request.url
         if url.startswith(("file://", "data:", "blob:", "about:")):
             request_route.continue_()
         else:
-            outside.append(url)
+            problems.append(url)
             request_route.abort()
 
     context.route("**/*", route)
     page = context.new_page()
-    page.on("console", lambda msg: errors.append(msg.text) if msg.type == "error" else None)
-    page.on("pageerror", lambda err: errors.append(str(err)))
+    page.on("console", lambda msg: problems.append(msg.text) if msg.type in ("error", "warning") else None)
+    page.on("pageerror", lambda err: problems.append(str(err)))
     page.goto(PAGE.as_uri(), wait_until="commit")
     page.wait_for_function(READY, polling=20, timeout=60_000)  # the machine may be busy
-    return context, page, errors + outside
+    return context, page, problems
 
 
 @pytest.fixture(scope="module")

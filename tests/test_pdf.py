@@ -270,6 +270,9 @@ def test_the_title_block_opens_the_pdf(pages):
     version = re.search(r'^version = "(.+)"', (ROOT / "pyproject.toml").read_text(), re.M).group(1)
     dated = [line for line in lines if re.fullmatch(rf"Version {re.escape(version)} · \d{{4}}-\d{{2}}-\d{{2}}", line)]
     assert dated, f"no line 'Version {version} · date' on page 1"
+    for pdf in (PDF, PAPER):  # the version once, in the title block (the web page's subtitle gives it too)
+        page = _run(_tool("pdftotext"), "-enc", "UTF-8", "-f", "1", "-l", "1", str(pdf), "-")
+        assert " ".join(page.split()).lower().count(f"version {version}") == 1, pdf.name
     assert "Abstract" in lines
     # and no running head above the title
     assert lines.index("Abstract") > 0 and not any("Paper-length" in line for line in lines)

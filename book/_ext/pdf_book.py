@@ -159,10 +159,16 @@ def _add_title_block(tree, app):
     version = nodes.paragraph(classes=["pdf-version"])
     version += nodes.Text(f"Version {facts.get('version', '?')} · {facts.get('build_date', '?')}")
     section = title.parent
-    # after the title and its subtitle (a paragraph, if there is one)
+    # after the title and its subtitle: a paragraph, or paragraphs in {only} blocks (one for the
+    # web, one for the PDF), if there are
     at = section.index(title) + 1
-    if at < len(section) and isinstance(section[at], nodes.paragraph):
+    subtitle = (nodes.paragraph, addnodes.only)
+    while at < len(section) and isinstance(section[at], subtitle):
+        if isinstance(section[at], addnodes.only) and not all(isinstance(c, nodes.paragraph) for c in section[at]):
+            break
         at += 1
+        if isinstance(section[at - 1], nodes.paragraph):
+            break
     section.insert(at, [byline, version])
 
 

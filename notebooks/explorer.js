@@ -303,9 +303,18 @@ function update() {
       ? "never (c = 0)"
       : "not defined (x0 = 0)"
     : `<span class="explorer-settling">${significant(settling)}</span> s`;
+  // the regime is the sign of c² − 4mk in doubles; where that is only rounding (the c²/4k button's
+  // mass), or c = 0, the readout says so beside it
+  const disc = c * c - 4.0 * m * k;
+  const aside =
+    c === 0
+      ? " (undamped: c = 0)"
+      : disc !== 0 && Math.abs(disc) <= 1e-12 * c * c
+        ? ` (critical to rounding: c² − 4mk = ${significant(disc / (c * c))} c²)`
+        : "";
   readout.text =
     `<p class="explorer-readout"><b>ζ = ${format(dampingRatio(m, c, k), 5)}</b>: ` +
-    `<b class="explorer-regime">${regime(m, c, k)}</b><br>` +
+    `<b class="explorer-regime">${regime(m, c, k)}</b>${aside}<br>` +
     `roots λ₁ = <span class="explorer-root">${formatRoot(l1)}</span>, ` +
     `λ₂ = <span class="explorer-root">${formatRoot(l2)}</span><br>` +
     `critical mass c²/4k = ${format(critical, 3)} kg<br>` +

@@ -340,6 +340,9 @@ def test_the_critical_mass_button_for_any_c_and_k(explorer, c, k):
     assert mismatch(state) <= TOLERANCE
     check_readout(state)
     assert abs(float(model.damping_ratio(target, c, k)) - 1) < 1e-12
+    text = re.sub(r"<[^>]+>", "", state["readout"])
+    exact = model.regime(target, c, k) == "critical"  # c² − 4mk exactly 0 in doubles
+    assert ("critical to rounding" in text) == (not exact), text  # a rounding's sign is said to be one
     explorer.evaluate(SET, {"c": c + 1})  # the message holds for the settings it was given
     assert explorer.evaluate(STATE)["message"] == ""
     explorer.evaluate("""() => { const m = Bokeh.documents[0].get_model_by_name("m");
@@ -352,6 +355,7 @@ def test_the_critical_mass_button_says_why_not_without_damping(explorer):
     state = explorer.evaluate(STATE)
     assert state["values"]["m"] == 123.0
     assert "With c = 0 no mass is critically damped" in state["message"]
+    assert "(undamped: c = 0)" in re.sub(r"<[^>]+>", "", state["readout"])
 
 
 @pytest.mark.parametrize("which", ["Paper's values", "Fitted values"])

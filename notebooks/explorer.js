@@ -440,8 +440,10 @@ if (typeof source !== "undefined") {
   } else if (action === "pin") {
     const pins = pinnedSource.data;
     const s = settings();
-    const keep = pins.m.length >= MAX_PINNED ? 1 : 0;
-    const column = (name) => [...pins[name].slice(keep), s[name]];
+    const last = pins.m.length - 1;
+    const again = last >= 0 && ["m", "c", "k", "x0", "v0"].every((name) => pins[name][last] === s[name]);
+    const keep = again ? 0 : pins.m.length >= MAX_PINNED ? 1 : 0; // the same curve is pinned once
+    const column = (name) => (again ? [...pins[name]] : [...pins[name].slice(keep), s[name]]);
     const m = column("m");
     const empty = m.map(() => []); // every column as long as the others, until update() draws them
     pinnedSource.data = { xs: empty, ys: empty, m, c: column("c"), k: column("k"), x0: column("x0"), v0: column("v0") };

@@ -388,9 +388,14 @@ def test_a_pinned_curve_stays_when_the_settings_change(explorer):
     assert mismatch(state) <= TOLERANCE  # the pinned curve is the package's too
     assert state["visible"] == 1
     assert "Pinned (grey): m = 640 kg, c = 700 N s/m, k = 3065 N/m, x0 = 100 mm, v0 = 0 m/s" in state["pins"]
-    for _ in range(chapter_max_pinned() + 1):
+    explorer.get_by_role("button", name="Pin", exact=True).click()
+    explorer.get_by_role("button", name="Pin", exact=True).click()  # the same curve again: pinned once
+    assert explorer.evaluate(STATE)["pinned"]["m"] == [640.0, 200.0]
+    for i in range(chapter_max_pinned() + 1):  # other curves: the oldest goes first
+        explorer.evaluate(SET, {"m": 300.0 + 10 * i})
         explorer.get_by_role("button", name="Pin", exact=True).click()
-    assert len(explorer.evaluate(STATE)["pinned"]["m"]) == chapter_max_pinned()
+    masses = explorer.evaluate(STATE)["pinned"]["m"]
+    assert masses == [300.0 + 10 * i for i in range(chapter_max_pinned() + 1)][-chapter_max_pinned() :]
     explorer.get_by_role("button", name="Clear pins", exact=True).click()
     state = explorer.evaluate(STATE)
     assert state["pinned"]["m"] == [] and state["pins"] == "" and state["visible"] == 1

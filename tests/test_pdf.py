@@ -211,15 +211,7 @@ def test_figures_and_equations_are_numbered_as_in_the_html(pages, pdf_text):
     assert captions and equations
     numbers = [int(re.match(r"Fig\. (\d+)", c).group(1)) for c in captions]
     assert numbers == list(range(1, len(numbers) + 1)), f"the HTML figure numbers: {numbers}"
-    text = squash(pdf_text)
-    position = 0
-    for caption in captions:
-        # the number and the first words of the caption (up to its first formula, which the HTML
-        # holds as TeX), in the order of the HTML book
-        words = caption.split("\\(")[0][:60]
-        found = text.find(squash(words), position)
-        assert found >= 0, f"not in the PDF after the previous figure: {words!r}"
-        position = found
+    _printed_in_order(captions, pdf_text, 60, "figure")
     pdf_equations = re.findall(r"^\((\d+)\)$", pdf_text, flags=re.M)
     assert pdf_equations == [e.strip("()") for e in equations]
 
@@ -577,7 +569,9 @@ def test_the_paper_numbers_its_own_tables_and_figures_and_prints_what_it_cites()
 def _table_captions(docname):
     """The numbered table captions of an HTML page ("Table 3 ..."), in order."""
     page = (HTML / f"{docname}.html").read_text()
-    captions = re.findall(r"<caption>(.*?)</caption>", page, flags=re.S)
+    # a Markdown table's <caption>, and a glued table's caption paragraph (book/_ext/tables.py)
+    captions = re.findall(r'<caption>(.*?)</caption>|<p class="caption">(.*?)</p>', page, flags=re.S)
+    captions = [a or b for a, b in captions]
     texts = [" ".join(html.unescape(re.sub(r"<[^>]+>|#", "", c)).split()) for c in captions]
     return [t for t in texts if re.match(r"Table \d+", t)]
 
@@ -585,14 +579,23 @@ def _table_captions(docname):
 def test_the_tables_are_numbered_as_in_the_html(pages, pdf_text):
     """Every numbered table caption of the HTML book is printed, in the book's order."""
     captions = [c for docname in pages for c in _table_captions(docname)]
-    if not captions:
-        pytest.skip("the HTML book numbers no table yet (issue 23, item 1)")
-    text = squash(pdf_text)
-    position = 0
+    assert len(captions) >= 20, captions
+    # the home page's summary of the claims (Table 1) is kept out of the PDF (pdf-hide): the
+    # contents follow the title block, and the claims chapter prints the whole table. Issue 23
+    # leaves open that book.pdf's tables then start at Table 2.
+    printed = [c for c in captions if not c.startswith("Table 1 Every numeric statement of the paper in brief")]
+    assert len(printed) == len(captions) - 1
+    _printed_in_order(printed, pdf_text, 50, "table")
+
+
+def _printed_in_order(captions, pdf_text, length, what):
+    """Each caption's number and first words (up to its first formula, which the HTML holds as
+    TeX, and at most ``length`` characters) are in the PDF, in the order of the HTML book."""
+    text, position = squash(pdf_text), 0
     for caption in captions:
-        words = caption.split("\\(")[0][:50]
+        words = caption.split("\\(")[0][:length]
         found = text.find(squash(words), position)
-        assert found >= 0, f"not in the PDF after the previous table: {words!r}"
+        assert found >= 0, f"not in the PDF after the previous {what}: {words!r}"
         position = found
 
 

@@ -187,7 +187,7 @@ def test_a_pasted_value_is_displayed_as_myst_nb_s_glue_displays_it(value):
 
         value, ax = plt.subplots()
         ax.plot([0, 1], [0, 1])
-    ours = _displayed(lambda n, v: report._glue(n, v), "key", value)
+    ours = _displayed(report._glue, "key", value)
     theirs = _displayed(lambda n, v: glue(n, v, display=False), "key", value)
     assert ours == theirs and ours and all(k.startswith(report.GLUE_PREFIX) for k in ours[0][0])
 

@@ -161,14 +161,15 @@ def _add_title_block(tree, app):
     section = title.parent
     # after the title and its subtitle: a paragraph, or paragraphs in {only} blocks (one for the
     # web, one for the PDF), if there are
-    at = section.index(title) + 1
-    subtitle = (nodes.paragraph, addnodes.only)
-    while at < len(section) and isinstance(section[at], subtitle):
-        if isinstance(section[at], addnodes.only) and not all(isinstance(c, nodes.paragraph) for c in section[at]):
-            break
+    start = at = section.index(title) + 1
+
+    def only_paragraphs(node):
+        return isinstance(node, addnodes.only) and all(isinstance(c, nodes.paragraph) for c in node)
+
+    while at < len(section) and only_paragraphs(section[at]):
         at += 1
-        if isinstance(section[at - 1], nodes.paragraph):
-            break
+    if at == start and at < len(section) and isinstance(section[at], nodes.paragraph):
+        at += 1
     section.insert(at, [byline, version])
 
 

@@ -37,10 +37,14 @@ JUPYTER_BOOK := $(BIN)/python book/_ext/jupyter_book_cli.py
 
 # One build at a time in a folder: a build holds $(BUILD)/.lock (flock) from start to end, and a
 # second one waits for it. A marker found by the build that holds the lock was left by a build that
-# was killed.
-LOCKED = mkdir -p $(BUILD) || { echo "make: cannot create the build folder $(BUILD)" >&2; exit 1; }; \
+# was killed. The lock taken must still be the file of that name: `make clean` (or `rm -rf _build`)
+# removes it, and a build that waited on the removed file would run beside one that took the new
+# file; it takes the lock again, on the folder's file.
+LOCKED = while :; do \
+	mkdir -p $(BUILD) || { echo "make: cannot create the build folder $(BUILD)" >&2; exit 1; }; \
 	exec 9>>$(BUILD)/.lock || { echo "make: cannot write the lock file $(BUILD)/.lock" >&2; exit 1; }; \
-	if ! flock -n 9; then echo "make: another build is running in $(BUILD): waiting for it to finish"; flock 9; fi;
+	if ! flock -n 9; then echo "make: another build is running in $(BUILD): waiting for it to finish"; flock 9; fi; \
+	[ /dev/fd/9 -ef $(BUILD)/.lock ] && break; done;
 
 # A bad setting or bench file stops the build before it starts, with its message alone
 # (book/_ext/precheck.py), not under the tracebacks of a notebook that failed on it.

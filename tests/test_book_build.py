@@ -274,6 +274,48 @@ def test_a_second_build_in_a_folder_waits_for_the_first_and_touches_nothing_mean
             second.stdout.close()
 
 
+def test_a_build_that_waited_on_a_lock_file_since_removed_waits_for_the_build_that_holds_the_new_one(tmp_path):
+    """make clean (or rm -rf _build) removes .lock: a build waiting on the old file must not run beside a new one."""
+    import fcntl
+    import os
+    import signal
+    import subprocess
+    import time
+
+    build = tmp_path / "_build"
+    build.mkdir()
+    old = open(build / ".lock", "a")  # held across the steps below
+    fcntl.flock(old, fcntl.LOCK_EX)  # the build that is cleaning
+    second = subprocess.Popen(
+        ["make", "-C", str(ROOT), "--no-print-directory", "book", f"OUT={tmp_path}"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        start_new_session=True,
+    )
+    try:
+        line, deadline = "", time.monotonic() + 60
+        while "waiting" not in line and time.monotonic() < deadline:
+            line = second.stdout.readline()
+        assert "waiting for it to finish" in line, line
+        shutil.rmtree(build)  # what make clean does, holding the lock
+        (build / "html").mkdir(parents=True)  # a build started after the removal, which holds the new file
+        (build / "html" / "index.html").write_text("the new build's page")
+        (build / ".unfinished").write_text("")
+        with open(build / ".lock", "a") as new:
+            fcntl.flock(new, fcntl.LOCK_EX)
+            old.close()  # the cleaning build ends
+            time.sleep(2.0)
+            assert second.poll() is None, second.stdout.read()  # it waits for the new build
+            assert (build / "html" / "index.html").read_text() == "the new build's page"
+            assert (build / ".unfinished").exists()
+    finally:
+        old.close()
+        os.killpg(second.pid, signal.SIGKILL)
+        second.wait()
+        second.stdout.close()
+
+
 def test_a_write_error_names_the_path_and_other_errors_are_left_to_sphinx():
     import errno
 

@@ -15,6 +15,7 @@ import os
 import pathlib
 import re
 import shutil
+import signal
 import subprocess
 import sys
 
@@ -178,6 +179,51 @@ def test_the_executor_runs_as_many_kernels_at_once_as_it_is_told_each_with_its_o
     (s0, e0), (s1, e1) = spans(jobs=1)
     assert e0 <= s1, "one at a time: the second starts after the first ends"
     assert execute.cores() == len(os.sched_getaffinity(0))
+
+
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT])
+def test_a_signal_stops_the_executions_and_their_kernels(tmp_path, signum):
+    """nbclient's handlers shut one kernel down and let the run go on; a build told to stop went on for a minute."""
+    import time
+
+    pids = tmp_path / "kernels"
+    pids.mkdir()
+    paths = [
+        _small_notebook(
+            tmp_path / f"{name}.ipynb",
+            f"import os, time\nopen({str(pids / name)!r}, 'w').write(str(os.getpid()))",
+            "time.sleep(120)",
+        )
+        for name in ("first", "second")
+    ]
+    script = (
+        "import sys\nsys.path.insert(0, sys.argv[1])\nimport execute\n"
+        "execute.execute_all(sys.argv[2:], jobs=2)\nprint('went on')"
+    )
+    run = subprocess.Popen(
+        [sys.executable, "-c", script, str(ROOT / "book" / "_ext"), *map(str, paths)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        deadline = time.monotonic() + 120
+        while len(list(pids.iterdir())) < 2 or any(not p.read_text() for p in pids.iterdir()):
+            assert run.poll() is None and time.monotonic() < deadline, run.communicate()
+            time.sleep(0.2)
+        kernels = [int(p.read_text()) for p in pids.iterdir()]
+        run.send_signal(signum)
+        out, err = run.communicate(timeout=30)  # not the 120 s of the cells
+    finally:
+        run.kill()
+    assert "went on" not in out
+    assert "ZMQError" not in err  # a kernel killed, not left to fail on a closed socket
+    assert run.returncode == (143 if signum == signal.SIGTERM else -signal.SIGINT), err  # SIGINT: Python re-raises it
+    for pid in kernels:  # each kernel was shut down, not left running
+        with pytest.raises(ProcessLookupError):
+            for _ in range(50):
+                os.kill(pid, 0)
+                time.sleep(0.2)
 
 
 def test_make_notebooks_writes_each_notebook_that_runs_and_reports_the_one_that_fails(tmp_path, capsys):

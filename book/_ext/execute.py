@@ -12,6 +12,14 @@ other. Each kernel is a fresh process started in the notebook's folder, with an 
 own (``env``): nothing passes between notebooks, and what one computes does not depend on which
 others run beside it.
 
+**Stopped by a signal.** nbclient answers a SIGINT or SIGTERM by shutting down one kernel and
+letting the process go on: the build then executed the notebook again and finished, minutes after
+it was told to stop. :func:`execute_all`'s event loop (:class:`_Loop`) declines nbclient's
+handlers and sets its own: a SIGINT or SIGTERM cancels every execution, each kernel is killed as
+its client leaves (a kernel busy in a cell does not answer a request to shut down), and the
+process stops: ``KeyboardInterrupt``, or ``SystemExit`` with status 143 (128 + 15, a shell's
+status for a process ended by SIGTERM).
+
 **Merged streams.** A kernel may send one printed line as two stream messages when the machine is
 loaded (``print`` writes the text and its newline separately, and the kernel flushes on a timer).
 Each cell's streams are stored merged by nbval's own ``coalesce_streams``, the function nbval
@@ -25,15 +33,18 @@ TCP without encryption" on the build's standard error for every notebook.
 """
 
 import asyncio
+import atexit
 import dataclasses
 import os
 import pathlib
+import signal
 import sys
 import tempfile
 import time
 import traceback
 
 import nbformat
+from jupyter_core.utils import ensure_async
 from nbclient import NotebookClient
 from nbval.plugin import coalesce_streams
 from traitlets.config import Config
@@ -109,7 +120,7 @@ class Execution:
     traceback: str = None
 
 
-async def _one(path, slots, options, env, started, finished):
+async def _one(path, slots, options, env, started, finished, clients):
     async with slots:
         result = Execution(path=path, started=time.time())
         if started is not None:
@@ -117,7 +128,15 @@ async def _one(path, slots, options, env, started, finished):
         clock = time.monotonic()
         try:
             nb = nbformat.read(path, as_version=4)
-            await _client(nb, path, **options).async_execute(**({} if env is None else {"env": env(path)}))
+            client = _client(nb, path, **options)
+            clients.add(client)
+            try:
+                await client.async_execute(**({} if env is None else {"env": env(path)}))
+            finally:
+                clients.discard(client)
+                if client.km is not None and client.km.has_kernel:  # cancelled while its kernel started
+                    await ensure_async(client.km.shutdown_kernel(now=True))
+                atexit.unregister(client._cleanup_kernel)  # nbclient's, which would fail at exit
             result.notebook = _merged(nb)
         except Exception as err:  # a cell's error, a timeout, a kernel that could not start or died
             result.error, result.traceback = err, traceback.format_exc()
@@ -125,6 +144,21 @@ async def _one(path, slots, options, env, started, finished):
         if finished is not None:
             finished(result)
         return result
+
+
+#: The signals that end an execution: nbclient's handlers for them are declined (module notes).
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+
+class _Loop(asyncio.SelectorEventLoop):
+    """An event loop that declines the handlers nbclient sets for SIGINT and SIGTERM (module notes)."""
+
+    def add_signal_handler(self, sig, callback, *args):
+        if sig not in STOP_SIGNALS:
+            super().add_signal_handler(sig, callback, *args)
+
+    def remove_signal_handler(self, sig):
+        return False if sig in STOP_SIGNALS else super().remove_signal_handler(sig)
 
 
 def execute_all(
@@ -161,11 +195,37 @@ def execute_all(
         return []
     options = {"timeout": timeout, "kernel_name": kernel_name, "allow_errors": allow_errors}
 
-    async def run():
-        slots = asyncio.Semaphore(max(1, jobs or cores()))
-        return await asyncio.gather(*(_one(path, slots, options, env, started, finished) for path in paths))
+    stopped_by = []
 
-    return list(asyncio.run(run()))
+    async def run():
+        loop, task, clients = asyncio.get_running_loop(), asyncio.current_task(), set()
+
+        def stop(signum):
+            stopped_by.append(signum)
+            for client in clients:  # killed, not asked to stop: a kernel in a cell's sleep does not answer
+                client.shutdown_kernel = "immediate"
+            task.cancel()
+
+        for signum in STOP_SIGNALS:
+            asyncio.SelectorEventLoop.add_signal_handler(loop, signum, stop, signum)  # past _Loop's filter
+        try:
+            slots = asyncio.Semaphore(max(1, jobs or cores()))
+            return await asyncio.gather(
+                *(_one(path, slots, options, env, started, finished, clients) for path in paths)
+            )
+        finally:
+            for signum in STOP_SIGNALS:
+                asyncio.SelectorEventLoop.remove_signal_handler(loop, signum)
+
+    try:
+        with asyncio.Runner(loop_factory=_Loop) as runner:
+            return list(runner.run(run()))
+    except asyncio.CancelledError:
+        if stopped_by[:1] == [signal.SIGINT]:
+            raise KeyboardInterrupt from None
+        if stopped_by:
+            raise SystemExit(128 + stopped_by[0]) from None
+        raise
 
 
 def write(nb, path):

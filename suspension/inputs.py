@@ -56,6 +56,7 @@ __all__ = [
     "Inputs",
     "MASS",
     "MOST_MASSES",
+    "NAME_KEYS",
     "RANGES",
     "Range",
     "Setting",
@@ -70,6 +71,10 @@ __all__ = [
     "warn",
 ]
 
+#: The endings of the glue keys under which the book pastes names the user supplies (file names,
+#: paths): :mod:`suspension.report` pastes them without a word limit, and the build shows them
+#: literally, without smart quotes (``book/_ext/book_build.py``).
+NAME_KEYS = ("_csv", "_files", "_name")
 #: The project folder: relative paths of inputs are taken from here.
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 #: The environment variable naming the file that records the inputs a kernel uses.

@@ -24,7 +24,7 @@ import re
 
 import numpy as np
 
-from . import quantities
+from . import inputs, quantities
 from .chapters.bench import Name
 
 __all__ = [
@@ -74,7 +74,7 @@ class Text(str):
 
 
 #: The endings of the glue names of user-supplied names (:class:`Name`), which have no word limit.
-NAME_KEYS = ("_csv", "_files", "_name")
+NAME_KEYS = inputs.NAME_KEYS
 
 
 def _phrase(name, value):
@@ -366,7 +366,8 @@ def _cell_text(value):
 def _shown(text, html=True):
     """A cell's text as the table shows it: a :class:`Name` literally (escaped), else :func:`typeset`."""
     if isinstance(text, Name):  # a line may break after an underscore (SUSPENSION_<wbr>MACHINE_<wbr>MASS)
-        return _html.escape(text, quote=False).replace("_", "_<wbr>") if html else str(text)
+        shown = _html.escape(text, quote=False).replace("_", "_<wbr>")
+        return f'<span class="pasted-name">{shown}</span>' if html else str(text)
     return typeset(text, html=html)
 
 

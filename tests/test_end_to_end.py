@@ -67,9 +67,9 @@ FALSE_FOR_OTHER_DATA = [
     "lie on the line",  # the paper's k and c beside the fitted ones, in the captions of Figures 4 and 5
     "no significant bend",  # the spring: the second data set's is progressive
 ]
-# A file name that is Markdown, HTML, a MyST substitution and maths at once, with spaces and
-# letters beyond ASCII: every page must show it as it is.
-AWKWARD = "bench `one` <i>two {{ commit }} *three* $x$ and $y$ ü"  # a name holds no "/"
+# A file name that is Markdown, HTML, a MyST substitution, maths and what smart quotes rewrite
+# (quotes, "...", "--") at once, with spaces and letters beyond ASCII: every page must show it as it is.
+AWKWARD = 'bench `one` <i>two {{ commit }} *three* $x$ and $y$ ü O\'Brien "q" wait... --x'  # no "/"
 
 pytestmark = pytest.mark.skipif(not (HTML / "index.html").exists(), reason="build the book first: make book")
 
@@ -251,6 +251,7 @@ def test_every_page_shows_the_file_names_literally(switched, name):
     assert str(spring) in text or str(damper) in text, name
     assert "<i>two" not in built and "&lt;i&gt;two" in built  # escaped, not an element
     assert "{{ commit }}" in text and "*three*" in text and "`one`" in text and "$x$ and $y$" in text
+    assert 'O\'Brien "q" wait... --x' in text  # not O’Brien “q” wait… –x
 
 
 def _killed_while_writing(out, **switch):

@@ -32,7 +32,11 @@
    execution table names the method ``nbval``.
 5. **Data warnings.** A notebook's warnings about its data (``suspension.inputs.warn``) are
    printed in the build log as they are shown in the book.
-6. Jupyter Book 1 always loads sphinx-thebe, which writes an inline script naming a CDN copy of
+6. **Names shown as typed.** A name the user supplies (a bench file's path, pasted under a key
+   ending in ``suspension.inputs.NAME_KEYS``) is kept from Sphinx's smart quotes, which would
+   print ``O'Brien "q"...--x.csv`` as ``O’Brien “q”…–x.csv``: ``{glue:text}`` is MyST-NB's role,
+   whose node for such a key is marked not smart-quotable, and of class ``pasted-name``.
+7. Jupyter Book 1 always loads sphinx-thebe, which writes an inline script naming a CDN copy of
    thebe into every page (twice, which raises "Identifier 'THEBE_JS_URL' has already been
    declared" in the browser). This book has no live-code buttons, so those scripts are dropped,
    and any other script registered twice is kept once.
@@ -46,6 +50,7 @@ import re
 import shutil
 import tempfile
 
+from myst_nb.ext.glue.roles import PasteTextRole
 from myst_nb.sphinx_ import NbMetadataCollector
 from sphinx.errors import ConfigError
 from sphinx.util import logging
@@ -390,7 +395,20 @@ def _copy_static(app, exception):
                 shutil.copyfile(path, out)
 
 
+class PasteNameRole(PasteTextRole):
+    """MyST-NB's ``{glue:text}``, whose pasted user-supplied name is not smart-quoted (module notes, 6)."""
+
+    def run(self):
+        pasted, messages = super().run()
+        if self.text.strip().endswith(inputs.NAME_KEYS):
+            for node in pasted:
+                node["support_smartquotes"] = False  # sphinx.util.nodes.is_smartquotable reads it
+                node["classes"].append("pasted-name")  # the PDF's check of leftover "$" passes over it
+        return pasted, messages
+
+
 def setup(app):
+    app.add_role_to_domain("glue", "text", PasteNameRole(), override=True)
     app.setup_extension("provenance")  # version, commit, date and licences in every page
     app.setup_extension("citations")  # author and year, in the text and in the list
     app.connect("builder-inited", _check)

@@ -730,6 +730,17 @@ def test_the_printer_refuses_a_missing_image_and_untypeset_maths(browser, tmp_pa
     assert "fine" in _print(browser, tmp_path, "<p>fine</p>")
 
 
+@pytest.mark.browser
+def test_the_count_of_leftover_dollar_signs_passes_over_a_name_the_user_supplied(browser, tmp_path):
+    """A bench file named with "$" is shown as typed (class pasted-name): not a page's untypeset maths."""
+    def leftover(body):
+        _print(browser, tmp_path, body)  # writes page.html, with the style sheet and its fonts
+        return pdf_print.print_pdf(tmp_path / "page.html", tmp_path / "again.pdf", browser)["leftover"]
+
+    assert leftover("<p>Read from <span class='pasted-name'>$x$ and $y$.csv</span>.</p>") == 0
+    assert leftover("<p>Read from <span class='pasted-name'>$x$.csv</span>, where $k$ is.</p>") == 2
+
+
 def test_the_single_page_build_keeps_only_pdf_blocks_and_links_its_images(tmp_path):
     """A small book whose root is in a folder (like book/index): the html and singlehtml builds."""
     book = tmp_path / "small"

@@ -248,4 +248,6 @@ def test_a_table_shows_a_name_as_it_is_and_typesets_the_rest():
     html = table._repr_html_()
     # the name escaped and as it is, a line break allowed after each underscore; the symbol typeset
     assert "SUSPENSION_<wbr>SPEED_<wbr>KMH &lt;b&gt;" in html and "<sub>" in html.split("SUSPENSION")[1]
+    # marked as a name, which the PDF's check for leftover "$" passes over (book/_ext/pdf_print.py)
+    assert '<span class="pasted-name">SUSPENSION_<wbr>SPEED_<wbr>KMH &lt;b&gt;</span>' in html
     assert "SPEED<sub>" not in html and "SUSPENSION_SPEED_KMH <b>" in repr(table)

@@ -47,13 +47,15 @@ async (interactive) => {
       (el.className && typeof el.className === 'string' ? '.' + el.className.trim().split(/\\s+/).join('.') : '');
   const math = [...document.querySelectorAll('.math')];
   const text = document.body.innerText;
+  const count = s => (s.match(/\\\\\\(|\\\\\\)|\\\\\\[|\\\\\\]|\\$/g) || []).length;
   return {
     math: math.length,
     raw: math.filter(el => !el.querySelector('mjx-container')).map(el => el.textContent.slice(0, 80)),
     broken: [...document.images].filter(img => !(img.complete && img.naturalWidth > 0)).map(img => img.src),
     images: [...document.images].filter(shown).length,
     interactive: [...document.querySelectorAll(interactive)].filter(shown).map(describe),
-    leftover: (text.match(/\\\\\\(|\\\\\\)|\\\\\\[|\\\\\\]|\\$/g) || []).length,
+    // a name the user supplies (class pasted-name) is shown as typed, its "$" and "\\(" too
+    leftover: count(text) - count([...document.querySelectorAll('.pasted-name')].map(el => el.innerText).join(' ')),
   };
 }
 """

@@ -733,6 +733,7 @@ def test_the_printer_refuses_a_missing_image_and_untypeset_maths(browser, tmp_pa
 @pytest.mark.browser
 def test_the_count_of_leftover_dollar_signs_passes_over_a_name_the_user_supplied(browser, tmp_path):
     """A bench file named with "$" is shown as typed (class pasted-name): not a page's untypeset maths."""
+
     def leftover(body):
         _print(browser, tmp_path, body)  # writes page.html, with the style sheet and its fonts
         return pdf_print.print_pdf(tmp_path / "page.html", tmp_path / "again.pdf", browser)["leftover"]

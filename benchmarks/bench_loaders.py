@@ -1,7 +1,7 @@
 """Benchmark of the bench-data loaders of suspension.data against pandas.read_csv alone.
 
 Run with ``make bench`` (10^6 rows), or for the large files of the loaders' promise (10^7 rows in under
-10 s and 1 GB)::
+10 s and 1 GB, in every variant of the file)::
 
     python benchmarks/bench_loaders.py --rows 10000000 --repeat 1 --memory
 
@@ -11,9 +11,11 @@ repeated) to a temporary folder and prints, for each, the best wall time of
 * ``pandas.read_csv`` alone (no validation: the floor of any loader);
 * ``load_spring_test`` or ``load_damper_test`` (validation, units, checksum);
 
-and the ratio of the two. With ``--memory`` it also loads each file once in a fresh Python process and
-prints that load's wall time and the process's peak resident memory (Linux's ``VmHWM``: the package's
-imports included, which the column "imports" gives alone).
+and the ratio of the two. With ``--memory`` it also loads each file, and each variant of it (see
+:data:`VARIANTS`: a quoted header, every cell quoted, CRLF line ends, a byte-order mark, Excel's empty
+columns after the last named one, and all of these at once), once in a fresh Python process and prints
+that load's wall time, its CPU time and the process's peak resident memory (Linux's ``VmHWM``: the
+package's imports included, which the column "imports" gives alone). ``--variants`` picks some.
 """
 
 import argparse
@@ -59,6 +61,45 @@ def damper_text(rows):
     return "stroke,velocity_m_per_s,force_N\n" + block * (rows // 1000)
 
 
+def _quoted(line):
+    return ",".join(f'"{cell}"' for cell in line.split(","))
+
+
+#: The variants of a file that the loaders must read as fast as a plain one (what a spreadsheet, a logger or
+#: Python's csv module writes), as options of :func:`file_bytes`.
+VARIANTS = {
+    "plain": {},
+    "quoted-header": {"quoted_header": True},
+    "quoted-text": {"quoted_header": True, "quoted_text": True},  # csv.QUOTE_NONNUMERIC: the strokes in quotes
+    "quoted-cells": {"quoted_header": True, "quoted_cells": True},  # csv.QUOTE_ALL
+    "crlf": {"crlf": True},
+    "bom": {"bom": True},
+    "excel": {"empty_columns": 2},  # force_N,displacement_m,, over 0,0,,
+    "all": {"bom": True, "quoted_header": True, "quoted_cells": True, "crlf": True, "empty_columns": 2},
+}
+
+
+def _quoted_text(line):
+    return ",".join(cell if cell[-1].isdigit() else f'"{cell}"' for cell in line.split(","))
+
+
+def file_bytes(
+    kind, rows, bom=False, quoted_header=False, quoted_text=False, quoted_cells=False, crlf=False, empty_columns=0
+):
+    """The bytes of a valid ``kind`` file (``"spring"`` or ``"damper"``) of ``rows`` rows, written as the options say.
+
+    A byte-order mark first (``bom``), the header's names in quotes (``quoted_header``), the text cells
+    (``quoted_text``) or every data cell (``quoted_cells``) in quotes, CRLF line ends (``crlf``), and
+    ``empty_columns`` empty columns after the last named one.
+    """
+    header, _, block = (spring_text if kind == "spring" else damper_text)(1000).partition("\n")
+    end = "," * empty_columns + ("\r\n" if crlf else "\n")
+    head = ("\ufeff" if bom else "") + (_quoted(header) if quoted_header else header) + end
+    quote = _quoted if quoted_cells else _quoted_text if quoted_text else lambda line: line
+    block = "".join(quote(line) + end for line in block.splitlines())
+    return (head + block * (rows // 1000)).encode()
+
+
 def peak_mb():
     """The peak resident memory of this process so far, in MB.
 
@@ -73,12 +114,17 @@ def peak_mb():
 
 
 def child(kind, path):
-    """In a fresh process: load ``path`` once; print the seconds, the peak memory and that of the imports."""
+    """In a fresh process: load ``path`` once; print the seconds (wall and CPU), the peak memory and that of the
+    imports."""
     imports = peak_mb()
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     frame = LOADERS[kind](path)
-    seconds = time.perf_counter() - start
-    print(json.dumps({"rows": len(frame), "seconds": seconds, "peak_mb": peak_mb(), "imports_mb": imports}))
+    seconds, cpu = time.perf_counter() - start, time.process_time() - cpu
+    print(
+        json.dumps(
+            {"rows": len(frame), "seconds": seconds, "cpu_seconds": cpu, "peak_mb": peak_mb(), "imports_mb": imports}
+        )
+    )
 
 
 def in_fresh_process(kind, path):
@@ -91,39 +137,55 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rows", type=int, default=10**6, help="data rows per file (a multiple of 1000)")
     parser.add_argument("--repeat", type=int, default=3)
-    parser.add_argument("--memory", action="store_true", help="also one load per file in a fresh process")
+    parser.add_argument("--memory", action="store_true", help="also one load per file and variant in a fresh process")
+    parser.add_argument("--variants", nargs="+", choices=VARIANTS, default=list(VARIANTS), help="with --memory")
+    parser.add_argument("--skip-floor", action="store_true", help="with --memory: only the loads in fresh processes")
     parser.add_argument("--child", nargs=2, metavar=("KIND", "PATH"), help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
         child(*args.child)
         return
 
-    with tempfile.TemporaryDirectory() as folder:
-        cases = [
-            ("spring", pathlib.Path(folder) / "spring.csv", spring_text),
-            ("damper", pathlib.Path(folder) / "damper.csv", damper_text),
-        ]
-        print(f"{args.rows} data rows per file, best of {args.repeat}")
-        print(f"{'file':8s} {'MB':>6s} {'read_csv (s)':>13s} {'loader':>17s} {'loader (s)':>11s} {'x read_csv':>11s}")
-        for name, path, text in cases:
-            path.write_text(text(args.rows))
-            loader = LOADERS[name]
-            t_pandas, _ = best_of(lambda path=path: pd.read_csv(path), args.repeat)
-            t_loader, frame = best_of(lambda path=path, loader=loader: loader(path), args.repeat)
-            assert len(frame) == args.rows
-            del frame
-            size = path.stat().st_size / 1e6
+    if not args.skip_floor:
+        with tempfile.TemporaryDirectory() as folder:
+            cases = [
+                ("spring", pathlib.Path(folder) / "spring.csv", spring_text),
+                ("damper", pathlib.Path(folder) / "damper.csv", damper_text),
+            ]
+            print(f"{args.rows} data rows per file, best of {args.repeat}")
             print(
-                f"{name:8s} {size:6.1f} {t_pandas:13.3f} {loader.__name__:>17s} {t_loader:11.3f} "
-                f"{t_loader / t_pandas:11.1f}"
+                f"{'file':8s} {'MB':>6s} {'read_csv (s)':>13s} {'loader':>17s} {'loader (s)':>11s} {'x read_csv':>11s}"
             )
-        if args.memory:
-            print("one load in a fresh process:")
-            print(f"{'file':8s} {'loader (s)':>11s} {'peak (MB)':>10s} {'imports (MB)':>13s}")
-            for name, path, _ in cases:
-                got = in_fresh_process(name, path)
-                assert got["rows"] == args.rows
-                print(f"{name:8s} {got['seconds']:11.2f} {got['peak_mb']:10.0f} {got['imports_mb']:13.0f}")
+            for name, path, text in cases:
+                path.write_text(text(args.rows))
+                loader = LOADERS[name]
+                t_pandas, _ = best_of(lambda path=path: pd.read_csv(path), args.repeat)
+                t_loader, frame = best_of(lambda path=path, loader=loader: loader(path), args.repeat)
+                assert len(frame) == args.rows
+                del frame
+                size = path.stat().st_size / 1e6
+                print(
+                    f"{name:8s} {size:6.1f} {t_pandas:13.3f} {loader.__name__:>17s} {t_loader:11.3f} "
+                    f"{t_loader / t_pandas:11.1f}"
+                )
+    if args.memory:
+        print("one load in a fresh process:")
+        print(
+            f"{'file':8s} {'variant':14s} {'MB':>6s} {'loader (s)':>11s} {'CPU (s)':>8s} {'peak (MB)':>10s} "
+            f"{'imports (MB)':>13s}"
+        )
+        for name in LOADERS:
+            for variant in args.variants:
+                with tempfile.TemporaryDirectory() as folder:
+                    path = pathlib.Path(folder) / f"{name}.csv"
+                    path.write_bytes(file_bytes(name, args.rows, **VARIANTS[variant]))
+                    got = in_fresh_process(name, path)
+                    assert got["rows"] == args.rows
+                    print(
+                        f"{name:8s} {variant:14s} {path.stat().st_size / 1e6:6.1f} {got['seconds']:11.2f} "
+                        f"{got['cpu_seconds']:8.2f} {got['peak_mb']:10.0f} {got['imports_mb']:13.0f}",
+                        flush=True,
+                    )
 
 
 if __name__ == "__main__":

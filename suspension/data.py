@@ -41,12 +41,16 @@ stroke) with fewer than 3 distinct values, is rejected too. Rows are counted as
 a spreadsheet does: the header is row 1, the first data row is row 2. Of several bad cells, the first (in the
 order of the columns, then of the rows) is named.
 
-Large files. A plain file (no quote, NUL or ASCII blank, LF or CRLF line ends:
-what a logger or Excel writes) is read by pandas' C parser, which converts the
-numbers without making a Python string of each cell, in two halves on two
-threads past 16 MB: 10^7 rows in about 2 s and 0.6 GB. It is used only where it
-gives the result of the exact reader, which reads every other file, and any
-plain file in which something is wrong, to name it (see ``_plain_cells``).
+Large files. A plain file (no NUL or ASCII blank, LF or CRLF line ends, every
+row of the header's cell count, quotes, if any, around whole cells free of
+quotes, commas and line ends: what a logger, Excel, pandas or the csv module
+writes) is read by pandas' C parser, which converts the numbers without making a
+Python string of each cell, in two halves on two threads past 16 MB: 10^7 rows
+in about 2 to 5 s of CPU and under 0.8 GB, with or without a byte-order mark,
+quotes, CRLF or Excel's empty columns (``benchmarks/bench_loaders.py``). It is
+used only where it gives the result of the exact reader, which reads every other
+file, and any plain file in which something is wrong, to name it (see
+``_plain_cells``).
 
 Units. A number column is named ``<quantity>_<unit>``; the units accepted are
 those of :data:`UNITS`:
@@ -456,11 +460,12 @@ def _read_cells(path, raw):
 
 # --- the fast reader of plain files -------------------------------------------------------------
 
-# What sends a file to the exact reader: a quote, a NUL (which ends a cell in pandas' C parser), or an ASCII blank
-# (pandas' number parser skips some blanks inside a number, as in '+1e 5', which float() refuses). A file without
-# them, with LF or CRLF line ends, is "plain"; the other blanks that str.strip() removes (0x1c to 0x1f, Unicode
-# spaces) are no number's part for pandas either, and are stripped from the text cells.
-_NOT_PLAIN = (b'"', b"\x00", b" ", b"\t", b"\x0b", b"\x0c")
+# What sends a file to the exact reader: a NUL (which ends a cell in pandas' C parser), an ASCII blank (pandas'
+# number parser skips some blanks inside a number, as in '+1e 5', which float() refuses), or a quote that does not
+# wrap a whole cell (see _simple_quotes). A file without them, with LF or CRLF line ends, is "plain"; the other
+# blanks that str.strip() removes (0x1c to 0x1f, Unicode spaces) are no number's part for pandas either, and are
+# stripped from the text cells.
+_NOT_PLAIN = (b"\x00", b" ", b"\t", b"\x0b", b"\x0c")
 # The bytes that end a file after its last row (trailing blank lines), as str.rstrip() removes them.
 _TRAILING = frozenset(b" \t\n\r\x0b\x0c\x1c\x1d\x1e\x1f")
 # Numbers whose conversion a parser that is not correctly rounded gets wrong (halfway cases, long mantissas,
@@ -486,6 +491,56 @@ def _pandas_reads_floats_exactly():
     body = ("\n".join(_HARD_NUMBERS) + "\n").encode()
     values = pd.read_csv(io.BytesIO(body), header=None, names=[0], dtype={0: "float64"}, engine="c")[0]
     return [float(v) for v in values] == [float(s) for s in _HARD_NUMBERS]
+
+
+#: The bytes of a plain file checked at a time by _cells_in_place (then up to the next line end).
+_ROWS_PIECE = 1 << 22
+_QUOTE, _COMMA, _CR, _LF = b'"'[0], b","[0], b"\r"[0], b"\n"[0]
+
+
+def _cells_in_place(raw, start, end, width, quoted):
+    """True if every line of ``raw[start:end]`` has ``width`` cells, and every quote wraps a whole cell.
+
+    A quote (if ``quoted``) must be the first or the last byte of its cell, with its pair at the other end:
+    ``"force_N","x"`` or ``"rebound",0.2,153`` (what Excel, pandas or the csv module write when they quote),
+    not ``"a""b"``, ``"1,5"``, ``a"b`` or a quoted line break. pandas' C parser then splits each row into the cells
+    that the csv module finds, no more and no fewer (pandas, told ``index_col=False``, reads a row with one empty
+    cell too many, such as ``0,0,``, as if the comma were not there, where the exact reader names the row). The
+    bytes are looked at with numpy, in pieces of whole lines: the commas and line ends must follow the pattern of
+    ``width - 1`` commas, then a line end; each pair of quotes must lie in one cell, at its two ends (before a CR
+    of a CRLF).
+    """
+    piece = start
+    while piece < end:
+        stop = raw.find(b"\n", min(piece + _ROWS_PIECE, end), end)
+        stop = end if stop < 0 else stop + 1
+        buf = np.frombuffer(raw, dtype=np.uint8, count=stop - piece, offset=piece)
+        separator = buf == _COMMA
+        separator |= buf == _LF
+        at = np.flatnonzero(separator)
+        del separator
+        if buf[-1] != _LF:  # the last line, without its line end
+            at = np.append(at, len(buf))
+        if len(at) % width:
+            return False
+        kinds = buf[np.minimum(at, len(buf) - 1)]
+        ends = kinds[width - 1 :: width]
+        ends[-1] = _LF  # the line end added above, or the last one
+        if not (ends == _LF).all() or np.count_nonzero(kinds == _LF) > len(ends):
+            return False
+        if quoted:
+            quotes = np.flatnonzero(buf == _QUOTE)
+            if len(quotes) % 2:
+                return False
+            opens, closes = quotes[0::2], quotes[1::2]
+            cell = np.searchsorted(at, opens)  # the separator that ends the cell of each opening quote
+            first = np.where(cell > 0, at[np.maximum(cell - 1, 0)] + 1, 0)  # the first byte of that cell
+            last = at[cell] - 1
+            last -= buf[np.maximum(last, 0)] == _CR  # the CR of a CRLF is no part of the cell
+            if not ((opens == first) & (closes == last)).all():
+                return False
+        piece = stop
+    return True
 
 
 def _stripped_labels(found, codes):
@@ -552,8 +607,9 @@ def _plain_cells(path, raw, quantities, text, labels=None):
     The exact reader (:func:`_read_cells`, then :func:`_checked_columns`) makes a Python string of every cell,
     which for 10^7 rows takes seconds and gigabytes; pandas converts the numbers without them. It is used only where
     it gives the exact reader's result: on a plain file (see _NOT_PLAIN) whose every row has the header's cell
-    count, whose number cells pandas reads as finite numbers (and finite in SI), whose text columns of known labels
-    (``labels``, ``{"stroke": STROKES}``) hold only those, and where no decimal comma may have split a number.
+    count and whose quotes wrap whole cells (see _cells_in_place), whose number cells pandas reads as finite
+    numbers (and finite in SI), whose text columns of known labels (``labels``, ``{"stroke": STROKES}``) hold only
+    those, and where no decimal comma may have split a number.
     Anything else returns None, without a message: the exact reader then reads the file, and names what is wrong.
     """
     if not _pandas_reads_floats_exactly():
@@ -569,8 +625,11 @@ def _plain_cells(path, raw, quantities, text, labels=None):
     if raw.find(b"\r", start, end) >= 0 and raw.count(b"\r", start, end) != raw.count(b"\r\n", start, end):
         return None  # CR line ends, or a CR inside a row
     first = raw[start:newline].decode("utf-8").removesuffix("\r")
-    names = [name.strip() for name in first.split(",")]
-    width, rows = len(names), raw.count(b"\n", body, end) + 1
+    quoted = raw.find(b'"', start, end) >= 0
+    width, rows = first.count(",") + 1, raw.count(b"\n", body, end) + 1
+    if not _cells_in_place(raw, start, end, width, quoted):
+        return None
+    names = [(name[1:-1] if name.startswith('"') else name).strip() for name in first.split(",")]  # a quoted name whole
     header = list(names)
     while len(header) > 1 and header[-1] == "":
         header.pop()
@@ -598,15 +657,11 @@ def _plain_cells(path, raw, quantities, text, labels=None):
                 keep_default_na=False,
                 na_values={i: [""] for i in floats},
                 skip_blank_lines=False,
-                quoting=csv.QUOTE_NONE,
+                quoting=csv.QUOTE_MINIMAL if quoted else csv.QUOTE_NONE,
                 encoding="utf-8",
                 engine="c",
             )
-    except (ValueError, OverflowError, Warning):  # a row longer than the header, a cell not a number, a new label
-        return None
-    # A row longer than the header has raised. A shorter one lacks its last cell: a missing number shows as NaN
-    # below, but a missing text or unnamed cell reads as empty, so then the commas are counted.
-    if width - 1 not in numbers and raw.count(b",", body, end) != (width - 1) * rows:
+    except (ValueError, OverflowError, Warning):  # a cell not a number, a new label
         return None
     if not all(np.isnan(cells[i]).all() for i in range(len(header), width)):  # an unnamed column holds a cell
         return None

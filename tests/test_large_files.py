@@ -9,6 +9,7 @@ the exact one gives, frame or message: the property test below compares the two 
 
 import importlib.util
 import pathlib
+import re
 
 import numpy as np
 import pandas as pd
@@ -56,6 +57,9 @@ NUMBERS = st.sampled_from(VALID + FAULTY)
 STROKE = st.sampled_from(["rebound", "compression", "Rebound", " rebound", "rebound\xa0", "bump", "", '"rebound"'])
 NOTE = st.sampled_from(["a", "05", "", "x y", "007", "ü", "0", '"q"'])
 SEPARATORS = st.sampled_from(["\n", "\r\n", "\r"])
+# Quotes that do not wrap a whole cell free of quotes, commas and line ends (the csv module reads each its own way)
+QUOTE_FAULTS = ['"a""b"', '"1""5"', '"1', '1"', '"1"5', '1"5"', '"1\n2"', '"', '"""', '"1,5"', '" 1"', '"1\r"', '"0",']
+QUOTE_FAULTS += ['"rebound', 'rebound"', '"re"bound"']
 
 
 @st.composite
@@ -72,6 +76,11 @@ def files(draw, damper):
     header += extra
     if draw(st.integers(0, 9)) == 0:
         header[0] = draw(st.sampled_from(["force_kN", "velocity_mm/s", "force_n", "Force_N"]))
+    # quotes, as Excel, pandas or the csv module write them: none, around the names, the text cells, or every cell
+    quoting = draw(st.sampled_from(["none", "none", "header", "text", "all", "some"]))
+    if quoting != "none":
+        header = [f'"{name}"' if quoting != "some" or draw(st.booleans()) else name for name in header]
+    names = [name.strip('"') for name in header]
     rows = []
     for i in range(draw(st.integers(1, 14))):
         stroke = "rebound" if i % 2 else "compression"
@@ -85,13 +94,18 @@ def files(draw, damper):
             "velocity_mm/s": "100",
         }
         row = []
-        for name in header:
+        for name in names:
             if draw(st.integers(0, 12)) == 0:  # a fault in this cell
                 row.append(draw(STROKE if name == "stroke" else NOTE if name in ("note", "") else NUMBERS))
             elif name == "note":
                 row.append(draw(NOTE))
             else:
                 row.append(valid.get(name, "" if name == "" else "1"))
+            text = name in ("stroke", "note", "")
+            if quoting == "all" or (quoting == "text" and text) or (quoting == "some" and draw(st.booleans())):
+                row[-1] = f'"{row[-1]}"'
+            if quoting != "none" and draw(st.integers(0, 40)) == 0:
+                row[-1] = draw(st.sampled_from(QUOTE_FAULTS))
         if draw(st.integers(0, 25)) == 0:
             row = row[: draw(st.integers(0, len(row)))] if draw(st.booleans()) else [*row, draw(NUMBERS)]
         rows.append(",".join(row))
@@ -119,6 +133,10 @@ def _without_the_exact_reader(monkeypatch):
     monkeypatch.setattr(data, "_read_cells", refused)
 
 
+def _quoted(line):
+    return ",".join(f'"{cell}"' for cell in line.split(","))
+
+
 DAMPER_PLAIN = (
     "stroke,velocity_m_per_s,force_N\n"
     "compression,-0.2,-82\ncompression,-0.4,-149\ncompression,-0.6,-220\ncompression,-0.8,-286\n"
@@ -134,8 +152,29 @@ DAMPER_PLAIN = (
         (load_spring_test, "\ufeffforce_kN,displacement_mm,note\n0,0,a\n0.1,32.7,b\n0.2,65.2,ü\n0.3,97.9,\n"),
         (load_damper_test, DAMPER_PLAIN),
         (load_damper_test, DAMPER_PLAIN.replace("\n", ",,\n")),
+        # quotes that wrap whole cells, as Excel, pandas or the csv module write them
+        (load_spring_test, '"force_N","displacement_m"\n0,0\n100,0.0327\n200,0.0652\n300,0.0979\n'),
+        (
+            load_spring_test,
+            '"force_N","displacement_m",,\r\n"0","0",,\r\n"100","0.0327",,\r\n"200","0.0652",,\r\n'
+            '"300","0.0979","",""\r\n',
+        ),
+        (load_spring_test, 'force_N,displacement_m,"note"\n0,0,"a"\n"100",0.0327,""\n200,"0.0652",x\n300,0.0979,"ü"'),
+        (load_damper_test, re.sub(r"(compression|rebound|stroke)", r'"\1"', DAMPER_PLAIN)),
+        (load_damper_test, "\ufeff" + "".join(_quoted(line) + ",,\r\n" for line in DAMPER_PLAIN.splitlines())),
     ],
-    ids=["plain", "excel", "units-and-a-note", "damper", "damper-excel"],
+    ids=[
+        "plain",
+        "excel",
+        "units-and-a-note",
+        "damper",
+        "damper-excel",
+        "quoted-header",
+        "quoted-cells-excel-crlf",
+        "some-quoted",
+        "damper-quoted-text",
+        "damper-all-quoted-bom-crlf",
+    ],
 )
 def test_a_plain_file_is_read_without_the_exact_reader(tmp_path, monkeypatch, loader, text):
     path = _write(tmp_path, text)
@@ -165,6 +204,62 @@ def test_what_only_the_exact_reader_reads_right(tmp_path, loader, raw):
     _same(_load(loader, path, exact=False), exact)
 
 
+SPRING_ROWS = ["0,0", "100,0.0327", "200,0.0652", "300,0.0979"]
+
+
+def _spring(*rows, header="force_N,displacement_m"):
+    return "\n".join([header, *rows]) + "\n"
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # pandas, told index_col=False, drops an empty last cell from every row if the first row has one
+        (_spring(*(row + "," for row in SPRING_ROWS)), "row 2: 3 cells, but the header has 2"),
+        (_spring(*SPRING_ROWS[:2], SPRING_ROWS[2] + ",", SPRING_ROWS[3]), "row 4: 3 cells, but the header has 2"),
+        (_spring(*SPRING_ROWS, header="force_N,displacement_m,note").replace("\n1", ",a\n1"), "row 3: 2 cells"),
+        (_spring(*SPRING_ROWS[:3], '"300","0,0979"'), "row 5, column displacement_m: '0,0979' uses a decimal comma"),
+        (
+            _spring(*SPRING_ROWS[:2], '"200","0.0652', SPRING_ROWS[3]),
+            "row 4: a quoted cell runs past the end of its row",
+        ),
+        (_spring(*SPRING_ROWS[:3], '"300","0.0979\n"'), "row 5: a quoted cell runs past the end of its row"),
+        (_spring(*SPRING_ROWS[:3], '"300"x,0.0979'), "row 5, column force_N: '300x' is not a number"),
+        (_spring(*SPRING_ROWS[:3], '300,0.0"9"79'), "row 5, column displacement_m: '0.0\"9\"79' is not a number"),
+        (_spring(*SPRING_ROWS, header='"force_N","displacement_m""'), 'the header \'"force_N","displacement_m""\''),
+    ],
+    ids=[
+        "every-row-a-cell-more",
+        "one-row-a-cell-more",
+        "a-row-a-cell-short",
+        "quoted-decimal-comma",
+        "quote-left-open",
+        "quoted-line-break",
+        "after-the-quote",
+        "quotes-inside",
+        "header-quote-open",
+    ],
+)
+def test_a_file_whose_cells_pandas_splits_otherwise_gets_the_exact_readers_message(tmp_path, text, expected):
+    """Rows of more or fewer cells than the header, and quotes that do not wrap a whole cell: pandas' C parser
+    would split such a row otherwise than the csv module; the exact reader names the row."""
+    message = _load(load_spring_test, _write(tmp_path, text), exact=False)
+    assert isinstance(message, str) and expected in message, message
+    assert message == _load(load_spring_test, _write(tmp_path, text), exact=True)
+
+
+def test_quotes_that_the_csv_module_reads_its_own_way_are_read_as_it_does(tmp_path):
+    """A doubled quote inside a quoted cell is one quote; a quote inside an unquoted cell is a quote."""
+    text = _spring(
+        *(f"{row},{note}" for row, note in zip(SPRING_ROWS, ['"a""b",', 'x"y,', '"",""', '"1"2,'], strict=True)),
+        header="force_N,displacement_m,note,",
+    )
+    path = _write(tmp_path, text)
+    frame = _load(load_spring_test, path, exact=False)
+    assert list(frame["note"]) == ['a"b', 'x"y', "", "12"]
+    _same(frame, _load(load_spring_test, path, exact=True))
+
+
 def test_a_damper_file_with_an_unknown_stroke_and_no_compression_row(tmp_path):
     path = _write(tmp_path, b"stroke,velocity_m_per_s,force_N\nrebound,0.2,153\nbump,0.4,294\nrebound,0.6,436\n")
     with pytest.raises(DataError, match=r"row 3, column stroke: 'bump' is not a stroke"):
@@ -178,19 +273,46 @@ def test_the_parser_refuses_fewer_rows_than_lines():
         data._parse_plain(raw, 23, len(raw) - 1, 3, {0: "float64", 1: "float64"}, header=None, names=range(2))
 
 
-def test_a_large_plain_file_is_read_in_two_halves_to_the_same_frame(tmp_path, monkeypatch):
-    """Past 2 x 8 MB (here 2 x 4 kB) the rows are parsed on two threads, in pieces of 2^18 rows (here 100): the
-    frame is the one the exact reader makes, with no row lost or doubled where the halves and the pieces meet."""
+def _large_damper_text(quoted):
     block = "".join(
         f"compression,-{v / 1000:.3f},-{0.7 * v:.1f}\nrebound,{v / 1000:.3f},{0.7 * v:.1f}\n" for v in range(1, 501)
     )
-    path = _write(tmp_path, "stroke,velocity_m_per_s,force_N\n" + block + block.replace("rebound,0.5", "rebound,0.6"))
+    text = "stroke,velocity_m_per_s,force_N\n" + block + block.replace("rebound,0.5", "rebound,0.6")
+    return "".join(_quoted(line) + "\r\n" for line in text.splitlines()) if quoted else text
+
+
+@pytest.mark.parametrize("quoted", [False, True], ids=["plain", "quoted-crlf"])
+def test_a_large_plain_file_is_read_in_two_halves_to_the_same_frame(tmp_path, monkeypatch, quoted):
+    """Past 2 x 8 MB (here 2 x 4 kB) the rows are parsed on two threads, in pieces of 2^18 rows (here 100), and
+    checked in pieces of 4 MB (here 1 kB): the frame is the one the exact reader makes, with no row lost or doubled
+    where the halves and the pieces meet."""
+    path = _write(tmp_path, _large_damper_text(quoted))
     exact = _load(load_damper_test, path, exact=True)
     monkeypatch.setattr(data, "_HALF", 4096)
     monkeypatch.setattr(data, "_CHUNK", 100)
+    monkeypatch.setattr(data, "_ROWS_PIECE", 1000)
     assert path.stat().st_size > 2 * data._HALF
     _without_the_exact_reader(monkeypatch)
     _same(load_damper_test(path), exact)
+
+
+@pytest.mark.parametrize(
+    ("fault", "expected"),
+    [
+        (("rebound,0.499,349.3", "rebound,0.499,349.3,"), "row 1999: 4 cells, but the header has 3"),
+        (("rebound,0.499,349.3", '"rebound,0.499",349.3'), "row 1999: 2 cells, but the header has 3"),
+        (("rebound,0.499,349.3", 'rebound,0.499,"349.3'), "row 1999: a quoted cell runs past the end of its row"),
+    ],
+    ids=["a-cell-more", "a-quoted-comma", "a-quote-left-open"],
+)
+def test_a_fault_in_the_last_piece_of_a_large_file_is_named(tmp_path, monkeypatch, fault, expected):
+    """The rows are checked piece after piece: a fault in the last piece (here of 1 kB) is found and named."""
+    text = _large_damper_text(quoted=False)
+    head, _, last = text.rpartition(fault[0])
+    path = _write(tmp_path, head + fault[1] + last + "compression,-0.1,-70\n")
+    monkeypatch.setattr(data, "_ROWS_PIECE", 1000)
+    message = _load(load_damper_test, path, exact=False)
+    assert isinstance(message, str) and expected in message, message
 
 
 def test_pandas_converts_numbers_as_float_does():
@@ -280,15 +402,26 @@ def _bench():
     return module
 
 
+# Every way a large file is written that the loaders read as fast as a plain one (see bench_loaders.VARIANTS): a
+# quote in the header or around the cells once sent a file to the exact reader (9.7 s of CPU and 1.9 GB for 10^7
+# spring rows with a quoted header, 2.8 GB for the damper's).
+LARGE = [("spring", v) for v in ("plain", "quoted-header", "quoted-cells", "crlf", "bom", "excel", "all")]
+LARGE += [("damper", v) for v in ("plain", "quoted-text", "all")]
+
+
 @pytest.mark.timing
-@pytest.mark.parametrize("kind", ["spring", "damper"])
-def test_a_loader_reads_ten_million_rows_in_under_10_s_and_1_gb(tmp_path, kind):
-    """Each load in a fresh process (its peak memory is the load's, the imports included)."""
+@pytest.mark.parametrize(("kind", "variant"), LARGE, ids=[f"{kind}-{variant}" for kind, variant in LARGE])
+def test_a_loader_reads_ten_million_rows_in_under_10_s_and_1_gb(tmp_path, kind, variant):
+    """Each load in a fresh process (its peak memory is the load's, the imports included: the child's own VmHWM,
+    not ru_maxrss, which a child started by this process inherits from it)."""
     bench = _bench()
     rows = 10**7
     path = tmp_path / f"{kind}.csv"
-    path.write_text((bench.spring_text if kind == "spring" else bench.damper_text)(rows))
+    path.write_bytes(bench.file_bytes(kind, rows, **bench.VARIANTS[variant]))
     got = bench.in_fresh_process(kind, path)
     assert got["rows"] == rows
-    assert got["seconds"] < 10, f"{kind}: {got['seconds']:.1f} s for {rows} rows"
-    assert got["peak_mb"] < 1024, f"{kind}: a peak of {got['peak_mb']:.0f} MB for {rows} rows"
+    said = (
+        f"{kind}, {variant}: {got['seconds']:.1f} s ({got['cpu_seconds']:.1f} s of CPU), peak {got['peak_mb']:.0f} MB"
+    )
+    assert got["seconds"] < 10, said
+    assert got["peak_mb"] < 1024, said

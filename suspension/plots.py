@@ -23,20 +23,24 @@ The style is the same in every figure:
   (``book/_static/layout.css``), the hues kept.
 """
 
+import functools
 import io
 import re
+import subprocess
 import zlib
 
 import matplotlib as mpl
 import numpy as np
-from matplotlib import ticker
+from matplotlib import font_manager, ticker
 from matplotlib.figure import Figure
+from matplotlib.text import Text
 
 from . import model, quantities
 
 __all__ = [
     "BAND_COLOURS",
     "DRAWN_POINTS",
+    "FALLBACK_FONT",
     "MASS_COLOURS",
     "OKABE_ITO",
     "ROLE_COLOURS",
@@ -156,11 +160,58 @@ def _numbered_clip_ids(svg):
     return re.sub(r"(?<=[\"#])(p[0-9a-f]{10})(?=[\")])", number, svg)
 
 
+#: The font of the characters that the figures' font (DejaVu Sans, matplotlib's) lacks, such as those of a bench
+#: file named in Chinese, Japanese or Korean (``弹簧.csv``): WenQuanYi Micro Hei, from Debian's
+#: ``fonts-wqy-microhei`` (1.6 MB; ``.ci/run`` installs it), which covers the common CJK ideographs, kana and
+#: Hangul (Droid Sans Fallback, the other small one, has no Hangul).
+FALLBACK_FONT = "WenQuanYi Micro Hei"
+
+
+@functools.cache
+def _fallback_font_installed():
+    """True if matplotlib knows :data:`FALLBACK_FONT`, looked up with fontconfig if its font list predates it."""
+    if not any(font.name == FALLBACK_FONT for font in font_manager.fontManager.ttflist):
+        try:  # installed after matplotlib wrote its font cache (MPLCONFIGDIR), which it does not scan again
+            found = subprocess.run(
+                ["fc-list", "-f", "%{file}\n", f"{FALLBACK_FONT}:style=Regular"],
+                capture_output=True,
+                text=True,
+                check=False,
+            ).stdout.split()
+        except OSError:  # no fontconfig
+            found = []
+        for path in found:
+            font_manager.fontManager.addfont(path)
+    return any(font.name == FALLBACK_FONT for font in font_manager.fontManager.ttflist)
+
+
+@functools.cache
+def _lacks(font_file, char):
+    """True if the font ``font_file`` has no glyph for ``char``."""
+    return font_manager.get_font(font_file).get_char_index(ord(char)) == 0
+
+
+def _with_fallback_font(text):
+    """Give ``text`` :data:`FALLBACK_FONT` after its own fonts if they lack one of its characters.
+
+    A text that its font draws whole (every ASCII text, and the Greek, minus signs and ellipses of the figures) is
+    left as it is, so that its figure does not change by a byte.
+    """
+    props = text.get_fontproperties()
+    if FALLBACK_FONT in props.get_family() or text.get_text().isascii():
+        return
+    font_file = font_manager.findfont(props)
+    if any(_lacks(font_file, char) for char in set(text.get_text())) and _fallback_font_installed():
+        props.set_family([*props.get_family(), FALLBACK_FONT])
+        text.set_fontproperties(props)
+
+
 class BookFigure(Figure):
     """A figure that Jupyter shows, and the book stores and shows, as SVG.
 
     IPython asks an object for ``_repr_svg_``; MyST-NB stores that output as ``image/svg+xml``
-    (also when it is glued) and prefers it to PNG in HTML.
+    (also when it is glued) and prefers it to PNG in HTML. A character that the figures' font
+    lacks is drawn in :data:`FALLBACK_FONT` (matplotlib's font fallback, by a family list).
 
     Examples
     --------
@@ -169,6 +220,18 @@ class BookFigure(Figure):
     >>> isinstance(fig, Figure), fig.to_svg().startswith("<?xml")
     (True, True)
     """
+
+    def draw(self, renderer):
+        """Draw the figure, each text in a font that has its every character (see :func:`_with_fallback_font`).
+
+        Parameters
+        ----------
+        renderer : matplotlib.backend_bases.RendererBase
+            The renderer.
+        """
+        for text in self.findobj(Text):
+            _with_fallback_font(text)
+        super().draw(renderer)
 
     def to_svg(self):
         """The figure as an SVG document (text), in :data:`STYLE`.

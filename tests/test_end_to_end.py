@@ -68,8 +68,10 @@ FALSE_FOR_OTHER_DATA = [
     "no significant bend",  # the spring: the second data set's is progressive
 ]
 # A file name that is Markdown, HTML, a MyST substitution, maths and what smart quotes rewrite
-# (quotes, "...", "--") at once, with spaces and letters beyond ASCII: every page must show it as it is.
-AWKWARD = 'bench `one` <i>two {{ commit }} *three* $x$ and $y$ ü O\'Brien "q" wait... --x'  # no "/"
+# (quotes, "...", "--") at once, with spaces and letters beyond ASCII, Chinese ones among them, which
+# the figures' font lacks (drawn in the fallback font, suspension.plots.FALLBACK_FONT; in the legends
+# too, which keep the name's last 16 characters): every page must show it as it is.
+AWKWARD = 'bench `one` <i>two {{ commit }} *three* $x$ and $y$ ü O\'Brien "q" wait... --x 弹簧'  # no "/"
 
 pytestmark = pytest.mark.skipif(not (HTML / "index.html").exists(), reason="build the book first: make book")
 
@@ -252,6 +254,7 @@ def test_every_page_shows_the_file_names_literally(switched, name):
     assert "<i>two" not in built and "&lt;i&gt;two" in built  # escaped, not an element
     assert "{{ commit }}" in text and "*three*" in text and "`one`" in text and "$x$ and $y$" in text
     assert 'O\'Brien "q" wait... --x' in text  # not O’Brien “q” wait… –x
+    assert "--x 弹簧" in text and "missing from font" not in built  # matplotlib's warning, had a figure a box for 弹
 
 
 def _killed_while_writing(out, **switch):

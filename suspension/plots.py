@@ -228,6 +228,18 @@ class BookFigure(Figure):
         ----------
         renderer : matplotlib.backend_bases.RendererBase
             The renderer.
+
+        Examples
+        --------
+        A text that DejaVu Sans draws keeps its family (``"弹簧.csv"`` would get
+        ``['sans-serif', 'WenQuanYi Micro Hei']``; tests/test_fonts.py):
+
+        >>> fig = BookFigure(figsize=(2, 1))
+        >>> ax = fig.subplots()
+        >>> text = ax.text(0, 0, "spring ü … −1.csv")
+        >>> fig.draw_without_rendering()
+        >>> text.get_fontfamily()
+        ['sans-serif']
         """
         for text in self.findobj(Text):
             _with_fallback_font(text)

@@ -29,6 +29,12 @@ DAMPER = pd.DataFrame(
 )
 
 
+def _needs_the_font():
+    """Skip where the fallback font is not installed (make check's container); make test requires it (below)."""
+    if not plots._fallback_font_installed():
+        pytest.skip(f"{plots.FALLBACK_FONT} is not installed: apt-get install fonts-wqy-microhei (.ci/run does)")
+
+
 def _figures(name):
     return [
         plots.spring_figure(SPRING, spring_rate(SPRING), source=f"/data/{name} spring.csv", paper_k=3065.0),
@@ -45,6 +51,7 @@ def _glyph_fonts(svg):
 def test_a_cjk_file_name_in_a_legend_has_every_glyph(figure):
     """No "Glyph ... missing" warning (an error here), no .notdef box and no Last Resort sign: each character is
     drawn from a font that has it, the CJK ones from the fallback font."""
+    _needs_the_font()
     fig = _figures(CJK)[figure]
     with warnings.catch_warnings():
         warnings.filterwarnings("error", message=r"Glyph .* missing from font")
@@ -70,6 +77,7 @@ def test_a_name_the_figures_font_draws_leaves_the_figure_as_it_was(monkeypatch, 
 def test_the_fallback_font_is_found_when_matplotlibs_font_list_predates_it(monkeypatch):
     """matplotlib scans the fonts once, into its cache (MPLCONFIGDIR): a font installed later is looked up with
     fontconfig, as ``.ci/run`` on a machine with a warm cache needs."""
+    _needs_the_font()
     manager = font_manager.fontManager
     monkeypatch.setattr(manager, "ttflist", [font for font in manager.ttflist if font.name != plots.FALLBACK_FONT])
     plots._fallback_font_installed.cache_clear()
@@ -83,10 +91,11 @@ def test_the_fallback_font_is_found_when_matplotlibs_font_list_predates_it(monke
 @pytest.mark.slow
 def test_chromium_prints_a_cjk_name_in_the_fallback_font(tmp_path):
     """Chromium finds the font through fontconfig for the characters the PDF's faces (Latin Modern, then the
-    generic serif and monospace, DejaVu) lack: the PDF embeds it, and its text holds the name."""
+    generic serif and monospace, DejaVu) lack: the PDF embeds it, and its text holds the name. make test (which
+    .ci/run runs, after installing the font) requires the font here, for matplotlib too."""
+    assert plots._fallback_font_installed(), f"{plots.FALLBACK_FONT}: apt-get install fonts-wqy-microhei"
     chromium = shutil.which("chromium")
-    if chromium is None:
-        pytest.skip("no chromium (.ci/run installs it)")
+    assert chromium, "no chromium: apt-get install chromium (.ci/run does)"
     page = tmp_path / "name.html"
     page.write_text(
         '<!doctype html><meta charset="utf-8"><p style="font-family: \'Book Serif\', serif">'

@@ -362,6 +362,11 @@ def _check_utf8(path, raw):
     """
     if raw.isascii():
         return
+    if (
+        raw.startswith(codecs.BOM_UTF8)
+        and np.frombuffer(raw, dtype=np.uint8)[len(codecs.BOM_UTF8) :].max(initial=0) < 0x80
+    ):
+        return  # ASCII after a byte-order mark (Excel's "CSV UTF-8"): one pass, no decoding
     start = 0
     while start < len(raw):
         stop = raw.find(b"\n", start + _PIECE)
@@ -507,8 +512,9 @@ def _cells_in_place(raw, start, end, width, quoted):
     that the csv module finds, no more and no fewer (pandas, told ``index_col=False``, reads a row with one empty
     cell too many, such as ``0,0,``, as if the comma were not there, where the exact reader names the row). The
     bytes are looked at with numpy, in pieces of whole lines: the commas and line ends must follow the pattern of
-    ``width - 1`` commas, then a line end; each pair of quotes must lie in one cell, at its two ends (before a CR
-    of a CRLF).
+    ``width - 1`` commas, then a line end; the quotes, taken in pairs, must follow a comma or a line end (or start
+    the piece) and precede one (or a CR, which the caller has checked is one of a CRLF), with no comma or line end
+    between the two.
     """
     piece = start
     while piece < end:
@@ -518,7 +524,6 @@ def _cells_in_place(raw, start, end, width, quoted):
         separator = buf == _COMMA
         separator |= buf == _LF
         at = np.flatnonzero(separator)
-        del separator
         if buf[-1] != _LF:  # the last line, without its line end
             at = np.append(at, len(buf))
         if len(at) % width:
@@ -533,12 +538,16 @@ def _cells_in_place(raw, start, end, width, quoted):
             if len(quotes) % 2:
                 return False
             opens, closes = quotes[0::2], quotes[1::2]
-            cell = np.searchsorted(at, opens)  # the separator that ends the cell of each opening quote
-            first = np.where(cell > 0, at[np.maximum(cell - 1, 0)] + 1, 0)  # the first byte of that cell
-            last = at[cell] - 1
-            last -= buf[np.maximum(last, 0)] == _CR  # the CR of a CRLF is no part of the cell
-            if not ((opens == first) & (closes == last)).all():
+            before = buf[np.maximum(opens - 1, 0)]  # the piece starts a line: so does a quote first in it
+            after = buf[np.minimum(closes + 1, len(buf) - 1)]  # a CR is one of a CRLF (checked before)
+            starts_cell = (before == _COMMA) | (before == _LF) | (opens == 0)
+            ends_cell = (after == _COMMA) | (after == _LF) | (after == _CR) | (closes == len(buf) - 1)
+            if not (starts_cell.all() and ends_cell.all()):
                 return False
+            # from each quote to the next, whether a separator lies between: none from an opening quote
+            if np.logical_or.reduceat(separator, quotes)[0::2].any():
+                return False
+        del separator
         piece = stop
     return True
 

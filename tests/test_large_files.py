@@ -248,6 +248,20 @@ def test_a_file_whose_cells_pandas_splits_otherwise_gets_the_exact_readers_messa
     assert message == _load(load_spring_test, _write(tmp_path, text), exact=True)
 
 
+@pytest.mark.parametrize(
+    ("raw", "expected"),
+    [
+        (b"\xef\xbb\xbf", ": file is empty"),  # a byte-order mark, then nothing
+        (b"\xef\xbb\xbfforce_N,displacement_m\n0,0\n100,\xff\n", ", row 3, column displacement_m: not UTF-8 text"),
+    ],
+    ids=["only-a-bom", "a-bom-then-latin-1"],
+)
+def test_a_file_with_a_byte_order_mark_is_checked_as_utf_8(tmp_path, raw, expected):
+    """After a byte-order mark, an ASCII file is checked in one pass; any other byte is decoded as before."""
+    message = _load(load_spring_test, _write(tmp_path, raw), exact=False)
+    assert isinstance(message, str) and expected in message, message
+
+
 def test_quotes_that_the_csv_module_reads_its_own_way_are_read_as_it_does(tmp_path):
     """A doubled quote inside a quoted cell is one quote; a quote inside an unquoted cell is a quote."""
     text = _spring(

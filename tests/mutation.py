@@ -325,9 +325,6 @@ EQUIVALENT = {
     "data:_plain_cells:1 -> 2 in `len(header) > 1`": (
         "headers that differ in the empty names they keep name at most one column, which no loader accepts"
     ),
-    "data:_plain_cells:- -> + in `width - 1`": (
-        "the commas counted in every file: a wrong count sends it to the exact reader, which names the row"
-    ),
     "data:_plain_cells:> -> >= in `column.factor > 1`": "no unit's factor is in (1, 2]; a factor of 1 never overflows",
     "data:_plain_cells:1 -> 2 in `column.factor > 1`": "no unit's factor is in (1, 2]; a factor of 1 never overflows",
     "data:_load:1 -> 2 in `column.factor == 1`": "x * 1.0 is x: a copy of the numbers instead of the numbers",

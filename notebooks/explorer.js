@@ -6,8 +6,8 @@
 //   a = c/2m, wn2 = k/m, D = a^2 - wn2, p0 = x0, r = v0 + a x0;
 //   underdamped (D < 0), w = sqrt(-D):   x = e^{-at} (x0 cos wt + (r/w) sin wt);
 //   near-critical (|D| tmax^2 <= 2^-53): x = e^{-at} (x0 + r t), exact to double precision;
-//   overdamped (D > 0), s = sqrt(D):     x = e^{l2 t} (x0 + (x0/2 - r/2s) expm1(-2st)),
-//     with the slow root l2 = -wn2 / (a + s), which neither overflows (no cosh, sinh) nor loses
+//   overdamped (D > 0), s = sqrt(D):     x = e^{l1 t} (x0 + (x0/2 - r/2s) expm1(-2st)),
+//     with the slow root l1 = -wn2 / (a + s), which neither overflows (no cosh, sinh) nor loses
 //     accuracy near critical damping or at large damping ratios.
 // The readouts mirror suspension.measures: the damped period, the first overshoot after a
 // release from rest, and the 2 % settling time, the last time |x| equals 2 % of |x0|, found on
@@ -58,7 +58,8 @@ function freeResponse(t, m, c, k, x0, v0) {
   return x;
 }
 
-// The roots of m l^2 + c l + k = 0 as [[re1, im1], [re2, im2]]: l1 the fast one when real.
+// The roots of m l^2 + c l + k = 0 as [[re1, im1], [re2, im2]], in the paper's order (eq. 8):
+// l1 the slow one when real, -a + i w when complex.
 function characteristicRoots(m, c, k) {
   const a = c / (2.0 * m);
   const wn2 = k / m;
@@ -66,14 +67,14 @@ function characteristicRoots(m, c, k) {
   if (d > 0) {
     const s = Math.sqrt(d);
     return [
-      [-(a + s), 0.0],
       [-wn2 / (a + s), 0.0],
+      [-(a + s), 0.0],
     ];
   }
   const w = Math.sqrt(-d);
   return [
-    [-a, -w],
     [-a, w],
+    [-a, -w],
   ];
 }
 

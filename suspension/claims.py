@@ -226,9 +226,9 @@ def _fitted(key, where, statement, printed, fit, unit, reconstruction=False):
 
 
 def _roots(m, c, k):
-    """The characteristic roots at mass m: the slow (or upper) root first."""
+    """The characteristic roots at mass m, lambda_1 first: the slow (or upper) root, as the paper orders them."""
     l1, l2 = model.characteristic_roots(m, c, k)
-    return complex(l2), complex(l1)
+    return complex(l1), complex(l2)
 
 
 #: The claims table's verdict for each grade of :func:`suspension.comfort.grade`.
@@ -316,13 +316,15 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
     out = []
     if k_fit is not None:
         out.append(
-            _fitted("k", "Sec. 3, Fig. 2", "the spring rate k (spring test)", "3065", k_fit, "N/m", reconstruction[0])
+            _fitted(
+                "k", "paper, Sec. 3, Fig. 2", "the spring rate k (spring test)", "3065", k_fit, "N/m", reconstruction[0]
+            )
         )
     if c_fit is not None:
         out.append(
             _fitted(
                 "c",
-                "Sec. 3, Fig. 3",
+                "paper, Sec. 3, Fig. 3",
                 "the damping coefficient c (rebound stroke)",
                 "700",
                 c_fit,
@@ -335,7 +337,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
     out.append(
         _rounding(
             "m_critical",
-            "Sec. 3",
+            "paper, Sec. 3",
             "c = 2 sqrt(mk) gives the critical mass",
             "40",
             ("40",),
@@ -351,7 +353,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
     out.append(
         _rounding(
             "roots_30",
-            "Sec. 3",
+            "paper, Sec. 3",
             "the roots lambda_1, lambda_2 at 30 kg",
             "-5.84, -17.49",
             ("-5.84", "-17.49"),
@@ -364,7 +366,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
     out.append(
         Claim(
             "x_30",
-            "Sec. 3",
+            "paper, Sec. 3",
             "the general solution at 30 kg",
             "x(t) = A(e^{-5.84t} + e^{-17.49t})",
             (),
@@ -382,7 +384,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
     out.append(
         _rounding(
             "roots_50",
-            "Sec. 3",
+            "paper, Sec. 3",
             "the roots lambda_1, lambda_2 at 50 kg",
             "-7 ± 3.51i",
             ("-7", "3.51"),
@@ -396,7 +398,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
     out.append(
         _rounding(
             "x_50",
-            "Sec. 3",
+            "paper, Sec. 3",
             "the general solution at 50 kg",
             "x(t) = e^{-7t}(A_1 cos 3.5t + A_2 sin 3.5t)",
             ("-7", "3.5"),
@@ -414,7 +416,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
     out.append(
         _rounding(
             "m_zeta_025",
-            "Abstract, Sec. 3",
+            "paper, abstract and Sec. 3",
             "the mass for zeta = 0.25",
             "640",
             ("640",),
@@ -430,7 +432,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
     out.append(
         _rounding(
             "x_640",
-            "Sec. 3",
+            "paper, Sec. 3",
             "the solution at 640 kg",
             "x(t) = e^{-0.55t}(A_1 cos 2.12t + A_2 sin 2.12t)",
             ("0.55", "2.12"),
@@ -448,7 +450,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
     out.append(
         Claim(
             "zeta_metal",
-            "Sec. 1",
+            "paper, Sec. 1",
             "the damping ratio of a metal structure",
             "less than 0.05",
             (),
@@ -461,7 +463,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
     out.append(
         Claim(
             "zeta_automotive",
-            "Sec. 1, Sec. 3",
+            "paper, Sec. 1 and 3",
             "the damping ratio of automotive suspensions",
             "0.2-0.3",
             (),
@@ -481,7 +483,7 @@ def _regime(key, m, printed, expected, c, k):
     same = found == expected
     return Claim(
         key,
-        "Sec. 3, Fig. 4",
+        "paper, Sec. 3, Fig. 4",
         f"the regime at {m:g} kg",
         printed,
         (),
@@ -528,7 +530,7 @@ def _comfort(judgement, how, k, shock_length):
             note += f"; the sag is {feasible}"
     return Claim(
         "comfort_640",
-        "Abstract, Sec. 3, Sec. 4",
+        "paper, abstract, Sec. 3 and 4",
         "comfort at 640 kg and zeta = 0.25",
         "still gives comfortable",
         (),

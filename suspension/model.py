@@ -272,13 +272,14 @@ def damped_frequency(m, c, k):
 def characteristic_roots(m, c, k):
     r"""Compute the roots of the characteristic equation :math:`m\lambda^2 + c\lambda + k = 0`, eq. (8).
 
-    .. math:: \lambda_{1,2} = \frac{-c \mp \sqrt{c^2 - 4mk}}{2m}
+    .. math:: \lambda_{1,2} = \frac{-c \pm \sqrt{c^2 - 4mk}}{2m}
 
-    For :math:`c^2 > 4mk` both roots are real and :math:`\lambda_1` is the fast
-    (more negative) one; the slow root is computed as
-    :math:`\lambda_2 = -\omega_n^2 / (a + \sqrt{D})`, which avoids the
-    cancellation of the textbook formula at large damping. For
-    :math:`c^2 < 4mk` the roots are :math:`-a \mp i\omega_d`.
+    The order is the paper's, eq. (8) and its 30 kg roots "-5.84 and -17.49": :math:`\lambda_1`
+    takes the + sign. For :math:`c^2 > 4mk` both roots are real and :math:`\lambda_1` is the
+    slow (less negative) one, computed as :math:`\lambda_1 = -\omega_n^2 / (a + \sqrt{D})`, which
+    avoids the cancellation of the textbook formula at large damping; :math:`\lambda_2 = -(a +
+    \sqrt{D})` is the fast one. For :math:`c^2 < 4mk` the roots are :math:`-a \pm i\omega_d`,
+    :math:`\lambda_1` the one with the positive imaginary part.
 
     Parameters
     ----------
@@ -292,9 +293,9 @@ def characteristic_roots(m, c, k):
     Returns
     -------
     l1 : ndarray of complex
-        The first root (the fast one when both are real), in 1/s.
+        The first root, in 1/s: the slow one when both are real, else :math:`-a + i\omega_d`.
     l2 : ndarray of complex
-        The second root, in 1/s.
+        The second root, in 1/s: the fast one, or :math:`-a - i\omega_d`.
 
     Raises
     ------
@@ -304,11 +305,11 @@ def characteristic_roots(m, c, k):
     Examples
     --------
     >>> l1, l2 = characteristic_roots(30.0, 700.0, 3065.0)
-    >>> round(float(l1.real), 3), round(float(l2.real), 4)
-    (-17.493, -5.8405)
+    >>> round(float(l1.real), 4), round(float(l2.real), 3)
+    (-5.8405, -17.493)
     >>> l1, l2 = characteristic_roots(50.0, 700.0, 3065.0)
     >>> complex(l1.round(4)), complex(l2.round(4))
-    ((-7-3.5071j), (-7+3.5071j))
+    ((-7+3.5071j), (-7-3.5071j))
     """
     m, c, k = _params(m, c, k)
     a, wn2, d = _decay_and_discriminant(m, c, k)
@@ -318,8 +319,8 @@ def characteristic_roots(m, c, k):
     fast = -(a + s)
     with np.errstate(divide="ignore", invalid="ignore"):
         slow = np.where(over, -wn2 / np.where(over, a + s, 1.0), -a)
-    l1 = np.where(over, fast, -a) - 1j * w
-    l2 = slow + 1j * w
+    l1 = slow + 1j * w
+    l2 = np.where(over, fast, -a) - 1j * w
     return l1, l2
 
 
@@ -384,7 +385,7 @@ def _coefficients(m, c, k, x0, v0, tmax, velocity):
     safe = np.where(near, 1.0, root)
     # underdamped: x = e^{-at} (p0 cos wt + (r / w) sin wt)
     # near-critical: x = e^{-at} (p0 + r t)
-    # overdamped: x = e^{l2 t} (p0 + (p0/2 - r/(2s)) expm1(-2 s t))
+    # overdamped: x = e^{l1 t} (p0 + (p0/2 - r/(2s)) expm1(-2 s t)), l1 the slow root
     q = np.where(near, r, np.where(d > 0, 0.5 * p0 - r / (2.0 * safe), r / safe))
     return a, wn2, root, branch, p0, q
 
@@ -451,7 +452,7 @@ def free_response(t, m, c, k, x0=0.1, v0=0.0):
     underdamped, critical and overdamped regimes (:math:`s = \sqrt{D}`).
 
     The overdamped case is evaluated as
-    :math:`e^{\lambda_2 t}\,[x_0 + B\,\mathrm{expm1}(-2st)]`,
+    :math:`e^{\lambda_1 t}\,[x_0 + B\,\mathrm{expm1}(-2st)]` (:math:`\lambda_1` the slow root),
     :math:`B = x_0/2 - (v_0 + a x_0)/2s`, which neither overflows (no cosh or
     sinh) nor loses accuracy near critical damping or at large damping ratios;
     where :math:`|D|\,t_{max}^2` is below one rounding error the critical formula

@@ -181,7 +181,7 @@ def test_the_table_against_numpy_roots(committed):
         "Figure 4",
         "m_c, fitted",
         "m_c, paper's",
-        "critical, Sec. 3",  # the paper's 40 kg: its text calls it critical; its Figure 4 has 30 and 50 kg
+        "critical, paper's Sec. 3",  # the paper's 40 kg: its text calls it critical; its Figure 4 has 30 and 50 kg
         "Figure 4",
         "ζ = 0.25, fitted",
         "ζ = 0.25, paper's",

@@ -330,8 +330,8 @@ def test_roots_stable_at_large_damping():
     c = 2e8
     l1, l2 = model.characteristic_roots(m, c, k)
     with_mp = sp.N(sp.Rational(-c, 2) + sp.sqrt(sp.Rational(c, 2) ** 2 - 1), 30)
-    assert l2.real == pytest.approx(float(with_mp), rel=1e-15)
-    assert l1.real == pytest.approx(-c, rel=1e-15)
+    assert l1.real == pytest.approx(float(with_mp), rel=1e-15)
+    assert l2.real == pytest.approx(-c, rel=1e-15)
 
 
 def test_masses_from_the_damping_ratio():

@@ -537,7 +537,7 @@ def _span(masses, c, k, c_lighter=None):
     A mass that would still swing after :data:`MOST_HALF_CYCLES` half cycles, on the stroke of the lighter
     coefficient ``c_lighter`` (default ``c``), bounds the span to that many of its half periods.
     """
-    slowest = min(-float(model.characteristic_roots(m, c, k)[1].real) for m in masses)
+    slowest = min(-float(model.characteristic_roots(m, c, k)[0].real) for m in masses)
     span = float(np.ceil(1.25 * np.log(50) / slowest))
     c_lighter = c if c_lighter is None else c_lighter
     for m in masses:

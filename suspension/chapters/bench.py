@@ -186,18 +186,18 @@ def mass_origin(m):
     Returns
     -------
     str
-        ``"Figure 4"`` for the paper's 30 and 50 kg, ``"critical, Sec. 3"`` for the 40 kg that the
-        paper calls critical (its text, not its Figure 4), else ``"an input"``.
+        ``"Figure 4"`` for the paper's 30 and 50 kg, ``"critical, paper's Sec. 3"`` for the 40 kg
+        that the paper calls critical (its text, not its Figure 4), else ``"an input"``.
 
     Examples
     --------
     >>> [mass_origin(m) for m in (30.0, 40.0, 50.0, 42.5)]
-    ['Figure 4', 'critical, Sec. 3', 'Figure 4', 'an input']
+    ['Figure 4', "critical, paper's Sec. 3", 'Figure 4', 'an input']
     """
     if m in paper.FIG4_MASSES:
         return "Figure 4"
     if m == paper.CRITICAL_MASS:
-        return "critical, Sec. 3"
+        return "critical, paper's Sec. 3"
     return "an input"
 
 

@@ -27,7 +27,19 @@ from . import bench as _bench
 from .damper_test import comparison
 from .plausibility import VERDICTS as FEASIBILITY_WORDS
 
-__all__ = ["Errata", "asymmetry_phrase", "ivp_solution", "numeric", "results", "roots", "sign_phrase"]
+__all__ = [
+    "Errata",
+    "Maths",
+    "asymmetry_phrase",
+    "equation",
+    "highest_first",
+    "ivp_solution",
+    "numeric",
+    "results",
+    "roots",
+    "sign_phrase",
+    "solution_lines",
+]
 
 #: The symbols and the paper's parameters of the chapter's checks, exact.
 t = sp.symbols("t", nonnegative=True)
@@ -220,6 +232,139 @@ def numeric(expr, digits=5):
         return isinstance(e, sp.exp | sp.sin | sp.cos)
 
     return expr.replace(funcs, lambda e: e.func(sp.N(sp.expand(e.args[0]), digits))).evalf(digits)
+
+
+@dataclasses.dataclass(frozen=True)
+class Maths:
+    r"""A displayed equation, as LaTeX: Jupyter and the book show it typeset (its ``_repr_latex_``).
+
+    Attributes
+    ----------
+    latex : str
+        The equation, without the ``$`` delimiters.
+
+    Examples
+    --------
+    >>> Maths("x = 1")._repr_latex_()
+    '$\\displaystyle x = 1$'
+    """
+
+    latex: str
+
+    def _repr_latex_(self):  # numpydoc ignore=RT01
+        """The equation between ``$`` delimiters, in display style."""
+        return f"$\\displaystyle {self.latex}$"
+
+
+def highest_first(expr, *gens):
+    r"""``expr`` as the sum of its terms in ``gens``, the highest power first, each coefficient before its power.
+
+    sympy sorts the terms of a sum and the factors of a product its own way, and prints
+    :math:`m\lambda^2 + c\lambda + k` as ``c λ + k + λ² m``; this sum is unevaluated, in the
+    conventional order, and prints so with ``order="none"``. It equals ``expr``.
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        A polynomial in ``gens``.
+    *gens : sympy.Expr
+        The generators, the leading one first: ``lambda``, or ``x''(t), x'(t), x(t)``.
+
+    Returns
+    -------
+    sympy.Expr
+        An unevaluated sum of unevaluated products.
+
+    Examples
+    --------
+    >>> m, c, k = sp.symbols("m c k")
+    >>> sp.latex(highest_first(c * lam + k + m * lam**2, lam), order="none")
+    'm \\lambda^{2} + c \\lambda + k'
+    """
+    terms = []
+    for powers, coeff in sp.Poly(expr, *gens).terms():  # in lex order, the highest power first
+        power = sp.Mul(*(g**n for g, n in zip(gens, powers, strict=True) if n))
+        terms.append(coeff if power == 1 else power if coeff == 1 else sp.Mul(coeff, power, evaluate=False))
+    return sp.Add(*terms, evaluate=False)
+
+
+def equation(lhs, *gens, printer=sp.latex):
+    r"""Write ``lhs = 0`` for display, its terms in ``gens`` the highest power first (:func:`highest_first`).
+
+    Parameters
+    ----------
+    lhs : sympy.Expr
+        The left-hand side, a polynomial in ``gens``.
+    *gens : sympy.Expr
+        The generators, the leading one first.
+    printer : callable, optional
+        The LaTeX printer: :func:`sympy.latex`, or ``sympy.physics.vector.vlatex`` for dots.
+
+    Returns
+    -------
+    Maths
+        The equation.
+
+    Examples
+    --------
+    >>> m, c, k = sp.symbols("m c k")
+    >>> equation(k + c * lam + m * lam**2, lam).latex
+    'm \\lambda^{2} + c \\lambda + k = 0'
+    """
+    return Maths(printer(sp.Eq(highest_first(lhs, *gens), 0), order="none"))
+
+
+def _term_order(term):
+    """The decay first (the term of the slow root, then the fast), the cosine before the sine."""
+    rates = [e.args[0].coeff(t) for e in term.atoms(sp.exp)]
+    return (term.has(sp.sin), -max(rates, default=0))
+
+
+def solution_lines(lhs, rhs):
+    r"""Write ``lhs = rhs`` on two lines or more, a term of the sum a line, so that it fits a phone.
+
+    A sum is written a term a line, the slow root's term first; a product of an exponential and a
+    sum, the exponential and the sum's first term on the first line, its other terms below, the
+    cosine before the sine, as the paper writes its solutions.
+
+    Parameters
+    ----------
+    lhs, rhs : sympy.Expr
+        The two sides; ``rhs`` a sum, or a product with one sum among its factors.
+
+    Returns
+    -------
+    Maths
+        An ``aligned`` environment, aligned at the ``=`` and the ``+``.
+
+    Raises
+    ------
+    ValueError
+        If ``rhs`` has no sum to break.
+
+    Examples
+    --------
+    >>> solution_lines(x(t), sp.exp(-t) * (sp.sin(t) + sp.cos(t))).latex.splitlines()[1]
+    'x{\\left(t \\right)} &= e^{- t} \\bigl(\\cos{\\left(t \\right)} \\\\'
+    """
+    if isinstance(rhs, sp.Add):
+        factor, total = sp.Integer(1), rhs
+    else:
+        sums = [f for f in sp.Mul.make_args(rhs) if isinstance(f, sp.Add)]
+        if len(sums) != 1:
+            raise ValueError(f"solution_lines: {rhs} is neither a sum nor a product with one sum among its factors")
+        (total,) = sums
+        factor = sp.Mul(*(f for f in sp.Mul.make_args(rhs) if f is not total))
+    terms = sorted(sp.Add.make_args(total), key=_term_order)
+    written = [sp.latex(term) for term in terms]
+    rest = [f"- {w[1:].lstrip()}" if w.startswith("-") else f"+ {w}" for w in written[1:]]
+    if factor == 1:
+        head, tail, indent = written[0], "", "&\\quad "
+    else:
+        head, tail, indent = f"{sp.latex(factor)} \\bigl({written[0]}", "\\bigr)", "&\\qquad "
+    lines = [f"{sp.latex(lhs)} &= {head}"] + [indent + r for r in rest]
+    lines[-1] += tail
+    return Maths("\\begin{aligned}\n" + " \\\\\n".join(lines) + "\n\\end{aligned}")
 
 
 def results(inp):  # numpydoc ignore=EX01

@@ -288,7 +288,8 @@ def roots_text(l1, l2, key, state, decay):
     Parameters
     ----------
     l1, l2 : complex
-        The roots (1/s).
+        The roots (1/s), in either order (:func:`suspension.model.characteristic_roots` gives the
+        paper's: the slow or the upper one first).
     key : str
         The key of :mod:`suspension.quantities` that renders a root's parts.
     state : str
@@ -307,9 +308,9 @@ def roots_text(l1, l2, key, state, decay):
 
     Examples
     --------
-    >>> roots_text(-7 - 3.5071j, -7 + 3.5071j, "root_paper", "underdamped", 7.0)
+    >>> roots_text(-7 + 3.5071j, -7 - 3.5071j, "root_paper", "underdamped", 7.0)
     ('−7.0000', '± 3.5071i')
-    >>> roots_text(-17.4929 + 0j, -5.8405 + 0j, "root_paper", "overdamped", 11.67)
+    >>> roots_text(-5.8405 + 0j, -17.4929 + 0j, "root_paper", "overdamped", 11.67)
     ('−5.8405', 'and −17.4929')
     >>> roots_text(-8.75 + 1e-8j, -8.75 - 1e-8j, "root_fit", "critical", 8.75)
     ('−8.750', 'double')

@@ -1,0 +1,159 @@
+"""How the book writes what the paper names: its sections, its equations' terms, its roots.
+
+- A section number is the paper's: the book has chapters, not numbered sections, so "Sec. 3" in a
+  legend or a table reads as the book's unless it says "paper".
+- A polynomial is printed the highest power first, as the paper and the textbooks write it
+  (m λ² + c λ + k = 0), not in sympy's order (c λ + k + λ² m).
+- λ₁ and λ₂ are numbered as the paper numbers them (eq. 8 and its roots at 30 kg): λ₁ takes the +
+  sign, the slow root when both are real and the one with the positive imaginary part when they
+  are complex, in the package, the derivation, the errata, the claims and the glued tables.
+"""
+
+import json
+import pathlib
+import re
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from suspension import claims as claims_module
+from suspension import inputs, model, paper
+from suspension.chapters import errata, free_response
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+SOURCES = sorted((ROOT / "suspension").rglob("*.py"))
+
+#: A section number that does not say it is the paper's.
+BARE_SECTION = re.compile(r"(?<!paper, )(?<!paper's )(?<!paper, abstract, )(?<!paper, abstract and )\bSec\. ?\d")
+
+
+def _stored_text(path):
+    """A notebook's sources and the text of its stored outputs, figures (SVG) included."""
+    cells = json.loads(path.read_text())["cells"]
+    parts = ["".join(c["source"]) for c in cells]
+    for cell in cells:
+        for output in cell.get("outputs", []):
+            parts.append("".join(output.get("text", "")))
+            for value in output.get("data", {}).values():
+                parts.append(value if isinstance(value, str) else "".join(value) if isinstance(value, list) else "")
+    return "\n".join(parts)
+
+
+def test_the_bare_section_pattern_tells_the_papers_section_from_a_bare_one():
+    bare = ["40 kg (critical, Sec. 3)", "the roots (Sec. 3)", "Abstract, Sec. 3, Sec. 4"]
+    said = ["(paper, Sec. 3, Fig. 2)", "critical, paper's Sec. 3", "paper, abstract and Sec. 3", "paper, Sec. 1 and 3"]
+    assert all(BARE_SECTION.search(text) for text in bare)
+    assert not any(BARE_SECTION.search(text) for text in said)
+
+
+@pytest.mark.parametrize("path", SOURCES + NOTEBOOKS, ids=lambda p: str(p.relative_to(ROOT)))
+def test_a_section_number_says_it_is_the_papers(path):
+    """Issue 23: figure legends said "40 kg (critical, Sec. 3)", the claims table "(Sec. 3)"."""
+    text = _stored_text(path) if path.suffix == ".ipynb" else path.read_text()
+    found = [text[max(0, m.start() - 40) : m.end() + 10] for m in BARE_SECTION.finditer(text)]
+    assert found == []
+
+
+def test_every_claim_says_where_in_the_paper_it_is():
+    wheres = [claim.where for claim in claims_module.claims()]
+    assert wheres and all(w.startswith("paper, ") for w in wheres), wheres
+
+
+# --- the order of the terms ---------------------------------------------------------------------
+
+lam = sp.Symbol("lambda")
+m, c, k = sp.symbols("m c k", positive=True)
+
+
+@pytest.mark.parametrize(
+    ("expr", "gens", "printed"),
+    [
+        (c * lam + k + m * lam**2, (lam,), r"m \lambda^{2} + c \lambda + k"),
+        (k + lam**3 - 2 * lam, (lam,), r"\lambda^{3} - 2 \lambda + k"),
+        (lam**2 + 1, (lam,), r"\lambda^{2} + 1"),
+    ],
+)
+def test_a_polynomial_is_printed_the_highest_power_first_and_equals_itself(expr, gens, printed):
+    ordered = errata.highest_first(expr, *gens)
+    assert sp.simplify(ordered - expr) == 0
+    assert sp.latex(ordered, order="none") == printed
+    assert errata.equation(expr, *gens).latex == printed + " = 0"
+
+
+def _latex_outputs(name):
+    cells = json.loads((ROOT / "notebooks" / f"{name}.ipynb").read_text())["cells"]
+    return [
+        "".join(o["data"]["text/latex"])
+        for cell in cells
+        for o in cell.get("outputs", [])
+        if "text/latex" in o.get("data", {})
+    ]
+
+
+def test_the_equations_of_motion_and_the_characteristic_equation_read_the_highest_power_first():
+    """Issue 23: the derivation printed "c λ + k + λ² m = 0" and "c ẋ + k x + m ẍ = 0"."""
+    derivation = _latex_outputs("derivation")
+    assert r"$\displaystyle m \ddot{x} + c \dot{x} + k x = 0$" in derivation
+    assert r"$\displaystyle m \lambda^{2} + c \lambda + k = 0$" in derivation
+    ode = r"m \frac{d^{2}}{d t^{2}} x{\left(t \right)} + c \frac{d}{d t} x{\left(t \right)} + k x{\left(t \right)} = 0"
+    assert rf"$\displaystyle {ode}$" in _latex_outputs("errata")
+
+
+# --- lambda_1 and lambda_2 --------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("mass", [5.0, 30.0, 39.0, 49.0, 50.0, 640.0])
+def test_the_package_numbers_the_roots_as_the_paper(mass):
+    l1, l2 = (complex(r) for r in model.characteristic_roots(mass, paper.C, paper.K))
+    if model.regime(mass, paper.C, paper.K) == "overdamped":
+        assert l1.imag == l2.imag == 0 and l1.real > l2.real  # lambda_1 the slow one
+    else:
+        assert l1.imag > 0 > l2.imag and l1 == l2.conjugate()
+    # the + sign of eq. (8), (-c + sqrt(c^2 - 4mk)) / 2m, in mpmath
+    d = sp.sqrt(sp.Integer(700) ** 2 - 4 * sp.Rational(mass) * 3065)
+    plus = complex(sp.N((-700 + d) / (2 * sp.Rational(mass)), 30))
+    assert abs(l1 - plus) <= 1e-12 * abs(plus)
+
+
+def test_the_package_numbers_an_array_of_masses_as_the_paper():
+    masses = np.array([30.0, 50.0, 640.0])
+    l1, l2 = model.characteristic_roots(masses, paper.C, paper.K)
+    assert l1[0].real > l2[0].real and np.all(l1[1:].imag > 0)
+
+
+@pytest.mark.parametrize("mass", [30, 40, 50, 640])
+def test_the_errata_number_the_roots_as_the_package(mass):
+    exact = [complex(sp.N(r)) for r in errata.roots(mass)]
+    ours = [complex(r) for r in model.characteristic_roots(float(mass), paper.C, paper.K)]
+    assert np.allclose(exact, ours, rtol=1e-12)
+
+
+def test_the_derivation_and_the_errata_print_lambda_1_with_the_plus_sign():
+    derivation = _latex_outputs("derivation")
+    assert r"$\displaystyle \lambda_{1} = \frac{- c + \sqrt{c^{2} - 4 k m}}{2 m}$" in derivation
+    assert r"$\displaystyle \lambda_{1} = \omega_{n} \left(- \zeta + \sqrt{\zeta^{2} - 1}\right)$" in derivation
+    assert r"$\displaystyle \lambda_{1} = -8.75 + 0.25 i$" in _latex_outputs("errata")
+
+
+def test_the_claims_compare_the_roots_in_the_papers_order():
+    """The row "the roots lambda_1, lambda_2 at 30 kg": the paper's -5.84, -17.49 against lambda_1, lambda_2."""
+    (row,) = [claim for claim in claims_module.claims() if claim.key == "roots_30"]
+    l1, l2 = model.characteristic_roots(30.0, paper.C, paper.K)
+    assert row.reproduced == (float(l1.real), float(l2.real))
+    assert row.values == ("-5.84", "-17.49") and row.verdict == "reproduced"
+    (row,) = [claim for claim in claims_module.claims() if claim.key == "roots_50"]
+    l1, _ = model.characteristic_roots(50.0, paper.C, paper.K)
+    assert row.reproduced == (float(l1.real), float(l1.imag))
+
+
+def test_the_glued_table_of_roots_shows_lambda_1_first():
+    """The free-response table's cell of two real roots: lambda_1 (the slow root) above, lambda_2 below."""
+    table = free_response.results(inputs.current({})).table.set_index("m (kg)")
+    l1, l2 = model.characteristic_roots(30.0, paper.C, paper.K)
+    main, detail = table.loc["30", "λ, paper's (1/s)"]
+    assert float(main.replace("−", "-")) == pytest.approx(float(l1.real), abs=5e-5)
+    assert float(detail.removeprefix("and ").replace("−", "-")) == pytest.approx(float(l2.real), abs=5e-5)
+    stored = _stored_text(ROOT / "notebooks" / "claims.ipynb")
+    assert re.search(r"−5\.84\d*, −17\.49\d*", stored), "the claims notebook's stored table: lambda_1 first"

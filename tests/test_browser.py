@@ -11,6 +11,8 @@ not a ``file://`` URL blocked and recorded, and checked for:
 - width: at 400 px no page scrolls sideways, no table is wider than the screen (a table of three
   columns or more is a list of cards) and no line of code or printed output is cut off; at 1280 px
   no line of code or printed output is cut off, folded code cells opened;
+- maths: at 400 px no maths is set below MATH_FLOOR_PX, the size of the text (book/_static/book.js
+  shrinks a wide equation down to it, no further);
 - figures: at 400 px no text in a figure is under 9 CSS px; a figure opens full size; every image's
   alt text says what it shows (not a file name, not its caption's first sentence); in the dark
   theme a figure is shown inverted, not as a white box;
@@ -164,6 +166,19 @@ EQUATIONS = """
 () => [...document.querySelectorAll('.bd-article mjx-container[display="true"]')]
   .filter(m => m.getBoundingClientRect().width > 0 && m.scrollWidth > m.clientWidth + 1)
   .map(m => ({need: m.scrollWidth, room: m.clientWidth, text: m.textContent.slice(0, 60)}))
+"""
+
+#: The smallest size (CSS px) maths may be set at on a phone: the size of the body text. book.js sets
+#: a displayed equation wider than the column smaller until it fits, but not below the text around
+#: it; one still too wide scrolls sideways (issue 23: errata 9 and 10 were shrunk to 60 %).
+MATH_FLOOR_PX = 16
+
+# The size every drawn formula of the article is set at (a displayed one as book.js fitted it).
+MATH_SIZES = """
+() => [...document.querySelectorAll('.bd-article mjx-container')]
+  .filter(m => m.getBoundingClientRect().width > 0)
+  .map(m => ({size: parseFloat(getComputedStyle(m).fontSize), display: m.getAttribute('display') === 'true',
+              text: m.textContent.slice(0, 60)}))
 """
 
 # Every table of the article: its width against the viewport's, whether its box scrolls, and
@@ -419,11 +434,21 @@ def test_on_a_phone(browser, shots, page_path):
             if t["scrolls"] or t["right"] > t["viewport"] + 1
         ]
         wrong += figure_text(page.evaluate(IMAGES))
+        wrong += small_maths(page.evaluate(MATH_SIZES))
         wrong += header_and_search(page) + panels(page)
         blocks = page.evaluate(CUT_OFF)  # opens the folded cells: last
         wrong += [f"equation cut off, {m['need']} > {m['room']} px: {m['text']}" for m in page.evaluate(EQUATIONS)]
     wrong += cut_off(blocks)
     assert wrong == [], "\n".join(wrong)
+
+
+def small_maths(sizes):
+    """The formulas set smaller than MATH_FLOOR_PX."""
+    return [
+        f"{'displayed' if m['display'] else 'inline'} maths at {m['size']:.1f} px < {MATH_FLOOR_PX} px: {m['text']}"
+        for m in sizes
+        if m["size"] < MATH_FLOOR_PX - 0.05
+    ]
 
 
 def figure_text(images):
@@ -600,6 +625,35 @@ def test_the_checks_report_a_broken_page(browser, tmp_path):
         assert fault in wrong, (fault, wrong)
     assert any(line.startswith("console errors:") and "'boom'" in line for line in wrong.split("\n")), wrong
     assert (never, closed) == (False, True)
+
+
+# A displayed equation far wider than a phone, added to a page of the book and fitted by book.js.
+WIDE_EQUATION = r"""
+async () => {
+  const div = document.createElement('div');
+  div.className = 'math notranslate nohighlight';
+  div.textContent = '\\[' + Array.from({length: 12}, (_, i) => `a_{${i}} \\cos(${i + 1}.2345 t)`).join(' + ') + '\\]';
+  document.querySelector('.bd-article section').append(div);
+  await MathJax.typesetPromise([div]);
+  fitEquations();
+  const math = div.querySelector('mjx-container');
+  return {size: parseFloat(getComputedStyle(math).fontSize), scrolls: math.classList.contains('scrolls'),
+          overflow: getComputedStyle(math).overflowX, need: math.scrollWidth, room: math.clientWidth};
+}
+"""
+
+
+def test_an_equation_too_wide_for_a_phone_scrolls_at_the_size_of_the_text(browser):
+    """book.js shrinks a wide equation no further than the text's size, then lets it scroll sideways."""
+    with opened(browser, HTML / "notebooks" / "errata.html", PHONE) as (page, _):
+        page.evaluate(WAIT_FOR_MATHJAX)
+        wide = page.evaluate(WIDE_EQUATION)
+        sizes = page.evaluate(MATH_SIZES)
+    assert wide["need"] > 2 * wide["room"], wide  # still far wider than the column at that size
+    assert wide["size"] == pytest.approx(MATH_FLOOR_PX, abs=0.05), wide
+    assert wide["scrolls"] and wide["overflow"] == "auto", wide
+    # the check of every page reports it if it were smaller
+    assert small_maths([{**sizes[0], "size": MATH_FLOOR_PX - 1}]) != [] and small_maths(sizes) == []
 
 
 @pytest.mark.parametrize("mode", ["light", "dark"])

@@ -3,7 +3,8 @@
 //   (each is folded on its own by MyST-NB's hide-input, the rule of every notebook);
 // - a tap or click on a figure opens the figure's image full size;
 // - a displayed equation wider than the column (a long sympy result on a phone) is set smaller
-//   until it fits, down to 60 %, rather than cut off at the right of its box.
+//   until it fits, down to the size of the text around it, and scrolls sideways beyond that,
+//   rather than cut off at the right of its box or shrunk to an unreadable size.
 document.addEventListener("DOMContentLoaded", () => {
   const article = document.querySelector(".bd-article");
   if (!article) return;
@@ -41,11 +42,20 @@ document.addEventListener("DOMContentLoaded", () => {
   }
 });
 
+// A displayed equation wider than its box is set smaller, but never below the size of the text
+// around it (tests/test_browser.py, MATH_FLOOR_PX): one that still does not fit scrolls sideways
+// at that size instead (class "scrolls"), rather than shrinking to an unreadable size.
 function fitEquations() {
   for (const math of document.querySelectorAll('.bd-article mjx-container[display="true"]')) {
     math.style.fontSize = "";
+    math.classList.remove("scrolls");
     const room = math.clientWidth, need = math.scrollWidth;
-    if (need > room + 1) math.style.fontSize = `${Math.max(0.6, (room - 2) / need) * 100}%`;
+    if (room === 0 || need <= room + 1) continue;
+    const size = parseFloat(getComputedStyle(math).fontSize);
+    const floor = parseFloat(getComputedStyle(math.parentElement).fontSize);
+    const fitted = Math.max(Math.min(size, floor), (size * (room - 2)) / need);
+    math.style.fontSize = `${fitted}px`;
+    if (math.scrollWidth > math.clientWidth + 1) math.classList.add("scrolls");
   }
 }
 window.addEventListener("load", () => {

@@ -357,7 +357,8 @@ def solution_lines(lhs, rhs):
         factor = sp.Mul(*(f for f in sp.Mul.make_args(rhs) if f is not total))
     terms = sorted(sp.Add.make_args(total), key=_term_order)
     written = [sp.latex(term) for term in terms]
-    rest = [f"- {w[1:].lstrip()}" if w.startswith("-") else f"+ {w}" for w in written[1:]]
+    # "{}" before the sign: a binary operator, spaced as in the line above, not a unary sign
+    rest = [f"{{}} - {w[1:].lstrip()}" if w.startswith("-") else f"{{}} + {w}" for w in written[1:]]
     if factor == 1:
         head, tail, indent = written[0], "", "&\\quad "
     else:

@@ -658,8 +658,8 @@ def _numbers(values, keys, units, digits=5, sign=""):
     if not shown:
         return "–"
     if len({unit for _, unit in shown}) == 1:
-        return f"{', '.join(text for text, _ in shown)} {shown[0][1]}".strip()
-    return ", ".join(f"{text} {unit}".strip() for text, unit in shown)
+        return quantities.with_unit(", ".join(text for text, _ in shown), shown[0][1])
+    return ", ".join(quantities.with_unit(text, unit) for text, unit in shown)
 
 
 def _found(row, digits=5):
@@ -669,7 +669,7 @@ def _found(row, digits=5):
     if row["form"] == "pair" and len(row["reproduced"]) == 2 and found != "–":
         keys = tuple(row["keys"]) or (None, None)
         real, imaginary = (_numbers([x], [key], [""], digits) for x, key in zip(row["reproduced"], keys, strict=True))
-        found = f"{real} ± {imaginary}i {units[0]}".strip()
+        found = quantities.with_unit(f"{real} ± {imaginary}i", units[0])
     if row["quantity"] and found != "–":
         found = f"{row['quantity']} = {found}"
     return found
@@ -694,7 +694,7 @@ def formatted(table, digits=5):
     Examples
     --------
     >>> formatted(claims_table(claims())).loc["m_critical", "reproduced"]
-    '39.967 kg'
+    '39.967\xa0kg'
     """
     out = pd.DataFrame(index=table.index)
     out["claim"] = [f"{c} ({w})" for c, w in zip(table["claim"], table["where"], strict=True)]
@@ -708,7 +708,7 @@ def formatted(table, digits=5):
 
 
 def _printed(row):
-    return f"{row['paper']} {row['unit']}".strip() if row["form"] in ("values", "pair") else row["paper"]
+    return quantities.with_unit(row["paper"], row["unit"]) if row["form"] in ("values", "pair") else row["paper"]
 
 
 def _difference(row):
@@ -752,11 +752,11 @@ def reading(table, digits=5):
     --------
     >>> rows = reading(claims_table(claims()))
     >>> rows.loc["m_critical", "This book"]
-    ('39.967 kg', 'difference −0.033 kg; tolerance ±5 kg')
+    ('39.967\xa0kg', 'difference −0.033\xa0kg; tolerance ±5\xa0kg')
     >>> rows.loc["x_30", "This book"], rows.loc["x_30", "Verdict and reason"][0]
-    ("x'(0) = −1.1667 m/s", '✗ erratum')
+    ("x'(0) = −1.1667\xa0m/s", '✗ erratum')
     >>> rows.loc["roots_50", "This book"][0]  # printed as a complex pair, shown as one
-    '−7.0000 ± 3.5071i 1/s'
+    '−7.0000 ± 3.5071i\xa01/s'
     """
     rows = []
     for _, row in table.iterrows():

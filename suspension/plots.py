@@ -507,7 +507,7 @@ def spring_figure(spring_test, fit, source="data/spring_test.csv", paper_k=None)
     >>> test = pd.DataFrame({"displacement_m": [0.0, 0.01, 0.02, 0.03], "force_N": [0.0, 31.0, 60.0, 92.0]})
     >>> fig = spring_figure(test, spring_rate(test), source="bench", paper_k=3065.0)
     >>> len(fig.axes), [text.get_text() for text in fig.axes[0].get_legend().get_texts()][::2]
-    (2, ['bench', "the paper's printed k = 3065 N/m"])
+    (2, ['bench', "the paper's printed k = 3065\xa0N/m"])
     """
     fig, main, resid = _two_panels()
     step, note = drawn(len(spring_test))
@@ -1079,7 +1079,7 @@ def quarter_car_gain_figure(
     >>> fig = quarter_car_gain_figure(f, one, quarter, hop, (0.2, 40.0))
     >>> labels = [text.get_text() for text in fig.axes[0].get_legend().get_texts()]
     >>> len(fig.axes), labels[1:]
-    (2, ['wheel hop, 16.2 Hz', "one mass (the paper's model)", 'quarter car'])
+    (2, ['wheel hop, 16.2\xa0Hz', "one mass (the paper's model)", 'quarter car'])
     """
     fig, (top, bottom) = _new_figure((WIDTH, 5.3), 2, sharex=True, height_ratios=(3, 2))
     colour = mass_colour(mass)

@@ -10,6 +10,10 @@ from (a spring rate with a standard error of a few N/m is shown to 0.1 N/m).
 A quantity is stored in SI units by the computation and shown in its unit here: a static sag
 computed in metres is shown in millimetres (``scale = 1e3``).
 
+A number and its unit are joined by a no-break space (:data:`NBSP`, U+00A0), as are the words of a
+unit (``N s/m``) and the parts of a number (``1.2 × 10⁻⁷``, ``< 0.001``): a line of the HTML or the
+PDF never ends between "3065.8" and "N/m". The doctests below show it as ``\xa0``.
+
 Keys are the names under which the notebooks glue the quantities. A family of quantities (one
 per mass, or per mass and road) has one entry whose key is the family's prefix: ``aw`` renders
 ``aw_shock_A`` and ``aw_fig5_B`` alike.
@@ -17,22 +21,24 @@ per mass, or per mass and road) has one entry whose key is the family's prefix: 
 Examples
 --------
 >>> text("c_fit", 697.77123)
-'697.8 N s/m'
+'697.8\xa0N\xa0s/m'
 >>> text("sag_fig5", 2.0321)
-'2032 mm'
+'2032\xa0mm'
 >>> number("zeta_40_paper", 0.999589)
 '0.99959'
 >>> interval("k_fit", 3059.31, 3072.28)
-'3059.3 to 3072.3 N/m'
+'3059.3 to 3072.3\xa0N/m'
 """
 
 import dataclasses
 import math
 import numbers
 
-__all__ = ["QUANTITIES", "Quantity", "get", "interval", "number", "text"]
+__all__ = ["NBSP", "QUANTITIES", "Quantity", "get", "interval", "number", "text", "with_unit"]
 
 MINUS = "\N{MINUS SIGN}"
+#: Between a number and its unit, inside a unit and inside a number: a space no line ends at.
+NBSP = "\N{NO-BREAK SPACE}"
 _SUPERSCRIPTS = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
 
 
@@ -102,7 +108,7 @@ class Quantity:  # numpydoc ignore=EX01
         if isinstance(value, bool) or not isinstance(value, numbers.Real):
             raise TypeError(f"{self.key}: a key quantity is a real number, got {value!r}")
         if self.floor is not None and 0 < abs(float(value)) < self.floor:
-            return "< " + dataclasses.replace(self, floor=None).number(self.floor)
+            return "<" + NBSP + dataclasses.replace(self, floor=None).number(self.floor)
         shown = float(value) * self.scale
         if not math.isfinite(shown):
             return {math.inf: "∞", -math.inf: MINUS + "∞"}.get(shown, "not a number")
@@ -110,7 +116,7 @@ class Quantity:  # numpydoc ignore=EX01
             if shown and abs(shown) < 1e-3:  # a small p-value: 1.2 × 10⁻⁷
                 mantissa, exponent = f"{shown:.{self.significant - 1}e}".split("e")
                 power = str(int(exponent)).translate(_SUPERSCRIPTS)
-                return f"{mantissa} × 10{power}".replace("-", MINUS)
+                return f"{mantissa}{NBSP}×{NBSP}10{power}".replace("-", MINUS)
             digits = self.significant - 1 - math.floor(math.log10(abs(shown))) if shown else self.significant - 1
             decimals = max(0, digits)
         elif self.decimals is None:  # an input, as given
@@ -134,15 +140,14 @@ class Quantity:  # numpydoc ignore=EX01
         Returns
         -------
         str
-            Such as ``"697.8 N s/m"``.
+            Such as ``"697.8 N s/m"``, its spaces no-break spaces (:data:`NBSP`).
 
         Examples
         --------
         >>> get("sag_fig5").text(2.0321)
-        '2032 mm'
+        '2032\xa0mm'
         """
-        shown = self.number(value)
-        return f"{shown} {self.unit}" if self.unit else shown
+        return with_unit(self.number(value), self.unit)
 
     def interval(self, low, high):
         """An interval, both ends written as the value is.
@@ -155,15 +160,38 @@ class Quantity:  # numpydoc ignore=EX01
         Returns
         -------
         str
-            Such as ``"3059.3 to 3072.3 N/m"``.
+            Such as ``"3059.3 to 3072.3 N/m"``, the space before the unit a no-break one.
 
         Examples
         --------
         >>> get("k_fit").interval(3059.31, 3072.28)
-        '3059.3 to 3072.3 N/m'
+        '3059.3 to 3072.3\xa0N/m'
         """
-        out = f"{self.number(low)} to {self.number(high)}"
-        return f"{out} {self.unit}" if self.unit else out
+        return with_unit(f"{self.number(low)} to {self.number(high)}", self.unit)
+
+
+def with_unit(shown, unit):
+    """A number as written and its unit, joined so that no line ends between them.
+
+    Parameters
+    ----------
+    shown : str
+        The number (or interval) as the book writes it.
+    unit : str
+        Its unit; empty for a pure number.
+
+    Returns
+    -------
+    str
+        ``shown``, a no-break space and ``unit`` with its spaces made no-break ones; ``shown``
+        alone without a unit.
+
+    Examples
+    --------
+    >>> with_unit("697.8", "N s/m"), with_unit("0.25", "")
+    ('697.8\xa0N\xa0s/m', '0.25')
+    """
+    return f"{shown}{NBSP}{unit.replace(' ', NBSP)}" if unit else shown
 
 
 def _q(key, meaning, unit="", decimals=0, chapter="", symbol="", **kw):
@@ -503,7 +531,7 @@ def text(key, value):
     Examples
     --------
     >>> text("tested_deflection", 0.0979)
-    '97.90 mm'
+    '97.90\xa0mm'
     """
     return get(key).text(value)
 
@@ -526,6 +554,6 @@ def interval(key, low, high):
     Examples
     --------
     >>> interval("c_fit", 690.04, 705.5)
-    '690.0 to 705.5 N s/m'
+    '690.0 to 705.5\xa0N\xa0s/m'
     """
     return get(key).interval(low, high)

@@ -120,7 +120,7 @@ def rendered(name, value):
     Examples
     --------
     >>> rendered("k_fit", 3065.7971), rendered("k_fit_ci", (3059.34, 3072.26)), rendered("k_bend", "no bend")
-    (3065.8 N/m, 3059.3 to 3072.3 N/m, no bend)
+    (3065.8\xa0N/m, 3059.3 to 3072.3\xa0N/m, no bend)
     """
     if isinstance(value, str):
         return _phrase(name, value)

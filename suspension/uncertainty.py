@@ -45,7 +45,7 @@ Examples
 >>> round(m_c.value, 2), round(m_c.low, 2), round(m_c.high, 2)
 (39.7, 39.07, 40.33)
 >>> threshold_verdict(m_c, 40.0, unit="kg")
-'straddles 40 kg'
+'straddles 40\xa0kg'
 """
 
 import dataclasses
@@ -55,7 +55,7 @@ import numbers
 import numpy as np
 from scipy import special
 
-from . import model
+from . import model, quantities
 from .measures import G
 
 __all__ = [
@@ -970,7 +970,7 @@ def _phrase(text):
 def _writer(unit, write):
     if write is not None:
         return write
-    return lambda v: f"{v:g} {unit}" if unit else f"{v:g}"
+    return lambda v: quantities.with_unit(f"{v:g}", unit)  # a no-break space before the unit
 
 
 def side(interval, threshold):
@@ -1070,9 +1070,9 @@ def threshold_verdict(interval, threshold, unit="", write=None):
     Examples
     --------
     >>> threshold_verdict(Interval(37.7, 37.1, 38.3, 0.27, 10.1, "delta"), 40.0, "kg")
-    'below 40 kg across the interval'
+    'below 40\xa0kg across the interval'
     >>> threshold_verdict(Interval(39.7, 39.07, 40.34, 0.28, 10.1, "delta"), 40.0, "kg")
-    'straddles 40 kg'
+    'straddles 40\xa0kg'
     """
     where = side(interval, threshold)
     shown = _writer(unit, write)(threshold)
@@ -1109,14 +1109,14 @@ def band_verdict(interval, band, unit="", write=None):
     Examples
     --------
     >>> band_verdict(Interval(0.35, 0.347, 0.352, 0.001, 10.1, "delta"), (0.1, 0.5), "Hz")
-    'inside 0.1 to 0.5 Hz across the interval'
+    'inside 0.1 to 0.5\xa0Hz across the interval'
     >>> band_verdict(Interval(0.49, 0.47, 0.51, 0.01, 10.1, "delta"), (0.1, 0.5), "Hz")
-    "straddles the band's edge at 0.5 Hz"
+    "straddles the band's edge at 0.5\xa0Hz"
     """
     where = band_side(interval, band)
     lo, hi = (float(v) for v in band)
     if write is None:
-        text = f"{lo:g} to {hi:g} {unit}" if unit else f"{lo:g} to {hi:g}"
+        text = quantities.with_unit(f"{lo:g} to {hi:g}", unit)
         write = _writer(unit, None)
     else:
         text = f"{write(lo)} to {write(hi)}"
@@ -1205,7 +1205,7 @@ def scale_verdict(interval, label, edges, unit="", write=None):
     >>> scale_verdict(Interval(0.139, 0.1389, 0.1394, 0.0001, 11.0, "delta"), grade, (0.098, 0.35))
     'extrapolated across the interval'
     >>> scale_verdict(Interval(0.097, 0.096, 0.099, 0.0007, 11.0, "delta"), grade, (0.098, 0.35), "m")
-    'straddles 0.098 m'
+    'straddles 0.098\xa0m'
     """
     labels = scale_labels(interval, label, edges)
     if len(labels) == 1:
@@ -1216,7 +1216,7 @@ def scale_verdict(interval, label, edges, unit="", write=None):
     if len(crossed) == 1:
         return _phrase(f"straddles {_writer(unit, write)(crossed[0])}")
     if write is None:
-        text = f"{crossed[0]:g} to {crossed[-1]:g} {unit}" if unit else f"{crossed[0]:g} to {crossed[-1]:g}"
+        text = quantities.with_unit(f"{crossed[0]:g} to {crossed[-1]:g}", unit)
     else:
         text = f"{write(crossed[0])} to {write(crossed[-1])}"
     return _phrase(f"straddles {len(crossed)} edges, {text}")

@@ -392,25 +392,27 @@ def test_every_pasted_field_is_a_key_quantity_or_a_short_phrase(tmp_path, damper
     shown = {n: report.rendered(n, getattr(r, n)) for n in ("k_fit", "c_fit", "response_span", "x0", "v0")}
     if damper_csv == "committed":
         assert shown == {
-            "k_fit": "3065.8 N/m",
-            "c_fit": "697.8 N s/m",
-            "response_span": "9 s",
+            "k_fit": "3065.8\xa0N/m",
+            "c_fit": "697.8\xa0N\xa0s/m",
+            "response_span": "9\xa0s",
             "x0": quantities.text("x0", 0.1),  # the inputs, as the free-response chapter writes them
             "v0": quantities.text("v0", 0.0),
         }
-        assert report.rendered("overshoot_bilinear_shock", r.overshoot_bilinear["shock"]) == "19.6 %"
-        assert report.rendered("friction_stuck_at_shock", r.friction_stuck_at["shock"]) == f"{quantities.MINUS}5.10 mm"
+        assert report.rendered("overshoot_bilinear_shock", r.overshoot_bilinear["shock"]) == "19.6\xa0%"
+        assert (
+            report.rendered("friction_stuck_at_shock", r.friction_stuck_at["shock"]) == f"{quantities.MINUS}5.10\xa0mm"
+        )
         assert list(r.friction_table.iloc[2]) == [
-            ("43.5 kg", "per shock"),
+            ("43.5\xa0kg", "per shock"),
             "13.9",
             "1",
             "1.69",
             f"{quantities.MINUS}5.10",
         ]
         assert [panel["label"] for panel in r.panels] == [
-            "50 kg (heaviest of Figure 4)",
-            "635.2 kg (Figure 5)",
-            "43.5 kg (per shock)",
+            "50\xa0kg (heaviest of Figure 4)",
+            "635.2\xa0kg (Figure 5)",
+            "43.5\xa0kg (per shock)",
         ]
 
 

@@ -91,7 +91,7 @@ def test_the_committed_absorber_test_against_an_exact_fit():
     assert r.c_ratio == pytest.approx(c / c_comp, rel=1e-12) and r.c_comp_ratio == pytest.approx(c_comp / c, rel=1e-12)
     assert r.c_max_speed == max(abs(s) for v, _ in strokes.values() for s in v)
     assert r.c_paper_where == "inside"  # 700 N s/m: the reconstruction was written from it
-    assert r.c_comp_text == "336.2 N s/m"
+    assert r.c_comp_text == "336.2\xa0N\xa0s/m"
     assert r.c_larger == f"the rebound damping is the larger, {c / c_comp:.2f} times the compression damping"
     # the generator put 15 N of friction on each stroke: both intervals exclude zero on the side of friction
     assert (r.c_intercept_reading, r.c_comp_intercept_reading) == (WITH_FRICTION, WITH_FRICTION)
@@ -255,12 +255,12 @@ def test_every_pasted_field_is_a_number_an_interval_or_a_short_phrase(tmp_path):
         for name in ("c_fit", "c_fit_ci", "c_intercept_ci", "c_max_speed", "c_familywise", "c_digressive_intercept")
     }
     assert shown == {
-        "c_fit": "697.8 N s/m",
-        "c_fit_ci": "692.3 to 703.3 N s/m",
-        "c_intercept_ci": "11.6 to 19.7 N",
-        "c_max_speed": "1.20 m/s",
-        "c_familywise": "9.8 %",
-        "c_digressive_intercept": "75.5 N",
+        "c_fit": "697.8\xa0N\xa0s/m",
+        "c_fit_ci": "692.3 to 703.3\xa0N\xa0s/m",
+        "c_intercept_ci": "11.6 to 19.7\xa0N",
+        "c_max_speed": "1.20\xa0m/s",
+        "c_familywise": "9.8\xa0%",
+        "c_digressive_intercept": "75.5\xa0N",
     }
 
 
@@ -284,7 +284,7 @@ def test_figure_3_names_the_file_literally_and_renders_c_through_the_quantities(
     labels = [t.get_text() for t in legend.get_texts()]
     escaped = r"a \$b\$ file.csv"  # the file's name without its folders (the page gives the path), $ escaped
     assert f"rebound ({escaped})" in labels and f"compression ({escaped})" in labels
-    assert "rebound: c = 697.8 N s/m\n(95 % CI 692.3 to 703.3 N s/m)" in labels
-    assert "compression: c = 336.2 N s/m\n(95 % CI 329.2 to 343.2 N s/m)" in labels
-    assert "the paper's printed c = 700 N s/m" in labels
+    assert "rebound: c = 697.8\xa0N\xa0s/m\n(95 % CI 692.3 to 703.3\xa0N\xa0s/m)" in labels
+    assert "compression: c = 336.2\xa0N\xa0s/m\n(95 % CI 329.2 to 343.2\xa0N\xa0s/m)" in labels
+    assert "the paper's printed c = 700\xa0N\xa0s/m" in labels
     fig.canvas.draw()  # mathtext would fail on an unescaped "$b$ file" only when drawn

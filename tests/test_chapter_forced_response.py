@@ -89,9 +89,9 @@ def test_the_committed_bench_every_mass_against_the_frequency_response():
 
 def test_the_table_cells_are_short_and_say_none_without_a_force_peak():
     table = _results().table.set_index("mass")
-    assert table.loc["30 kg (Figure 4)", "force resonance (Hz)"] == "none"
-    assert table.loc["635.2 kg (Figure 5)"].tolist() == ["0.25", "0.332", "2.283", "0.327", "0.494", "35.0"]
-    assert table.loc["640 kg (paper's k and c)", "ζ"] == "0.24990"
+    assert table.loc["30\xa0kg (Figure 4)", "force resonance (Hz)"] == "none"
+    assert table.loc["635.2\xa0kg (Figure 5)"].tolist() == ["0.25", "0.332", "2.283", "0.327", "0.494", "35.0"]
+    assert table.loc["640\xa0kg (paper's k and c)", "ζ"] == "0.24990"
     assert "gain at 5 Hz ((m/s²)/m)" in table.columns
     assert max(len(str(v).split()) for v in table.reset_index().to_numpy().ravel()) <= 6
 
@@ -142,7 +142,7 @@ def test_a_figure_5_damping_ratio_above_the_force_peak_limit():
     r = _results(SUSPENSION_ZETA="0.8")
     assert r.force_peak_fig5 == "nowhere, as ζ ≥ 0.707" and "fig5" not in r.force_resonance
     assert r.table.set_index("mass").filter(like="Figure 5", axis=0)["force resonance (Hz)"].tolist() == ["none"]
-    assert forced_response.force_peak(0.2, 0.7071) == "at 0.200 Hz"  # just below 1/sqrt(2)
+    assert forced_response.force_peak(0.2, 0.7071) == "at 0.200\xa0Hz"  # just below 1/sqrt(2)
 
 
 def test_other_bench_data_a_stiff_spring_in_mm_and_a_hard_damper(tmp_path):

@@ -85,10 +85,10 @@ def test_the_fits_and_the_masses_against_exact_rationals(committed):
         for key in ("m_critical_paper", "m_fig5_paper", "m_critical", "m_fig5")
     }
     assert shown == {
-        "m_critical_paper": "39.967 kg",
-        "m_fig5_paper": "639.48 kg",
-        "m_critical": "39.7 kg",
-        "m_fig5": "635.2 kg",
+        "m_critical_paper": "39.967\xa0kg",
+        "m_fig5_paper": "639.48\xa0kg",
+        "m_critical": "39.7\xa0kg",
+        "m_fig5": "635.2\xa0kg",
     }
     assert r.tested_deflection == 0.09797 and r.paper_tested_deflection == pytest.approx(300 / 3065, rel=1e-15)
     assert r.bench_files == "data/spring_test.csv and data/damper_test.csv" and isinstance(r.bench_files, Name)
@@ -118,11 +118,11 @@ def test_the_paper_values_against_mpmath_and_the_errata(committed):
     # errata 7, 10 and 11; issue 22: the undamped 0.348 Hz is not the 0.337 Hz of the free oscillation
     assert shown == {
         "zeta_40_paper": "0.99959",
-        "decay_640_paper": "0.5469 1/s",
-        "wd_640_paper": "2.1190 rad/s",
-        "fn_640_paper": "0.348 Hz",
-        "fd_640_paper": "0.337 Hz",
-        "sag_640_paper": "2048 mm",
+        "decay_640_paper": "0.5469\xa01/s",
+        "wd_640_paper": "2.1190\xa0rad/s",
+        "fn_640_paper": "0.348\xa0Hz",
+        "fd_640_paper": "0.337\xa0Hz",
+        "sag_640_paper": "2048\xa0mm",
     }
 
 
@@ -159,7 +159,7 @@ def test_the_gaps_against_an_integration_and_the_phrases(committed):
     assert 1e-5 < r.gap_fig4 < 1e-3 and 1e-5 < r.gap_fig5 < 1e-3  # close, and not the same curves
     assert r.circles_fig4 == f"on the lines, at most {quantities.text('gap_fig4', gap4)} off"
     assert r.circles_fig5 == f"on the line, at most {quantities.text('gap_fig5', gap5)} off"
-    assert r.circles_fig4 == "on the lines, at most 0.16 mm off"
+    assert r.circles_fig4 == "on the lines, at most 0.16\xa0mm off"
 
 
 def _root_cell(m, c, k, key):
@@ -232,11 +232,19 @@ def test_the_table_of_figure_5(committed):
 def test_the_legends_write_masses_and_damping_ratios_as_the_prose(committed):
     r = committed
     labels = [curve.get("label") for curve in r.fig4["curves"]]
-    assert labels == ["30 kg, ζ = 1.150", None, "40 kg, ζ = 0.996", None, "50 kg, ζ = 0.891", None, "39.7 kg, critical"]
+    assert labels == [
+        "30\xa0kg, ζ = 1.150",
+        None,
+        "40\xa0kg, ζ = 0.996",
+        None,
+        "50\xa0kg, ζ = 0.891",
+        None,
+        "39.7\xa0kg, critical",
+    ]
     assert [curve.get("printed", False) for curve in r.fig4["curves"]] == [False, True] * 3 + [False]
     assert r.fig4["reference"]["m"] == r.m_critical
     assert r.fig5["label"] == f"{report.rendered('m_fig5', r.m_fig5)}, fitted k and c (ζ = 0.25)"
-    assert r.fig5["extra"][0]["label"] == "640 kg, the paper's k and c (ζ = 0.24990)"
+    assert r.fig5["extra"][0]["label"] == "640\xa0kg, the paper's k and c (ζ = 0.24990)"
 
 
 def test_the_figures_draw_from_the_results(committed):
@@ -244,9 +252,9 @@ def test_the_figures_draw_from_the_results(committed):
 
     fig4 = plots.response_figure(**committed.fig4)
     legend = [text.get_text() for text in fig4.axes[0].get_legend().get_texts()]
-    assert legend[:4] == ["30 kg, ζ = 1.150", "40 kg, ζ = 0.996", "50 kg, ζ = 0.891", "39.7 kg, critical"]
+    assert legend[:4] == ["30\xa0kg, ζ = 1.150", "40\xa0kg, ζ = 0.996", "50\xa0kg, ζ = 0.891", "39.7\xa0kg, critical"]
     fig5 = plots.envelope_figure(**committed.fig5)
-    assert fig5.axes[0].get_legend().get_texts()[0].get_text().startswith("635.2 kg")
+    assert fig5.axes[0].get_legend().get_texts()[0].get_text().startswith("635.2\xa0kg")
 
 
 def _pasted(r):
@@ -267,8 +275,8 @@ def _pasted(r):
 
 def test_every_pasted_field_is_a_number_with_its_unit_or_a_short_phrase(committed):
     pasted = _pasted(committed)
-    assert pasted["x0"] == "0.1 m" and pasted["v0"] == "0 m/s" and pasted["zeta_fig5"] == "0.25"
-    assert pasted["regime_fit_40"] == "underdamped" and pasted["paper_m_fig5"] == "640 kg"
+    assert pasted["x0"] == "0.1\xa0m" and pasted["v0"] == "0\xa0m/s" and pasted["zeta_fig5"] == "0.25"
+    assert pasted["regime_fit_40"] == "underdamped" and pasted["paper_m_fig5"] == "640\xa0kg"
     assert all(
         len(text.split()) <= report.MAX_WORDS for name, text in pasted.items() if not name.endswith(report.NAME_KEYS)
     )
@@ -368,7 +376,7 @@ def test_other_masses_damping_ratio_and_start(committed):
     assert r.m_fig5_paper == committed.m_fig5_paper  # the paper's 0.25, whatever the input
     assert r.fig5["label"].endswith("fitted k and c (ζ = 0.3)") and r.fig5["x0"] == -0.05
     zeta_25 = quantities.number("zeta_fit", c / (2 * np.sqrt(25 * k)))
-    assert r.fig4["curves"][0]["label"] == f"25 kg, ζ = {zeta_25}"
+    assert r.fig4["curves"][0]["label"] == f"25\xa0kg, ζ = {zeta_25}"
     # the envelope from a moving start: R = sqrt(x0^2 + ((v0 + a x0)/wd)^2), and the count of periods
     a = mpmath.mpf(c) / (2 * mpmath.mpf(r.m_fig5))
     wd = mpmath.sqrt(mpmath.mpf(k) / mpmath.mpf(r.m_fig5) - a * a)
@@ -396,9 +404,9 @@ def test_the_critical_mass_is_critical_whatever_the_rounding(seed):
 
 def test_the_circles_phrase_at_its_edge():
     scale = 0.1
-    assert free_response.circles(0.001, scale, "gap_fig4", "lines") == "on the lines, at most 1.0 mm off"
-    assert free_response.circles(0.001 * (1 + 1e-9), scale, "gap_fig4", "lines") == "up to 1.0 mm off the lines"
-    assert free_response.circles(0.0005, -0.05, "gap_fig5", "line") == "on the line, at most 0.50 mm off"
+    assert free_response.circles(0.001, scale, "gap_fig4", "lines") == "on the lines, at most 1.0\xa0mm off"
+    assert free_response.circles(0.001 * (1 + 1e-9), scale, "gap_fig4", "lines") == "up to 1.0\xa0mm off the lines"
+    assert free_response.circles(0.0005, -0.05, "gap_fig5", "line") == "on the line, at most 0.50\xa0mm off"
     assert free_response.ON_THE_LINE == 0.01
 
 
@@ -445,7 +453,7 @@ def test_the_critical_mass_interval_against_its_closed_form_variance(committed):
     m_c = c**2 / (4 * k)
     assert committed.m_critical_ci == pytest.approx((m_c - half, m_c + half), rel=1e-9)
     assert m_c - half < 40.0 < m_c + half  # 39.1 to 40.3 kg on the committed data
-    assert committed.m_critical_vs_40 == "straddles 40 kg"
+    assert committed.m_critical_vs_40 == "straddles 40\xa0kg"
     assert committed.regime_40_settled == "not settled by the fits" and committed.zeta_40_vs_1 == "straddles 1"
     for key in ("m_fig5", "sag_fig5", "fn_fig5", "fd_fig5"):
         lo, hi = getattr(committed, f"{key}_ci")
@@ -457,7 +465,7 @@ def test_a_stiff_spring_puts_the_critical_mass_below_40_kg_across_its_interval(t
 
     spring, damper = write_other_bench(tmp_path)
     r = _results(spring_csv=spring, damper_csv=damper)
-    assert r.m_critical_ci[1] < 40.0 and r.m_critical_vs_40 == "lies below 40 kg across its interval"
+    assert r.m_critical_ci[1] < 40.0 and r.m_critical_vs_40 == "lies below 40\xa0kg across its interval"
     assert r.zeta_40_vs_1 == "lies below 1 across its interval" and r.regime_40_settled == "settled by the fits"
 
 
@@ -479,5 +487,7 @@ def test_noisy_bench_files_widen_the_interval_and_the_words_follow_it(tmp_path, 
     assert width > 3 * (committed.m_critical_ci[1] - committed.m_critical_ci[0])
     lo, hi = r.m_critical_ci
     assert r.m_critical_vs_40 == (
-        "straddles 40 kg" if lo <= 40.0 <= hi else f"lies {'below' if hi < 40 else 'above'} 40 kg across its interval"
+        "straddles 40\xa0kg"
+        if lo <= 40.0 <= hi
+        else f"lies {'below' if hi < 40 else 'above'} 40\xa0kg across its interval"
     )

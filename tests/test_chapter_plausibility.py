@@ -100,15 +100,16 @@ def test_the_committed_bench_every_mass_against_the_formulas():
 def test_the_tables_show_every_mass_as_the_book_writes_it():
     r = _results()
     sag = r.sag_table.set_index("mass")
-    assert sag.loc["43.5 kg (per shock)"].tolist() == ["139.1", "138.9 to 139.4", "extrapolated", "holds"]
-    assert sag.loc["635.2 kg (Figure 5)"].tolist() == ["2032", "1999 to 2065", "impossible", "holds"]
-    assert sag.loc["640 kg (paper's k and c)"].tolist() == ["2048", "–", "impossible", "–"]
+    assert sag.loc["43.5\xa0kg (per shock)"].tolist() == ["139.1", "138.9 to 139.4", "extrapolated", "holds"]
+    assert sag.loc["635.2\xa0kg (Figure 5)"].tolist() == ["2032", "1999 to 2065", "impossible", "holds"]
+    assert sag.loc["640\xa0kg (paper's k and c)"].tolist() == ["2048", "–", "impossible", "–"]
     decay = r.decay_table.set_index("mass")
-    assert decay.loc["30 kg (Figure 4)"].tolist() == ["1.150", "–", "–", "–", "0.735"]
+    assert decay.loc["30\xa0kg (Figure 4)"].tolist() == ["1.150", "–", "–", "–", "0.735"]
     assert (
-        decay.loc["635.2 kg (Figure 5)", "ζ"] == "0.25" and decay.loc["635.2 kg (Figure 5)", "overshoot (%)"] == "44.4"
+        decay.loc["635.2\xa0kg (Figure 5)", "ζ"] == "0.25"
+        and decay.loc["635.2\xa0kg (Figure 5)", "overshoot (%)"] == "44.4"
     )
-    assert decay.loc["640 kg (paper's k and c)", "ζ"] == "0.24990"
+    assert decay.loc["640\xa0kg (paper's k and c)", "ζ"] == "0.24990"
     cells = [str(v) for frame in (r.sag_table, r.decay_table) for v in frame.to_numpy().ravel()]
     assert max(len(cell.split()) for cell in cells) <= 6  # no cell is a sentence
 
@@ -176,10 +177,10 @@ def test_a_mass_of_figure_4_with_a_point_and_the_pasted_fields():
         name: report.rendered(name, value)
         for name, value in (("sag_shock", r.sag["shock"]), ("fn_shock", r.fn["shock"]))
     }
-    assert shown == {"sag_shock": "139.1 mm", "fn_shock": "1.336 Hz"}
-    assert report.rendered("settling_fig5", r.settling["fig5"]) == "6.43 s"
-    assert report.rendered("shock_length", r.shock_length) == "350 mm"
-    assert report.rendered("paper_tested_deflection", r.paper_tested_deflection) == "98 mm"
+    assert shown == {"sag_shock": "139.1\xa0mm", "fn_shock": "1.336\xa0Hz"}
+    assert report.rendered("settling_fig5", r.settling["fig5"]) == "6.43\xa0s"
+    assert report.rendered("shock_length", r.shock_length) == "350\xa0mm"
+    assert report.rendered("paper_tested_deflection", r.paper_tested_deflection) == "98\xa0mm"
     assert r.verdict["fig4_37p5"] == ("tested" if 37.5 * G / r.k_fit <= r.tested_deflection else "extrapolated")
     assert paper.FIG5_MASS == 640.0
 
@@ -222,5 +223,5 @@ def test_the_sag_intervals_and_whether_each_grade_holds_across_them():
     assert (lo, hi) == pytest.approx((r.sag["shock"] - half, r.sag["shock"] + half), rel=1e-9)
     assert r.verdict_across["shock"] == "holds" and "640_paper" not in r.sag_ci
     edge = Interval(0.0979, 0.0975, 0.0985, 2e-4, 11.0, "delta")
-    assert plausibility.across(edge, 0.09797, 0.35) == "straddles 97.97 mm"
-    assert plausibility.across(Interval(0.3, 0.2, 0.4, 0.05, 11.0, "delta"), 0.098, 0.35) == "straddles 350 mm"
+    assert plausibility.across(edge, 0.09797, 0.35) == "straddles 97.97\xa0mm"
+    assert plausibility.across(Interval(0.3, 0.2, 0.4, 0.05, 11.0, "delta"), 0.098, 0.35) == "straddles 350\xa0mm"

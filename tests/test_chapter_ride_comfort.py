@@ -184,8 +184,8 @@ def test_every_reaction_is_read_from_annex_c(committed):
     assert committed.reaction_best["shock"] == annex_c(committed.aw["shock", "A"]) == "fairly uncomfortable"
     assert committed.reaction_worst["fig5"] == "not uncomfortable"
     cells = committed.comfort_table
-    assert (cells.loc[0, "nearest edge (m/s²)"], cells.loc[0, "distance to it"]) == ("0.63", "+8.1 %")
-    assert (cells.loc[3, "nearest edge (m/s²)"], cells.loc[3, "distance to it"]) == ("0.315", "\N{MINUS SIGN}86 %")
+    assert (cells.loc[0, "nearest edge (m/s²)"], cells.loc[0, "distance to it"]) == ("0.63", "+8.1\xa0%")
+    assert (cells.loc[3, "nearest edge (m/s²)"], cells.loc[3, "distance to it"]) == ("0.315", "\N{MINUS SIGN}86\xa0%")
     assert cells.loc[0, "a_w one mass (m/s²)"] == "0.630"
 
 
@@ -197,9 +197,9 @@ def test_the_same_labels_are_given_with_their_margin_to_the_knife_edge(committed
     assert committed.aw_nearest == nearest == committed.aw_one["shock", "A"]
     assert round(committed.aw_nearest, 4) == 0.6303
     assert committed.edge_margin_nearest == pytest.approx(nearest / 0.63 - 1, rel=1e-12)
-    assert (committed.nearest_side, committed.nearest_edge) == ("above", "0.63 m/s²")
-    assert committed.nearest_case == "one mass, 43.5 kg, class A"
-    assert report.rendered("edge_margin_nearest", committed.edge_margin_nearest) == "0.052 %"
+    assert (committed.nearest_side, committed.nearest_edge) == ("above", "0.63\xa0m/s²")
+    assert committed.nearest_case == "one mass, 43.5\xa0kg, class A"
+    assert report.rendered("edge_margin_nearest", committed.edge_margin_nearest) == "0.052\xa0%"
 
 
 def test_the_quarter_car_modes_are_the_roots_of_its_quartic(committed, reference_bench):
@@ -224,7 +224,7 @@ def test_the_quarter_car_modes_are_the_roots_of_its_quartic(committed, reference
     assert committed.fd_wheel == pytest.approx(d_wheel / two_pi, rel=1e-9)
     assert committed.f_hop == pytest.approx(math.sqrt((k + K_T) / M_U) / two_pi, rel=1e-12)
     shown = [report.rendered(name, getattr(committed, name)) for name in ("f_wheel", "zeta_wheel", "fd_wheel", "f_hop")]
-    assert shown == ["14.9 Hz", "0.49", "13.0 Hz", "16.2 Hz"]
+    assert shown == ["14.9\xa0Hz", "0.49", "13.0\xa0Hz", "16.2\xa0Hz"]
 
 
 def test_modes_of_an_overdamped_pair_and_of_a_nearly_rigid_wheel():
@@ -273,13 +273,13 @@ def test_the_gain_ratio_peaks_where_a_scalar_search_finds_it(committed, referenc
     )
     assert committed.gain_ratio["max"] == pytest.approx(ratio(math.exp(found.x)), rel=1e-5)
     assert committed.f_ratio_max == pytest.approx(math.exp(found.x), rel=3e-3)
-    assert report.rendered("gain_ratio_max", committed.gain_ratio["max"]) == "133 %"
-    assert report.rendered("f_ratio_max", committed.f_ratio_max) == "10.8 Hz"
+    assert report.rendered("gain_ratio_max", committed.gain_ratio["max"]) == "133\xa0%"
+    assert report.rendered("f_ratio_max", committed.f_ratio_max) == "10.8\xa0Hz"
     assert committed.peak_side == "below"
     np.testing.assert_allclose(committed.gain_qc / committed.gain_one, [ratio(f) for f in committed.f], rtol=1e-9)
     assert committed.gain_ratio["top"] == pytest.approx(ratio(committed.f_plot_top), rel=1e-9)
     apart = [f for f in committed.f if abs(ratio(f) - 1) > 0.1]
-    assert committed.f_part == apart[0] and committed.parting == "up to 2.3 Hz"
+    assert committed.f_part == apart[0] and committed.parting == "up to 2.3\xa0Hz"
 
 
 def test_the_wf_weighting_peaks_where_its_docstring_says():
@@ -308,9 +308,9 @@ def test_the_motion_sickness_dose_against_its_formulas(committed, reference_benc
         assert committed.vomit[key, "C"] == pytest.approx(a_wf * 60.0 / 3, rel=1e-6)
     worst = max(committed.msdv, key=committed.msdv.get)
     assert worst == ("fig5", "C") and committed.msdv_max == committed.msdv[worst]
-    assert committed.msdv_max_case == "635.2 kg, class C"
+    assert committed.msdv_max_case == "635.2\xa0kg, class C"
     assert committed.fn_fig5_band == "inside" and committed.vomit_worst["fig5"] == committed.vomit["fig5", "C"]
-    assert report.rendered("ms_exposure", committed.ms_exposure) == "1 h"
+    assert report.rendered("ms_exposure", committed.ms_exposure) == "1\xa0h"
 
 
 def test_the_spring_carries_the_masses_per_shock_only_by_extrapolation(committed, reference_bench):
@@ -392,8 +392,8 @@ def test_the_sensitivity_study_against_a_quadrature(committed, reference_bench):
     shock = frame.loc["shock"]
     assert list(committed.sensitivity_table["a_w A (m/s²)"]) == [f"{a:.3f}" for a in shock["A"]]
     cases = {
-        ("unsprung mass", "3.75 kg (÷ 2)"): dict(m_u=3.75),
-        ("tyre stiffness", "150 kN/m (× 2)"): dict(k_t=150e3),
+        ("unsprung mass", "3.75\xa0kg (÷ 2)"): dict(m_u=3.75),
+        ("tyre stiffness", "150\xa0kN/m (× 2)"): dict(k_t=150e3),
         ("motion ratio", "0.8"): dict(k=0.64 * k, c=0.64 * c),
         ("damping", "compression c"): dict(c=c_comp),
     }
@@ -527,13 +527,13 @@ def _pasted(results):
 def test_every_pasted_value_is_a_number_with_its_unit_or_a_short_phrase(committed):
     shown = _pasted(committed)
     assert all(len(str(text).split()) <= report.MAX_WORDS for text in shown.values())
-    assert shown["aw_shock_A"] == "0.681 m/s²" and shown["aw_one_shock_A"] == "0.630 m/s²"
-    assert shown["sag_shock"] == "139.1 mm" and shown["sag_fig5"] == "2032 mm"
-    assert shown["k_tyre"] == "75 kN/m" and shown["m_unsprung"] == "7.5 kg"
-    assert shown["shock_length"] == "350 mm" and shown["motion_ratio"] == "1"
-    assert shown["msdv_max"] == "2.75 m/s¹·⁵" and shown["vomit_max"] == "0.92 %"
-    assert shown["f_band_lo"] == "0.153 Hz" and shown["f_band_hi"] == "39.3 Hz"
-    assert shown["gain_ratio_top"] == "0.64 %" and shown["n_same_labels"] == "15"
+    assert shown["aw_shock_A"] == "0.681\xa0m/s²" and shown["aw_one_shock_A"] == "0.630\xa0m/s²"
+    assert shown["sag_shock"] == "139.1\xa0mm" and shown["sag_fig5"] == "2032\xa0mm"
+    assert shown["k_tyre"] == "75\xa0kN/m" and shown["m_unsprung"] == "7.5\xa0kg"
+    assert shown["shock_length"] == "350\xa0mm" and shown["motion_ratio"] == "1"
+    assert shown["msdv_max"] == "2.75\xa0m/s¹·⁵" and shown["vomit_max"] == "0.92\xa0%"
+    assert shown["f_band_lo"] == "0.153\xa0Hz" and shown["f_band_hi"] == "39.3\xa0Hz"
+    assert shown["gain_ratio_top"] == "0.64\xa0%" and shown["n_same_labels"] == "15"
     assert shown["roads_named"] == "classes A, B and C" and shown["feasibility_fig5"] == measures.FEASIBILITY[2]
     for table in (
         committed.assumptions,
@@ -573,7 +573,7 @@ def test_the_aw_intervals_agree_with_a_bootstrap_and_the_reactions_hold_across_t
     assert set(committed.reaction_across) == {(m, r) for m in masses for r in "ABC"}
     assert committed.reaction_across["shock", "A"] == "holds"  # 0.678 to 0.684 keeps "fairly uncomfortable"
     # the audit of issue 22: 30 kg on class A (0.993 to 1.002 m/s^2) straddles Annex C's 1 m/s^2
-    assert committed.reaction_across["fig4_30", "A"] == "straddles 1 m/s²"
+    assert committed.reaction_across["fig4_30", "A"] == "straddles 1\xa0m/s²"
     lo, hi = committed.aw_ci["fig4_30", "A"]
     assert lo < 1.0 < hi
 
@@ -584,7 +584,7 @@ def test_a_reaction_straddles_a_band_edge_inside_its_interval():
     from suspension.uncertainty import Interval, scale_verdict
 
     near = Interval(0.6303, 0.620, 0.640, 0.005, 10.0, "delta")
-    assert scale_verdict(near, reactions, COMFORT_EDGES, "m/s²") == "straddles 0.63 m/s²"
+    assert scale_verdict(near, reactions, COMFORT_EDGES, "m/s²") == "straddles 0.63\xa0m/s²"
 
 
 def _slope_and_se(x, y):
@@ -619,7 +619,7 @@ def test_the_closest_call_says_whether_its_edge_lies_inside_the_interval_of_k_an
     dk = (a_w(k + 1e-3 * sk, c) - a_w(k - 1e-3 * sk, c)) / (2e-3 * sk)
     dc = (a_w(k, c + 1e-3 * sc) - a_w(k, c - 1e-3 * sc)) / (2e-3 * sc)
     half = stats.t.ppf(0.975, len(rows) - 2) * math.hypot(dk * sk, dc * sc)
-    assert committed.nearest_case == "one mass, 43.5 kg, class A"
+    assert committed.nearest_case == "one mass, 43.5\xa0kg, class A"
     assert committed.aw_nearest == pytest.approx(centre, rel=1e-6)
     assert centre - half < 0.63 < centre + half  # the edge is inside: the closest call is not settled
     assert committed.nearest_across == "inside"
@@ -636,4 +636,4 @@ def test_the_closest_call_says_whether_its_edge_lies_inside_the_interval_of_k_an
 def test_the_papers_640_kg_is_given_its_largest_a_w_as_in_the_claims_table(committed):
     want = aw_reference(lambda f: h_quarter(f, 640.0, M_U, 3065.0, 700.0, K_T), "C")
     assert committed.aw_paper_largest == pytest.approx(want, rel=1e-6)
-    assert report.rendered("aw_paper_largest", committed.aw_paper_largest) == "0.177 m/s²"
+    assert report.rendered("aw_paper_largest", committed.aw_paper_largest) == "0.177\xa0m/s²"

@@ -14,7 +14,8 @@ def test_the_configured_scenario_and_its_mass_per_shock():
     assert (r.m_unsprung, r.k_tyre) == (7.5, 75e3)
     assert r.roads_named == "classes A, B and C" and r.seed == configured.SEED
     assert list(r.table["value"]) == [
-        "100 kg", "70 kg", "0.6", "15 kg", "2", "150 kN/m", "50 km/h", "classes A, B and C", "1", "350 mm", "2023",
+        "100\xa0kg", "70\xa0kg", "0.6", "15\xa0kg", "2", "150\xa0kN/m", "50\xa0km/h",
+        "classes A, B and C", "1", "350\xa0mm", "2023",
     ]  # fmt: skip
 
 
@@ -22,7 +23,7 @@ def test_every_scenario_input_is_listed_once_and_an_override_shows():
     environ = {"SUSPENSION_RIDER_MASS": "92.5", "SUSPENSION_ROADS": "D", "SUSPENSION_REAR_SHOCKS": "1"}
     r = scenario.results(inputs.current(environ))
     rows = dict(zip(r.table["variable"], r.table["value"], strict=True))
-    assert rows["SUSPENSION_RIDER_MASS"] == "92.5 kg" and rows["SUSPENSION_ROADS"] == "class D"
+    assert rows["SUSPENSION_RIDER_MASS"] == "92.5\xa0kg" and rows["SUSPENSION_ROADS"] == "class D"
     assert r.mass_per_shock == pytest.approx((100 + 92.5) * 0.6 - 15, rel=1e-15)
     scenario_inputs = {s.variable for s in inputs.SETTINGS} - {
         "SUSPENSION_SPRING_CSV", "SUSPENSION_DAMPER_CSV", "SUSPENSION_MASSES", "SUSPENSION_ZETA",

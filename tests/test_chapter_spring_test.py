@@ -100,7 +100,11 @@ def test_a_value_on_the_edge_of_the_interval_is_inside():
 def test_every_pasted_field_is_a_number_an_interval_or_a_short_phrase():
     r = _results(COMMITTED)
     shown = {name: report.rendered(name, getattr(r, name)) for name in ("k_fit", "k_fit_ci", "tested_deflection")}
-    assert shown == {"k_fit": "3065.8 N/m", "k_fit_ci": "3059.3 to 3072.3 N/m", "tested_deflection": "97.97 mm"}
+    assert shown == {
+        "k_fit": "3065.8\xa0N/m",
+        "k_fit_ci": "3059.3 to 3072.3\xa0N/m",
+        "tested_deflection": "97.97\xa0mm",
+    }
 
 
 def test_a_long_file_is_listed_by_its_first_and_last_rows(tmp_path):

@@ -213,7 +213,7 @@ def test_where_one_shock_can_carry_the_mass_the_claim_of_comfort_follows_the_rid
     rows = claims_mod.claims(ride=(judge_comfort(a_w), "a test ride"), shock_length=3.0)
     (row,) = [r for r in rows if r.key == "comfort_640"]
     assert row.verdict == verdict
-    assert row.detail.startswith(f"largest a_w {max(a_w.values()):.3f} m/s²")
+    assert row.detail.startswith(f"largest a_w {max(a_w.values()):.3f}\xa0m/s²")
     assert found in row.note and "a test ride" in row.note
     assert "the sag is an extrapolation beyond the tested deflection" in row.note
 
@@ -284,7 +284,7 @@ def test_the_critical_mass_note_gives_zeta_at_exactly_40_kg(table):
 
 def test_the_reading_table_shows_each_value_with_its_unit_and_each_reason(table):
     rows = claims_mod.reading(table)
-    assert rows.loc["roots_30", "The paper prints"] == "-5.84, -17.49 1/s"  # numbers: with the unit
+    assert rows.loc["roots_30", "The paper prints"] == "-5.84, -17.49\xa01/s"  # numbers: with the unit
     # a formula: as printed, without the unit
     assert rows.loc["x_50", "The paper prints"] == "x(t) = e^{-7t}(A_1 cos 3.5t + A_2 sin 3.5t)"
     # zeta at 30 kg as suspension.quantities writes zeta_30_paper everywhere (5 decimals); no unit
@@ -295,21 +295,21 @@ def test_the_reading_table_shows_each_value_with_its_unit_and_each_reason(table)
         assert rows.loc[key, "Verdict and reason"][1] == table.loc[key, "note"] + cited
     formatted = claims_mod.formatted(table)
     assert formatted.loc["regime_30", "reproduced"] == f"{zeta(30):.5f}"
-    assert formatted.loc["x_30", "reproduced"].endswith(" m/s")
+    assert formatted.loc["x_30", "reproduced"].endswith("\xa0m/s")
 
 
 def test_a_claim_without_a_note_or_values_reads_plainly():
     bare = claims_mod.Claim("bare", "Sec. 1", "a statement", "text", (), (0.0, float("nan")), "kg", "unsupported", "")
     rows = claims_mod.reading(claims_mod.claims_table([bare]))
-    assert rows.loc["bare", "This book"] == "0 kg"  # 0 prints as 0; a value that is not finite is left out
+    assert rows.loc["bare", "This book"] == "0\xa0kg"  # 0 prints as 0; a value that is not finite is left out
     assert rows.loc["bare", "Verdict and reason"] == ("? unsupported", "every value rounds to the printed one")
-    assert claims_mod.formatted(claims_mod.claims_table([bare])).loc["bare", "reproduced"] == "0 kg"
+    assert claims_mod.formatted(claims_mod.claims_table([bare])).loc["bare", "reproduced"] == "0\xa0kg"
 
 
 def test_the_claim_of_comfort_names_the_road_of_the_largest_a_w():
     rows = claims_mod.claims(ride=(judge_comfort({"A": 0.2, "B": 0.1}), "a test ride"))
     (row,) = [r for r in rows if r.key == "comfort_640"]
-    assert row.detail == "largest a_w 0.200 m/s² (class A)"
+    assert row.detail == "largest a_w 0.200\xa0m/s² (class A)"
 
 
 def test_the_zeta_025_note_gives_zeta_at_exactly_640_kg(table):
@@ -321,5 +321,5 @@ def test_a_fitted_row_shows_its_interval_as_the_fit_s_chapter_writes_it():
     fit = spring_rate(load_spring_test(DATA / "spring_test.csv"))
     (row,) = [r for r in claims_mod.claims(k_fit=fit) if r.key == "k"]
     lo, hi = fit.slope_ci
-    assert row.detail == f"95 % CI {lo:.1f} to {hi:.1f} N/m"
+    assert row.detail == f"95 % CI {lo:.1f} to {hi:.1f}\xa0N/m"
     assert "reconstruction" not in row.note

@@ -18,7 +18,7 @@ import pytest
 import sympy as sp
 
 from suspension import claims as claims_module
-from suspension import inputs, model, paper
+from suspension import inputs, model, paper, quantities
 from suspension.chapters import errata, free_response
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -157,3 +157,53 @@ def test_the_glued_table_of_roots_shows_lambda_1_first():
     assert float(detail.removeprefix("and ").replace("−", "-")) == pytest.approx(float(l2.real), abs=5e-5)
     stored = _stored_text(ROOT / "notebooks" / "claims.ipynb")
     assert re.search(r"−5\.84\d*, −17\.49\d*", stored), "the claims notebook's stored table: lambda_1 first"
+
+
+# --- a number and its unit ----------------------------------------------------------------------
+
+#: A number, a breakable space and a unit: where a line of the HTML or the PDF may split them.
+UNITS = sorted({q.unit for q in quantities.QUANTITIES.values() if q.unit}, key=len, reverse=True)
+SPLIT = re.compile(r"[\d∞] (?:" + "|".join(re.escape(u.split(" ")[0]) for u in UNITS) + r")(?![\w/])")
+
+
+@pytest.mark.parametrize("key", sorted(quantities.QUANTITIES))
+def test_a_quantity_is_written_with_no_breakable_space_between_its_number_and_its_unit(key):
+    """Issue 23: "3065" at the end of a line and "N/m" at the start of the next."""
+    quantity = quantities.QUANTITIES[key]
+    for value in (-2.5, 1e-9, 0.0123, 1.5, 697.77, 3065.8, 1e7, float("inf")):
+        written = quantity.text(value)
+        assert " " not in written, (key, written)  # none in "697.8 N s/m", "1.2 × 10⁻⁷", "< 0.001"
+        if quantity.unit:
+            assert written.endswith(quantities.NBSP + quantity.unit.replace(" ", quantities.NBSP)), written
+    written = quantity.interval(1.5, 697.77)
+    assert written.count(" ") == 2 and " to " in written, written  # the line may break around "to" only
+
+
+def test_the_split_pattern_finds_a_number_split_from_its_unit():
+    assert SPLIT.search("k = 3065 N/m") and SPLIT.search("697.8 N s/m") and SPLIT.search("12 %")
+    assert not SPLIT.search("k = 3065\xa0N/m") and not SPLIT.search("at 30 kilometres") and not SPLIT.search("2 more")
+
+
+#: A number typed in a chapter's words, not a quantity: the confidence level of "95 % confidence interval".
+TYPED = ("95 %",)
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
+def test_no_pasted_number_is_split_from_its_unit(path):
+    """Every number and phrase a notebook pastes for {glue:text}, as stored: number and unit held together."""
+    cells = json.loads(path.read_text())["cells"]
+    pasted = [
+        "".join(output["data"]["application/papermill.record/text/plain"])
+        for cell in cells
+        for output in cell.get("outputs", [])
+        if output.get("metadata", {}).get("scrapbook")
+        and set(output["data"]) == {"application/papermill.record/text/plain"}  # text, not a table or figure
+    ]
+    assert pasted or path.stem in ("derivation", "environment", "quarter_car")
+    split = [
+        text[max(0, m.start() - 30) : m.end() + 10]
+        for text in pasted
+        for m in SPLIT.finditer(text)
+        if not any(text[max(0, m.start() - 1) :].startswith(typed) for typed in TYPED)
+    ]
+    assert split == []

@@ -31,7 +31,7 @@ def test_figure_2_plots_the_csv_and_its_least_squares_line():
     np.testing.assert_array_equal(points.get_ydata(), df.force_N.to_numpy())
     slope, intercept, *_ = exact_fit(df.displacement_m, df.force_N)
     np.testing.assert_allclose(line.get_ydata(), slope * line.get_xdata() / 1e3 + intercept, rtol=1e-12)
-    assert f"k = {float(slope):.1f} N/m" in line.get_label()
+    assert f"k = {float(slope):.1f}\xa0N/m" in line.get_label()
     residuals = resid.get_lines()[-1].get_ydata()
     np.testing.assert_allclose(residuals, df.force_N - (slope * df.displacement_m + intercept), atol=1e-9)
 
@@ -162,12 +162,12 @@ def test_the_quarter_car_figure_plots_both_gains_and_their_ratio():
     fig = plots.quarter_car_gain_figure(f, one, quarter, hop, (0.2, 40.0), parting=2.0, apart=0.05, peak=(10.8, 1.33))
     top, bottom = fig.axes
     curves = {line.get_label(): line.get_ydata() for line in top.get_lines()}
-    assert "5 % apart, 2.0 Hz" in curves
+    assert "5\xa0% apart, 2.0\xa0Hz" in curves
     marked = {line.get_label(): line.get_xydata().tolist() for line in bottom.get_lines()}
-    assert marked["largest, 133 % at 10.8 Hz"] == [[10.8, 1.33]]
+    assert marked["largest, 133\xa0% at 10.8\xa0Hz"] == [[10.8, 1.33]]
     np.testing.assert_array_equal(curves["one mass (the paper's model)"], one)
     np.testing.assert_array_equal(curves["quarter car"], quarter)
-    assert f"wheel hop, {hop:.1f} Hz" in curves
+    assert f"wheel hop, {hop:.1f}\xa0Hz" in curves
     (ratio,) = [line.get_ydata() for line in bottom.get_lines() if len(line.get_ydata()) == f.size]
     np.testing.assert_allclose(ratio, quarter / one, rtol=1e-15)
 
@@ -435,8 +435,8 @@ def test_legends_round_as_the_prose():
     df = load_spring_test(DATA / "spring_test.csv")
     fit = spring_rate(df)
     labels = [line.get_label() for line in plots.spring_figure(df, fit, paper_k=K).axes[0].get_lines()]
-    assert any(f"k = {fit.slope:.1f} N/m" in label for label in labels)  # the prose: k_fit:.1f
-    assert not any(f"k = {fit.slope:.0f} N/m" in label for label in labels)
+    assert any(f"k = {fit.slope:.1f}\xa0N/m" in label for label in labels)  # the prose: k_fit:.1f
+    assert not any(f"k = {fit.slope:.0f}\xa0N/m" in label for label in labels)
 
 
 # --- The built book ---------------------------------------------------------------------------

@@ -69,11 +69,11 @@ def _shown(text):
 @pytest.mark.parametrize(
     "text",
     [
-        "697.8 N s/m",
+        "697.8\xa0N\xa0s/m",
         "0.24990",
         "1.00",
         "13",
-        "−0.03 N",
+        "−0.03\xa0N",
         "None",
         "'quoted'",
         "1e5",
@@ -90,8 +90,8 @@ def test_a_pasted_text_is_shown_exactly_as_it_was_pasted(text):
 def test_paste_renders_numbers_intervals_and_phrases_and_refuses_sentences():
     from suspension.chapters.bench import Name
 
-    assert report.rendered("k_fit", 3065.7971) == "3065.8 N/m"
-    assert report.rendered("c_fit_ci", (690.04, 705.46)) == "690.0 to 705.5 N s/m"
+    assert report.rendered("k_fit", 3065.7971) == "3065.8\xa0N/m"
+    assert report.rendered("c_fit_ci", (690.04, 705.46)) == "690.0 to 705.5\xa0N\xa0s/m"
     assert report.rendered("k_bend", "no significant bend") == "no significant bend"
     with pytest.raises(ValueError, match="at most 12 words"):
         report.rendered("k_text", "The paper's k = 3065 N/m lies inside the 95 % confidence interval of the fit.")
@@ -135,12 +135,12 @@ def test_paste_results_pastes_fields_families_and_intervals_and_skips_the_rest(m
         )
     )
     assert pasted == {
-        "k_fit": "3065.8 N/m",
-        "k_fit_ci": "3059.3 to 3072.3 N/m",
+        "k_fit": "3065.8\xa0N/m",
+        "k_fit_ci": "3059.3 to 3072.3\xa0N/m",
         "k_bend": "a bend",
-        "sag_shock": "139.0 mm",
-        "sag_fig5_A": "2030 mm",  # the family of sag_fig5, which has its own digits
-        "sag_ci_shock": "138.9 to 139.4 mm",  # an item of a dict of intervals, at the book's digits
+        "sag_shock": "139.0\xa0mm",
+        "sag_fig5_A": "2030\xa0mm",  # the family of sag_fig5, which has its own digits
+        "sag_ci_shock": "138.9 to 139.4\xa0mm",  # an item of a dict of intervals, at the book's digits
     }
 
 

@@ -155,8 +155,8 @@ def test_the_reading_table_keeps_the_verdicts_of_the_claims():
 
 def test_differences_and_tolerances_carry_units(reading):
     main, detail = reading.loc["m_critical", "This book"]
-    assert main == "39.967 kg"
-    assert detail == "difference −0.033 kg; tolerance ±5 kg"
+    assert main == "39.967\xa0kg"
+    assert detail == "difference −0.033\xa0kg; tolerance ±5\xa0kg"
     assert reading.loc["regime_30", "This book"].startswith("zeta = 1.154")
 
 

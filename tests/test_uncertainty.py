@@ -302,7 +302,7 @@ def test_the_verdict_of_the_committed_critical_mass():
     for method in ("delta", "bootstrap"):
         r = u.critical_mass(k=K_LINE, c=C_LINE, method=method)
         assert 39.0 < r.low < 39.1 and 40.3 < r.high < 40.4
-        assert u.threshold_verdict(r, 40.0, "kg") == "straddles 40 kg"
+        assert u.threshold_verdict(r, 40.0, "kg") == "straddles 40\xa0kg"
     zeta = u.damping_ratio(40.0, k=K_LINE, c=C_LINE)
     assert u.threshold_verdict(zeta, 1.0) == "straddles 1"  # the regime of 40 kg, the same question
 
@@ -380,12 +380,12 @@ def interval(low, high):
 @pytest.mark.parametrize(
     ("low", "high", "side", "phrase"),
     [
-        (37.1, 38.3, "below", "below 40 kg across the interval"),
-        (40.5, 41.0, "above", "above 40 kg across the interval"),
-        (39.07, 40.33, "straddles", "straddles 40 kg"),
-        (39.0, 40.0, "straddles", "straddles 40 kg"),  # an end on the threshold does not hold across it
-        (40.0, 41.0, "straddles", "straddles 40 kg"),
-        (np.nextafter(40.0, 0), np.nextafter(40.0, 0), "below", "below 40 kg across the interval"),
+        (37.1, 38.3, "below", "below 40\xa0kg across the interval"),
+        (40.5, 41.0, "above", "above 40\xa0kg across the interval"),
+        (39.07, 40.33, "straddles", "straddles 40\xa0kg"),
+        (39.0, 40.0, "straddles", "straddles 40\xa0kg"),  # an end on the threshold does not hold across it
+        (40.0, 41.0, "straddles", "straddles 40\xa0kg"),
+        (np.nextafter(40.0, 0), np.nextafter(40.0, 0), "below", "below 40\xa0kg across the interval"),
     ],
 )
 def test_threshold_verdict(low, high, side, phrase):
@@ -393,20 +393,20 @@ def test_threshold_verdict(low, high, side, phrase):
     r = interval(low, high)
     assert u.side(r, 40.0) == side
     assert u.threshold_verdict(r, 40.0, "kg") == phrase
-    assert u.threshold_verdict(r, 40.0, write=lambda v: f"{v:.1f} kg") == phrase.replace("40 kg", "40.0 kg")
+    assert u.threshold_verdict(r, 40.0, write=lambda v: f"{v:.1f}\xa0kg") == phrase.replace("40\xa0kg", "40.0\xa0kg")
     assert len(phrase.split()) <= u.MAX_WORDS
 
 
 @pytest.mark.parametrize(
     ("low", "high", "side", "phrase"),
     [
-        (0.347, 0.352, "inside", "inside 0.1 to 0.5 Hz across the interval"),
-        (0.1, 0.5, "inside", "inside 0.1 to 0.5 Hz across the interval"),  # the ends belong to the band
-        (1.33, 1.34, "outside", "outside 0.1 to 0.5 Hz across the interval"),
-        (0.05, 0.09, "outside", "outside 0.1 to 0.5 Hz across the interval"),
-        (0.47, 0.51, "straddles", "straddles the band's edge at 0.5 Hz"),
-        (0.09, 0.2, "straddles", "straddles the band's edge at 0.1 Hz"),
-        (0.05, 0.6, "straddles", "straddles both edges of 0.1 to 0.5 Hz"),
+        (0.347, 0.352, "inside", "inside 0.1 to 0.5\xa0Hz across the interval"),
+        (0.1, 0.5, "inside", "inside 0.1 to 0.5\xa0Hz across the interval"),  # the ends belong to the band
+        (1.33, 1.34, "outside", "outside 0.1 to 0.5\xa0Hz across the interval"),
+        (0.05, 0.09, "outside", "outside 0.1 to 0.5\xa0Hz across the interval"),
+        (0.47, 0.51, "straddles", "straddles the band's edge at 0.5\xa0Hz"),
+        (0.09, 0.2, "straddles", "straddles the band's edge at 0.1\xa0Hz"),
+        (0.05, 0.6, "straddles", "straddles both edges of 0.1 to 0.5\xa0Hz"),
     ],
 )
 def test_band_verdict(low, high, side, phrase):
@@ -426,9 +426,9 @@ def feasibility_label(sag):
     [
         (0.1389, 0.1394, ("extrapolated",), "extrapolated across the interval"),
         (0.096, 0.098, ("tested",), "tested across the interval"),  # on the edge: still tested (<=)
-        (0.096, 0.099, ("tested", "extrapolated"), "straddles 0.098 m"),
-        (0.098, 0.099, ("tested", "extrapolated"), "straddles 0.098 m"),
-        (0.05, 2.0, ("tested", "extrapolated", "impossible"), "straddles 2 edges, 0.098 to 0.35 m"),
+        (0.096, 0.099, ("tested", "extrapolated"), "straddles 0.098\xa0m"),
+        (0.098, 0.099, ("tested", "extrapolated"), "straddles 0.098\xa0m"),
+        (0.05, 2.0, ("tested", "extrapolated", "impossible"), "straddles 2 edges, 0.098 to 0.35\xa0m"),
     ],
 )
 def test_scale_verdict_on_the_feasibility_of_a_sag(low, high, labels, phrase):
@@ -447,8 +447,8 @@ def test_scale_verdict_on_the_half_open_bands_of_annex_c():
     assert u.scale_labels(interval(0.63, 0.7), label, edges) == ("fairly uncomfortable",)
     both = ("a little uncomfortable / fairly uncomfortable", "fairly uncomfortable")
     assert u.scale_labels(interval(0.6, 0.7), label, edges) == both
-    assert u.scale_verdict(interval(0.6, 0.7), label, edges, "m/s²") == "straddles 0.63 m/s²"
-    assert u.scale_verdict(interval(0.45, 0.7), label, edges, "m/s²") == "straddles 2 edges, 0.5 to 0.63 m/s²"
+    assert u.scale_verdict(interval(0.6, 0.7), label, edges, "m/s²") == "straddles 0.63\xa0m/s²"
+    assert u.scale_verdict(interval(0.45, 0.7), label, edges, "m/s²") == "straddles 2 edges, 0.5 to 0.63\xa0m/s²"
     every = [u.scale_verdict(interval(a, a), label, edges) for a in np.linspace(0.0, 3.0, 61)]
     assert max(len(p.split()) for p in every) <= u.MAX_WORDS
 
@@ -548,10 +548,10 @@ def test_noise_turns_the_critical_mass_verdict_from_holding_to_straddling(tmp_pa
         verdicts.append(u.threshold_verdict(r, 40.0, "kg"))
         assert u.threshold_verdict(b, 40.0, "kg") == verdicts[-1]  # the bootstrap reaches the same verdict
     assert widths == pytest.approx([scale * widths[0] for scale in SCALES], rel=1e-3)  # se grows with the scatter
-    assert verdicts[0] == "below 40 kg across the interval"
-    assert verdicts[-1] == "straddles 40 kg"
-    flip = verdicts.index("straddles 40 kg")
-    assert all(v == "straddles 40 kg" for v in verdicts[flip:])
+    assert verdicts[0] == "below 40\xa0kg across the interval"
+    assert verdicts[-1] == "straddles 40\xa0kg"
+    flip = verdicts.index("straddles 40\xa0kg")
+    assert all(v == "straddles 40\xa0kg" for v in verdicts[flip:])
 
 
 # --- arguments -------------------------------------------------------------------------------------

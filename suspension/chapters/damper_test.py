@@ -309,7 +309,7 @@ def compression_text(line):
     --------
     >>> from types import SimpleNamespace
     >>> compression_text(SimpleNamespace(slope=336.21)), compression_text(None)
-    ('336.2 N s/m', 'not measured, as the file has no compression stroke')
+    ('336.2\xa0N\xa0s/m', 'not measured, as the file has no compression stroke')
     """
     return NO_COMPRESSION if line is None else quantities.text("c_comp_fit", line.slope)
 
@@ -402,7 +402,7 @@ def results(inp):  # numpydoc ignore=EX01
     >>> from suspension import inputs
     >>> r = results(inputs.current({}))
     >>> r.c_comp_text, r.c_bend, r.c_comp_bend
-    ('336.2 N s/m', 'no significant bend', 'a significant bend')
+    ('336.2\xa0N\xa0s/m', 'no significant bend', 'a significant bend')
     """
     source = inputs.describe(inp.damper_csv)
     damper = data.load_damper_test(inp.damper_csv)

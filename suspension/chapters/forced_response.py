@@ -81,7 +81,7 @@ def force_peak(f_peak, zeta):
     Examples
     --------
     >>> force_peak(0.32712, 0.25), force_peak(0.0, 0.8)
-    ('at 0.327 Hz', 'nowhere, as ζ ≥ 0.707')
+    ('at 0.327\xa0Hz', 'nowhere, as ζ ≥ 0.707')
     """
     if zeta >= NO_FORCE_PEAK:
         return "nowhere, as ζ ≥ 0.707"

@@ -11,7 +11,7 @@ Examples
 >>> round(r.m_critical, 1), round(r.m_critical_paper, 3), round(r.m_fig5_paper, 2)
 (39.7, 39.967, 639.48)
 >>> r.regime_fit, r.circles_fig4
-({30: 'overdamped', 40: 'underdamped', 50: 'underdamped'}, 'on the lines, at most 0.16 mm off')
+({30: 'overdamped', 40: 'underdamped', 50: 'underdamped'}, 'on the lines, at most 0.16\xa0mm off')
 """
 
 import dataclasses
@@ -347,9 +347,9 @@ def circles(gap, scale, key, lines):
     Examples
     --------
     >>> circles(0.000163, 0.1, "gap_fig4", "lines")
-    'on the lines, at most 0.16 mm off'
+    'on the lines, at most 0.16\xa0mm off'
     >>> circles(0.0352, 0.1, "gap_fig5", "line")
-    'up to 35 mm off the line'
+    'up to 35\xa0mm off the line'
     """
     shown = quantities.text(key, gap)
     if gap <= ON_THE_LINE * abs(scale):
@@ -463,7 +463,7 @@ def results(inp):  # numpydoc ignore=EX01
         regime_fit={int(m): regime(m, c, k) for m in PAPER_MASSES},
         m_critical_ci=(m_c.low, m_c.high),
         **{f"{key}_ci": (i.low, i.high) for key, i in intervals.items()},
-        m_critical_vs_40=across(m_c, paper.CRITICAL_MASS, "40 kg"),
+        m_critical_vs_40=across(m_c, paper.CRITICAL_MASS, quantities.text("m_fig4", paper.CRITICAL_MASS)),
         zeta_40_vs_1=across(zeta_40, 1.0, "1"),
         regime_40_settled=(
             "not settled by the fits" if uncertainty.side(zeta_40, 1.0) == "straddles" else "settled by the fits"

@@ -11,9 +11,9 @@ Examples
 >>> r = results(inputs.current({}))
 >>> row = r.table.set_index("quantity").loc["spring rate fitted to the spring test"]
 >>> row["value"], row["chapter"]
-('3065.8 N/m', 'The spring load test')
+('3065.8\xa0N/m', 'The spring load test')
 >>> r.curvature_tests, quantities.text("curvature_familywise", r.curvature_familywise)
-(3, '14 %')
+(3, '14\xa0%')
 """
 
 import dataclasses

@@ -91,7 +91,7 @@ def across(interval, tested, shock_length):
     >>> across(Interval(0.139, 0.1389, 0.1394, 1e-4, 11.0, "delta"), 0.098, 0.35)
     'holds'
     >>> across(Interval(0.097, 0.096, 0.099, 7e-4, 11.0, "delta"), 0.09797, 0.35)
-    'straddles 97.97 mm'
+    'straddles 97.97\xa0mm'
     """
 
     def grade(sag):
@@ -279,7 +279,7 @@ class Plausibility:  # numpydoc ignore=EX01
                 "mass": [label for _, label, _ in self.rows],
                 "sag m g/k (mm)": self._column("sag"),
                 "95 % interval (mm)": [
-                    quantities.interval(f"sag_{key}", *self.sag_ci[key]).removesuffix(" mm")
+                    quantities.interval(f"sag_{key}", *self.sag_ci[key]).removesuffix(quantities.NBSP + "mm")
                     if key in self.sag_ci
                     else "–"
                     for key, _, _ in self.rows

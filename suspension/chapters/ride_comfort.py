@@ -138,13 +138,13 @@ def nearest_edge(a_w):
     --------
     >>> edge, where, relative = nearest_edge(0.6303)
     >>> edge, where, round(relative, 5)
-    ('0.63 m/s²', 'above', 0.00048)
+    ('0.63\xa0m/s²', 'above', 0.00048)
     >>> nearest_edge(0.5)[1], nearest_edge(0.3)[1]
     ('on', 'below')
     """
     margin = comfort.comfort_margin(a_w)
     where = "on" if margin.distance == 0 else ("above" if margin.distance > 0 else "below")
-    return f"{margin.edge:g} m/s²", where, abs(float(margin.relative))
+    return quantities.with_unit(f"{margin.edge:g}", "m/s²"), where, abs(float(margin.relative))
 
 
 def margin_cells(a_w):
@@ -165,11 +165,11 @@ def margin_cells(a_w):
     Examples
     --------
     >>> margin_cells(0.681), margin_cells(0.3), margin_cells(0.5)
-    (('0.63', '+8.1 %'), ('0.315', '−4.8 %'), ('0.5', '0.0 %'))
+    (('0.63', '+8.1\xa0%'), ('0.315', '−4.8\xa0%'), ('0.5', '0.0\xa0%'))
     """
     edge, where, relative = nearest_edge(a_w)
     sign = {"above": "+", "below": MINUS, "on": ""}[where]
-    return edge.removesuffix(" m/s²"), sign + quantities.text("edge_margin", relative)
+    return edge.removesuffix(quantities.NBSP + "m/s²"), sign + quantities.text("edge_margin", relative)
 
 
 def side(value, reference, below="below", above="above"):
@@ -258,7 +258,7 @@ def parting_phrase(f_part):
     Examples
     --------
     >>> parting_phrase(2.31), parting_phrase(None)
-    ('up to 2.3 Hz', 'over the whole range shown')
+    ('up to 2.3\xa0Hz', 'over the whole range shown')
     """
     return "over the whole range shown" if f_part is None else f"up to {quantities.text('f_part', f_part)}"
 
@@ -290,7 +290,7 @@ class Mass:  # numpydoc ignore=EX01
     @property
     def cell(self):  # numpydoc ignore=RT01,EX01
         """A table cell: the number over what the mass is."""
-        return self.text.removesuffix(" kg"), self.role
+        return self.text.removesuffix(quantities.NBSP + "kg"), self.role
 
 
 @dataclasses.dataclass(frozen=True)
@@ -658,7 +658,9 @@ class RideComfort:  # numpydoc ignore=EX01
                         "road": road,
                         "a_w quarter car (m/s²)": quantities.number("aw", a_w),
                         "95 % interval": (
-                            quantities.interval("aw", *self.aw_ci[mass.key, road]).removesuffix(" m/s²")
+                            quantities.interval("aw", *self.aw_ci[mass.key, road]).removesuffix(
+                                quantities.NBSP + "m/s²"
+                            )
                             if (mass.key, road) in self.aw_ci
                             else "–"
                         ),

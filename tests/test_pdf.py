@@ -576,16 +576,103 @@ def _table_captions(docname):
     return [t for t in texts if re.match(r"Table \d+", t)]
 
 
+SUMMARY = "Every numeric statement of the paper in brief"  # the home page's summary of the claims table
+
+
 def test_the_tables_are_numbered_as_in_the_html(pages, pdf_text):
-    """Every numbered table caption of the HTML book is printed, in the book's order."""
+    """Every numbered table caption of the HTML book is printed, in the book's order, numbered from 1.
+
+    The home page's summary of the claims (the HTML's Table 1) is kept out of the PDF (pdf-hide):
+    the contents follow the title block, and the claims chapter prints the whole table. book.pdf
+    numbers the tables it prints from 1 (pdf_print.py), as a reader counts them, and its
+    references to them with the same numbers."""
     captions = [c for docname in pages for c in _table_captions(docname)]
     assert len(captions) >= 20, captions
-    # the home page's summary of the claims (Table 1) is kept out of the PDF (pdf-hide): the
-    # contents follow the title block, and the claims chapter prints the whole table. Issue 23
-    # leaves open that book.pdf's tables then start at Table 2.
-    printed = [c for c in captions if not c.startswith("Table 1 Every numeric statement of the paper in brief")]
+    numbers = [int(re.match(r"Table (\d+)", c).group(1)) for c in captions]
+    assert numbers == list(range(1, len(numbers) + 1)), f"the HTML table numbers: {numbers}"
+    printed = [re.sub(r"^Table \d+ ", "", c) for c in captions if not c.split(" ", 2)[2].startswith(SUMMARY)]
     assert len(printed) == len(captions) - 1
-    _printed_in_order(printed, pdf_text, 50, "table")
+    _printed_in_order([f"Table {i} {c}" for i, c in enumerate(printed, 1)], pdf_text, 50, "table")
+    # and every table the text refers to is one it prints, under that number
+    referred = {int(n) for n in re.findall(r"Table (\d+)", " ".join(pdf_text.split()))}
+    assert referred <= set(range(1, len(printed) + 1)), f"book.pdf refers to Table {sorted(referred)}"
+
+
+def _positions(text, needle):
+    """Where ``needle`` (squashed) starts in ``text`` (squashed), not followed by a digit."""
+    return [m.start() for m in re.finditer(re.escape(squash(needle)) + r"(?!\d)", text)]
+
+
+def test_each_figure_is_printed_in_the_chapter_that_first_refers_to_it(pages):
+    """A chapter that refers to a figure before any other does prints it (the introduction's
+    model, drawn by the derivation, is its Fig. 1); a reference from the front matter, which
+    points ahead to the chapters, does not count."""
+    texts = _pages(PDF)
+    contents = next(i for i, text in enumerate(texts) if "Contents" in _lines(text))
+    text = squash(" ".join(texts[contents + 1 :]))
+    # where each chapter starts: its heading's first line (the running heads repeat it later)
+    starts = [text.find(squash(heading)) for heading in _chapter_headings(pages)]
+    assert all(s >= 0 for s in starts) and starts == sorted(starts), starts
+
+    def chapter(position):
+        return sum(1 for s in starts if s <= position) - 1
+
+    captions = [c for parsed in pages.values() for c in parsed.captions]
+    at = 0
+    for caption in captions:
+        number = caption.split(" ", 2)[1]
+        at = text.find(squash(caption.split("\\(")[0][:60]), at)
+        assert at >= 0, f"no caption {caption[:60]!r} in book.pdf"
+        references = [p for p in _positions(text, f"Fig. {number}") if p != at and chapter(p) >= 0]
+        if references:
+            assert chapter(min(references)) >= chapter(at), (
+                f"Fig. {number} is printed in chapter {chapter(at) + 1} but first referred to in chapter "
+                f"{chapter(min(references)) + 1}"
+            )
+
+
+def test_a_caption_names_only_what_its_table_prints():
+    """The claims table's caption lists what its rows give; paper.pdf leaves out the places, the
+    reasons, the differences and the tolerances, and its caption does not promise them."""
+    evidence = {  # what the caption may promise -> what a row that gives it prints
+        "where it is made": "Sec. 3",
+        "the reason": "no bench data published",
+        "the difference": "difference",
+        "the tolerance": "tolerance",
+    }
+    promised_in_the_book = None
+    for pdf in (PDF, PAPER):
+        text = " ".join(_run(_tool("pdftotext"), "-enc", "UTF-8", str(pdf), "-").split())
+        caption = re.search(r"Table \d+ (Every numeric statement of the paper[,:].*?\.) ", text)
+        assert caption, f"{pdf.name}: no caption of the claims table"
+        table = text[caption.end() : text.index("The verdicts, with the number", caption.end())]
+        promised = [p for p in evidence if squash(p) in squash(caption.group(1))]
+        missing = [p for p in promised if squash(evidence[p]) not in squash(table)]
+        assert missing == [], f"{pdf.name}: the caption {caption.group(1)!r} promises {missing}, which the table lacks"
+        if pdf == PDF:
+            promised_in_the_book = promised
+    assert promised_in_the_book == list(evidence), "book.pdf's caption no longer names what its table gives"
+
+
+def test_the_introduction_s_notes_are_printed_where_it_promises_them():
+    """The introduction says that a note marks each wrong equation: where it says so (the web
+    pages, book.pdf), the notes are printed after it; paper.pdf, which leaves them out, points
+    to its errata instead."""
+    source = (ROOT / "book" / "introduction.md").read_text()
+    notes = re.findall(r"^```\{admonition\} (.+)\n:class: warning$", source, flags=re.M)
+    assert len(notes) >= 3, notes
+    promise = squash("a note marks each wrong one")
+    for pdf in (PDF, PAPER):
+        text = squash(_run(_tool("pdftotext"), "-enc", "UTF-8", str(pdf), "-").replace("\u2019", "'"))
+        at = text.find(squash("The equations keep the paper's numbers;"))
+        assert at >= 0, f"{pdf.name} does not print the introduction's sentence on its equations"
+        section = text[at : at + 6000]
+        printed = [note for note in notes if squash(note) in section]
+        if section.startswith(promise, len(squash("The equations keep the paper's numbers;"))):
+            assert printed == notes, f"{pdf.name} promises a note on each wrong equation and prints {printed}"
+        else:
+            assert printed == [], f"{pdf.name} prints notes {printed} that its sentence does not announce"
+            assert squash("Errata mark each wrong one") in section[:400], f"{pdf.name}: {section[:200]!r}"
 
 
 def _printed_in_order(captions, pdf_text, length, what):

@@ -20,10 +20,14 @@
    running head is its number and title. ``pdf_book.css`` (print media only) sets the text in
    Latin Modern (``pdf_fonts.py``), hides the navigation, the code inputs and what only the web
    has, and keeps figures and headings with what follows them. Figure and equation numbers are
-   Sphinx's, the same as in the HTML pages.
+   Sphinx's, the same as in the HTML pages; the tables are numbered as printed (``pdf_print.py``:
+   the home page's summary table, which the PDF leaves out, takes no number).
    **The paper-length version** is the same page printed with ``html.paper``: only the chapters
    of ``PAPER_CHAPTERS``, numbered from 1, the errata in brief, without the contents; a block of
-   class ``pdf-paper-only`` is printed there only. The role ``{paper}`text``` links it.
+   class ``pdf-paper-only`` is printed there only, one of class ``pdf-book-only`` everywhere but
+   there. The role ``{paper}`text``` links it. Within a sentence or a caption, the roles
+   ``{book-only}`words``` and ``{paper-only}`words``` give the words that only the book (the
+   web pages and book.pdf) and only paper.pdf print: a caption names the columns that each prints.
 3. **The link.** Every page of the HTML book gets an entry "Whole book (.pdf)" in its download
    menu, pointing at ``book.pdf`` at the root of the HTML build.
 4. **Hook for interactive content.** The single-page build sets the Sphinx tag ``pdf``. What
@@ -287,8 +291,23 @@ def paper_role(name, rawtext, text, lineno, inliner, options=None, content=None)
     return [paper_link(rawtext, text or PAPER)], []
 
 
+def book_only_role(name, rawtext, text, lineno, inliner, options=None, content=None):
+    """``{book-only}`words```: words the web pages and book.pdf print, and paper.pdf leaves out."""
+    return [nodes.inline(rawtext, text, classes=["pdf-book-only"])], []
+
+
+def paper_only_role(name, rawtext, text, lineno, inliner, options=None, content=None):
+    """``{paper-only}`words```: words that only paper.pdf prints (the web pages do not hold them)."""
+    return [nodes.inline(rawtext, text, classes=["pdf-paper-only"])], []
+
+
 def _resolve_paper_links(app, doctree, docname):
     import posixpath
+
+    if app.builder.name != PrintableBook.name:  # the web pages: what only the paper prints is not in them
+        for node in list(doctree.findall(nodes.inline)):
+            if "pdf-paper-only" in node["classes"]:
+                node.parent.remove(node)
 
     for node in list(doctree.findall(paper_link)):
         if app.builder.name == "html":
@@ -335,6 +354,8 @@ def _add_print_style(app):
 def setup(app):
     app.add_builder(PrintableBook, override=True)
     app.add_role("paper", paper_role)
+    app.add_role("book-only", book_only_role)
+    app.add_role("paper-only", paper_only_role)
     app.add_node(paper_link)
     app.connect("doctree-resolved", _resolve_paper_links)
     app.connect("builder-inited", _add_print_style)

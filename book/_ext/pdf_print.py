@@ -180,29 +180,15 @@ LINKS = """
 }
 """
 
-# The page as the paper-length version: html.paper (pdf_book.css), then, on what it prints: a
-# figure that the text refers to from a chapter that the paper leaves out (the model's figure,
-# drawn in the derivation) printed beside the paragraph that first refers to it; the tables and
-# figures numbered from 1 in the order printed (captions and references: the book's Table 21 is
-# the paper's Table 5); and the references that nothing printed cites left out. Returns the
-# figures moved, the numbers changed, the references left out, and the references to a table or
-# figure that the paper does not print (none should be).
-PAPER = """
+# Tables and figures numbered from 1 in the order printed, in their captions and in the references
+# to them: what the page leaves out (book.pdf: the home page's summary of the claims table; paper.pdf:
+# the chapters beyond the paper) takes no number: the HTML's Table 21 is book.pdf's Table 20 and the
+# paper's Table 5.
+# Returns the numbers changed ("Table 2" -> "Table 1") and the references to a table or figure that
+# is not printed (none should be).
+NUMBER = """
 () => {
-  document.documentElement.classList.add('paper');
   const shown = (el) => el.getClientRects().length > 0;
-  // an erratum's run-in heading gets a full stop after it, unless it ends with one ("...comfortable?")
-  for (const h of document.querySelectorAll('.pdf-doc-notebooks-errata > section > h3')) {
-    if (/[.?!:]$/.test(h.textContent.replace(/#$/, '').trim())) h.classList.add('pdf-punctuated');
-  }
-  const moved = [];
-  for (const ref of document.querySelectorAll('a.reference > span.std-numref')) {
-    const target = document.getElementById(ref.parentElement.getAttribute('href').split('#').pop());
-    if (shown(ref) && target && target.tagName === 'FIGURE' && !shown(target)) {
-      ref.closest('p, li, td').before(target);
-      moved.push(target.id);
-    }
-  }
   const numbers = {};
   const counts = {};
   for (const span of document.querySelectorAll('span.caption-number')) {
@@ -219,6 +205,69 @@ PAPER = """
     if (!shown(ref)) continue;
     if (key in numbers) { ref.textContent = numbers[key]; } else { elsewhere.push(key); }
   }
+  return { numbers: Object.fromEntries(Object.entries(numbers).filter(([a, b]) => a !== b)), elsewhere };
+}
+"""
+
+# The page as book.pdf: a figure that a chapter refers to before the chapter that draws it (the
+# model's drawing, in the derivation, is the introduction's Fig. 1) is printed in the chapter of
+# its first reference, after the block of the text that holds it. A reference from the front
+# matter (the home page's summary) points ahead and moves nothing. Returns the figures moved.
+BOOK = """
+() => {
+  const shown = (el) => el.getClientRects().length > 0;
+  const chapters = [...document.querySelectorAll('section.pdf-chapter')];
+  const chapter = (el) => chapters.indexOf(el.closest('section.pdf-chapter'));
+  const first = new Map();
+  for (const ref of document.querySelectorAll('a.reference[href*="#"] > span.std-numref')) {
+    const id = decodeURIComponent(ref.parentElement.getAttribute('href').split('#').pop());
+    if (!first.has(id) && shown(ref) && chapter(ref) >= 0) first.set(id, ref);
+  }
+  const moved = [];
+  for (const [id, ref] of first) {
+    const figure = document.getElementById(id);
+    if (!figure || figure.tagName !== 'FIGURE' || !shown(figure) || chapter(ref) >= chapter(figure)) continue;
+    let block = ref.closest('p, li, td, dd') || ref;
+    while (block.parentElement && block.parentElement.tagName !== 'SECTION') block = block.parentElement;
+    block.after(figure);
+    figure.classList.add('pdf-moved');
+    moved.push(id);
+  }
+  return moved;
+}
+"""
+
+# The page as the paper-length version: html.paper (pdf_book.css), then, on what it prints: a
+# figure that the text refers to from a chapter that the paper leaves out printed beside the
+# paragraph that first refers to it (the model's drawing, which book.pdf prints after it); then
+# (NUMBER) the tables and figures numbered as printed; then (PAPER_LINKS) the links to what only
+# the book prints made plain text, and the references that nothing printed cites left out.
+PAPER = """
+() => {
+  document.documentElement.classList.add('paper');
+  const shown = (el) => el.getClientRects().length > 0;
+  // an erratum's run-in heading gets a full stop after it, unless it ends with one ("...comfortable?")
+  for (const h of document.querySelectorAll('.pdf-doc-notebooks-errata > section > h3')) {
+    if (/[.?!:]$/.test(h.textContent.replace(/#$/, '').trim())) h.classList.add('pdf-punctuated');
+  }
+  const moved = [];
+  for (const ref of document.querySelectorAll('a.reference > span.std-numref')) {
+    const target = document.getElementById(ref.parentElement.getAttribute('href').split('#').pop());
+    const elsewhere = target && (!shown(target) || target.classList.contains('pdf-moved'));
+    if (shown(ref) && target && target.tagName === 'FIGURE' && elsewhere) {
+      ref.closest('p, li, td').before(target);
+      target.classList.remove('pdf-moved');
+      moved.push(target.id);
+    }
+  }
+  return { moved };
+}
+"""
+
+# The paper's links (see PAPER). Returns the links made plain text and the references left out.
+PAPER_LINKS = """
+() => {
+  const shown = (el) => el.getClientRects().length > 0;
   // a link to what only the book prints (a chapter beyond the paper) is not a link of the paper:
   // a chapter's title says "in the book" after it; other words ("scenario") stay plain text
   const bookOnly = [];
@@ -240,7 +289,7 @@ PAPER = """
       uncited.push(entry.querySelector('.label') ? entry.querySelector('.label').textContent : entry.id);
     }
   }
-  return { moved, numbers, uncited, elsewhere, bookOnly };
+  return { uncited, bookOnly };
 }
 """
 
@@ -301,6 +350,9 @@ def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
             raise PrintError(f"{page_path}: " + "; ".join(found))
         pdf_path.parent.mkdir(parents=True, exist_ok=True)
         partial = pdf_path.with_suffix(".partial.pdf")
+        state["book"] = {"moved": page.evaluate(BOOK), **page.evaluate(NUMBER)}
+        if state["book"]["elsewhere"]:
+            raise PrintError(f"{page_path}: book.pdf refers to what it does not print: {state['book']['elsewhere']}")
         headings = page.evaluate(CONTENTS)
         _print(page, partial)
         if headings:  # the table of contents: where each chapter starts, then printed again
@@ -313,7 +365,7 @@ def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
         partial.replace(pdf_path)  # a killed run leaves no half-written book.pdf
         if paper_path is not None:  # the same page, with the paper-length version's style
             paper_path = pathlib.Path(paper_path)
-            state["paper"] = page.evaluate(PAPER)
+            state["paper"] = {**page.evaluate(PAPER), **page.evaluate(NUMBER), **page.evaluate(PAPER_LINKS)}
             if state["paper"]["elsewhere"]:
                 raise PrintError(
                     f"{page_path}: paper.pdf refers to what it does not print: {state['paper']['elsewhere']}"

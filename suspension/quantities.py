@@ -338,6 +338,15 @@ _ENTRIES = [
     _q("accel_gain", "body acceleration per unit road displacement (family)", "(m/s²)/m", 1, "forced_response"),
     _q("gain_frequency", "frequency of the acceleration gain of the table", "Hz", 0, "forced_response"),
     # --- quarter_car ---
+    _q(
+        "qc_check_tolerance",
+        "relative tolerance of the check of the package's quarter car against its transfer functions",
+        "",
+        significant=1,
+        chapter="quarter_car",
+    ),
+    _q("qc_check_sets", "parameter sets of that check", "", 0, "quarter_car"),
+    _q("qc_check_f", "an end of the frequency range of that check (family)", "Hz", 0, "quarter_car"),
     # --- ride_comfort ---
     _q("m_unsprung", "unsprung mass under one rear shock (scenario)", "kg", None, "ride_comfort", "m_u"),
     _q(

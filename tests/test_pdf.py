@@ -675,6 +675,28 @@ def test_the_introduction_s_notes_are_printed_where_it_promises_them():
             assert squash("Errata mark each wrong one") in section[:400], f"{pdf.name}: {section[:200]!r}"
 
 
+# A sentence that points at a code cell: the PDF prints no code, and the HTML hides it by default.
+POINTS_AT_A_CELL = re.compile(
+    r"\b(?:last|next|previous|preceding|following|first|above|below|hidden)\s+(?:code\s+)?cells?\b"
+    r"|\bcells?\s+(?:above|below)\b|\bcode\s+(?:below|above)\b",
+    flags=re.I,
+)
+
+
+def test_no_sentence_points_at_a_code_cell():
+    import nbformat
+
+    assert POINTS_AT_A_CELL.search("The last cell checks the package")  # the pattern finds what it is for
+    found = []
+    for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        for cell in nbformat.read(path, as_version=4).cells:
+            if cell.cell_type == "markdown":
+                found += [f"{path.name}: {m.group(0)!r}" for m in POINTS_AT_A_CELL.finditer(cell.source)]
+    for path in sorted((ROOT / "book").glob("*.md")):
+        found += [f"{path.name}: {m.group(0)!r}" for m in POINTS_AT_A_CELL.finditer(path.read_text())]
+    assert found == [], f"sentences that point at a code cell the reader does not see: {found}"
+
+
 def _printed_in_order(captions, pdf_text, length, what):
     """Each caption's number and first words (up to its first formula, which the HTML holds as
     TeX, and at most ``length`` characters) are in the PDF, in the order of the HTML book."""

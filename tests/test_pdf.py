@@ -429,9 +429,53 @@ def test_no_heading_is_stranded_at_the_foot_of_a_page(which):
     stranded = []
     for number, (height, blocks) in enumerate(_blocks(PDF if which == "book" else PAPER), 1):
         body = [b for b in blocks if TOP <= b[0] and b[1] <= height - BOTTOM]
-        if body and max(body)[2] in headings:
-            stranded.append((number, max(body)[2]))
-    assert stranded == [], f"{which}: headings as the last text of a page: {stranded}"
+        # a heading, or a table's caption without its rows, as the last text of the page
+        if body and (max(body)[2] in headings or re.match(r"Table \d+ ", max(body)[2])):
+            stranded.append((number, max(body)[2][:60]))
+    assert stranded == [], f"{which}: headings or table captions as the last text of a page: {stranded}"
+
+
+TEXT_WIDTH = (210 - 2 * 40) * MM  # the text block of pdf_book.css: A4 less two margins of 40 mm
+
+
+def _figure_widths(pdf, tmp_path):
+    """The printed width of each figure of ``pdf``, as a fraction of the text width, by its number
+    ("Fig. 4"): the ink between the caption ("Fig. N ...", a text block) and the text above it
+    (the figures' own lettering is drawn, not text), on the page rendered at 72 dpi."""
+    from PIL import Image
+
+    _run(_tool("pdftoppm"), "-r", "72", "-gray", "-png", str(pdf), str(tmp_path / "w"))
+    images = sorted(tmp_path.glob("w-*.png"))
+    widths = {}
+    for (height, blocks), png in zip(_blocks(pdf), images, strict=True):
+        with Image.open(png) as im:
+            grey = np.asarray(im.convert("L"))
+        scale = grey.shape[0] / height  # pixels per point
+        for top, _, words in blocks:
+            number = re.match(r"(Fig\. \d+) ", words)
+            if not number:
+                continue
+            above = [b[1] for b in blocks if TOP <= b[0] and b[1] <= top - 1]
+            start = int(max(above, default=TOP) * scale) + 1
+            band = grey[start : int(top * scale) - 1]
+            columns = np.flatnonzero((band < 200).any(axis=0))
+            if columns.size:
+                widths[number.group(1)] = (columns.max() - columns.min() + 1) / scale / TEXT_WIDTH
+    return widths
+
+
+@pytest.mark.parametrize("which", ["book", "paper"])
+def test_every_figure_is_printed_at_the_width_of_the_text(which, tmp_path):
+    """Each figure spans at least 85 % of the text width (its lettering then prints at about the
+    size it was drawn at), unless the book gives it a width of its own (the model's drawing)."""
+    page = (BUILD / "singlehtml" / "book.html").read_text()
+    small = {re.search(r'id="([^"]+)"', tag).group(1) for tag in re.findall(r"<figure [^>]*style=\"width:[^>]*>", page)}
+    assert small == {"fig-schematic"}, small
+    widths = _figure_widths(PDF if which == "book" else PAPER, tmp_path)
+    assert len(widths) >= (10 if which == "book" else 5), widths
+    # the model's drawing is Fig. 1 of both PDFs (the first figure of the introduction)
+    narrow = {n: f"{w:.0%}" for n, w in widths.items() if w < 0.85 and n != "Fig. 1"}
+    assert narrow == {}, f"{which}.pdf: figures narrower than the text: {narrow}"
 
 
 def _ink_bottom(png):

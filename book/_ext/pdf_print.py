@@ -294,6 +294,97 @@ PAPER_LINKS = """
 """
 
 
+# A figure moved by one block of the text: later, after the next sibling that is a block of
+# text (a paragraph, a list, an equation, a table), not a heading or another figure (the figures
+# keep their order; the tables are numbered on their own), or at the end
+# of its section after the next section's heading and first block, within its chapter; if it
+# cannot go later (it ends its chapter), earlier, before the block of text before it. Returns
+# "later", "earlier" or "" (not moved). Called with the figure's number as printed ("Fig. 4") and
+# whether it has been moved earlier before (then it goes on that way).
+MOVE = """
+([number, back]) => {
+  const shown = (el) => el.getClientRects().length > 0 && !(el.id || '').startsWith('document-');
+  const step = (el, way) => { let n = el[way]; while (n && !shown(n)) n = n[way]; return n; };
+  const fixed = 'section, figure, h1, h2, h3, h4, h5, h6, .pdf-part, .pdf-contents';
+  const text = (el) => el && !el.matches(fixed) && !el.querySelector(fixed);
+  const span = [...document.querySelectorAll('figure span.caption-number')]
+      .find((s) => shown(s) && s.textContent.trim() === number);
+  if (!span) return '';
+  const figure = span.closest('figure');
+  let after = step(figure, 'nextElementSibling');
+  for (let up = figure.parentElement; !after && up && up.tagName === 'SECTION' && !up.classList.contains('pdf-chapter');
+       up = up.parentElement) {
+    after = step(up, 'nextElementSibling');
+  }
+  if (after && after.tagName === 'SECTION' && !after.classList.contains('pdf-chapter')) {
+    const heading = [...after.children].find(shown);
+    after = heading && /^H[1-6]$/.test(heading.tagName) ? step(heading, 'nextElementSibling') : null;
+  }
+  if (text(after) && !back) { after.after(figure); return 'later'; }
+  const before = step(figure, 'previousElementSibling');
+  if (text(before)) { before.before(figure); return 'earlier'; }
+  return '';
+}
+"""
+
+# The text block of pdf_book.css's A4 page: the margins above and below it, in mm.
+PAGE_HEIGHT, TOP, BOTTOM = 297.0, 24.0, 22.0
+# The most of a page's text block that may stay blank below its last line (tests/test_pdf.py).
+BLANK = 0.3
+
+
+def filled(pdf):
+    """How far down the text block of each page of ``pdf`` its last ink is, as a fraction of the
+    block (pdftoppm at 30 dpi, from poppler-utils)."""
+    import tempfile
+
+    import numpy as np
+    from PIL import Image
+
+    tool = shutil.which("pdftoppm")
+    if tool is None:
+        raise PrintError("pdftoppm not found: install Debian's poppler-utils (apt-get install poppler-utils)")
+    with tempfile.TemporaryDirectory() as folder:
+        subprocess.run([tool, "-r", "30", "-gray", "-png", str(pdf), f"{folder}/p"], check=True)
+        out = []
+        for png in sorted(pathlib.Path(folder).glob("p-*.png")):
+            with Image.open(png) as im:
+                grey = np.asarray(im.convert("L"))
+            height = grey.shape[0]
+            top, bottom = int(height * TOP / PAGE_HEIGHT), int(height * (1 - BOTTOM / PAGE_HEIGHT))
+            rows = np.flatnonzero((grey[top:bottom] < 200).any(axis=1))
+            out.append((rows.max() / (bottom - top)) if rows.size else 0.0)
+    return out
+
+
+def place_figures(page, partial, headings=(), rounds=8):
+    """Print the page to ``partial`` until no page is more than ``BLANK`` blank because the figure
+    that opens the next page did not fit on it: such a figure is moved after the block of text
+    that follows it (MOVE), which then fills the page, as a typesetter floats a figure, or, at
+    the end of a chapter, before the block before it. A page
+    before a chapter (one of ``headings``, which open a page) and the last page may end early.
+    Returns the figures moved, in order, and the pages still too blank (none should be)."""
+    moved = []
+    for _ in range(rounds):
+        _print(page, partial)
+        texts = pages_text(partial)[:-1]
+        starts = {p - 1 for p in start_pages(texts, headings) if p is not None} if headings else set()
+        moves, blank = 0, []
+        for i, fill in enumerate(filled(partial)[:-1]):
+            if fill >= 1 - BLANK or i + 1 in starts:
+                continue
+            blank.append(i + 1)
+            figures = [line.split(" ", 2)[:2] for line in texts[i + 1].splitlines() if line.startswith("Fig. ")]
+            numbers = [" ".join(f) for f in figures if len(f) == 2 and f[1].isdigit()]
+            way = page.evaluate(MOVE, [numbers[0], f"{numbers[0]} earlier" in moved]) if numbers else ""
+            if way:
+                moved.append(f"{numbers[0]} {way}")
+                moves += 1
+        if not moves:
+            return moved, blank
+    return moved, blank
+
+
 def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
     """Print the HTML file ``page_path`` to ``pdf_path``; returns the page state.
 
@@ -354,7 +445,7 @@ def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
         if state["book"]["elsewhere"]:
             raise PrintError(f"{page_path}: book.pdf refers to what it does not print: {state['book']['elsewhere']}")
         headings = page.evaluate(CONTENTS)
-        _print(page, partial)
+        state["book"]["floated"], state["book"]["blank"] = place_figures(page, partial, headings)
         if headings:  # the table of contents: where each chapter starts, then printed again
             pages = start_pages(pages_text(partial), headings)
             page.evaluate(FILL, pages)
@@ -371,7 +462,7 @@ def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
                     f"{page_path}: paper.pdf refers to what it does not print: {state['paper']['elsewhere']}"
                 )
             partial = paper_path.with_suffix(".partial.pdf")
-            _print(page, partial)
+            state["paper"]["floated"], state["paper"]["blank"] = place_figures(page, partial)
             partial.replace(paper_path)
     finally:
         context.close()
@@ -389,6 +480,11 @@ def main(argv=None):
     except PrintError as err:
         sys.exit(f"pdf_print: {err}")
     print(f"{args.pdf}: {state['images']} images, {state['math']} formulas typeset")
+    for name in ("book", "paper"):
+        if state.get(name, {}).get("floated"):
+            print(f"pdf_print: {name}: figures moved to fill a page: {', '.join(state[name]['floated'])}")
+        if state.get(name, {}).get("blank"):  # tests/test_pdf.py fails on it
+            print(f"pdf_print: warning: {name}: pages more than {BLANK:.0%} blank: {state[name]['blank']}")
     missing = [heading for heading, page in state.get("contents", {}).items() if page is None]
     if missing:  # tests/test_pdf.py fails on it
         print(f"pdf_print: warning: chapters not found in the PDF for its contents: {missing}")

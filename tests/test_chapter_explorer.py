@@ -121,3 +121,38 @@ def test_the_html_is_self_contained_and_the_same_at_every_execution():
     assert "cdn.bokeh.org" not in first and "Bokeh" in first  # the library inlined, no network
     assert first.startswith("<style>@media screen { .tag_explorer-print { display: none; } }")
     assert '<div class="explorer-live">' in first
+
+
+def _chapters_with_results():
+    import importlib
+    import pkgutil
+
+    import suspension.chapters
+
+    names = sorted(m.name for m in pkgutil.iter_modules(suspension.chapters.__path__))
+    return [n for n in names if hasattr(importlib.import_module(f"suspension.chapters.{n}"), "results")]
+
+
+@pytest.mark.parametrize("chapter", _chapters_with_results())
+def test_every_chapter_pastes_a_bench_file_path_of_many_words(tmp_path, monkeypatch, chapter):
+    """A path is a name the user supplies (bench.Name), not a phrase: report's 12-word limit is not for it.
+
+    The explorer pasted the two file names as plain strings, and a 13-word path stopped `make book`.
+    """
+    import importlib
+    import shutil
+
+    from suspension import report
+
+    folder = tmp_path / "a b c d e f g h i j k l m"
+    folder.mkdir()
+    environ = {}
+    for variable, name in (("SUSPENSION_SPRING_CSV", "spring_test.csv"), ("SUSPENSION_DAMPER_CSV", "damper_test.csv")):
+        environ[variable] = str(shutil.copy(inputs.ROOT / "data" / name, folder / f"n o p q r s {name}"))
+    pasted = {}
+    monkeypatch.setattr(report, "paste", lambda name, value: pasted.setdefault(name, report.rendered(name, value)))
+    report.paste_results(importlib.import_module(f"suspension.chapters.{chapter}").results(inputs.current(environ)))
+    shown = [name for name, text in pasted.items() if str(folder) in str(text)]
+    if chapter in ("damper_test", "environment", "errata", "explorer", "free_response", "asymmetric_damper"):
+        assert shown, f"{chapter} pastes no bench file's name"  # so that the test pastes a long path at all
+    assert all(name.endswith(report.NAME_KEYS) for name in shown)

@@ -230,8 +230,8 @@ def results(inp):  # numpydoc ignore=EX01
     settling.append(measures.settling_time(paper.CRITICAL_MASS, b.c, b.k, paper.X0, paper.V0))
     time_shown = float(math.ceil(TIME_MARGIN * max(settling)))
     return Explorer(
-        spring_csv=b.spring_source.name,
-        damper_csv=b.damper_source.name,
+        spring_csv=_bench.Name(b.spring_source.name),
+        damper_csv=_bench.Name(b.damper_source.name),
         bench_files=b.files,
         bench_status=b.status,
         k_fit=b.k,

@@ -15,3 +15,16 @@ def load_extension(name):
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
+
+
+def lift_fig5_mass_check(monkeypatch):
+    """Let the chapters take any mass of Figure 5, as they did before it was checked against the masses' range.
+
+    For the tests of a chapter's numerics on bench files beyond what the inputs now let through (no damping
+    ratio of ``SUSPENSION_ZETA``'s range gives them a Figure 5 mass of 1 to 1000 kg): the chapters stay bounded
+    there too. The chapters read ``suspension.chapters.bench.fig5_mass`` when they run, so the patch reaches them.
+    """
+    from suspension import model
+    from suspension.chapters import bench
+
+    monkeypatch.setattr(bench, "fig5_mass", lambda zeta, k, c: float(model.mass_for_damping_ratio(zeta, c, k)))

@@ -20,6 +20,7 @@ from suspension import damper, inputs, quantities, report
 from suspension.chapters import asymmetric_damper as chapter
 from suspension.chapters.bench import Name
 
+from . import lift_fig5_mass_check
 from .test_fit import exact_fit
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -428,12 +429,17 @@ def _half_period(m, c, k):
 
 
 @pytest.mark.timeout(120)
-def test_a_lightly_damped_mass_bounds_the_span_to_its_most_half_cycles(tmp_path):
+def test_a_lightly_damped_mass_bounds_the_span_to_its_most_half_cycles(tmp_path, monkeypatch):
     """k = 1 MN/m and c = 10 N s/m (the plausible ranges' corner): the mass per shock, zeta = 7.6e-4, would reverse
     about 2000 times before the 1000 kg mass decays, at some 4 ms each; the span stops at MOST_HALF_CYCLES of its
-    half periods (10.4 s, not 54 s). Fails (by the timeout, or the span) if _span loses that bound."""
+    half periods (10.4 s, not 54 s). Fails (by the timeout, or the span) if _span loses that bound. No damping
+    ratio gives these files a Figure 5 mass of 1 kg or more (0.005 would), and the inputs refuse them: the check is
+    lifted, so that the bound is still tried."""
     spring = _write_spring(tmp_path / "stiff.csv", 1e6)
     damper_csv = _write_damper(tmp_path / "light.csv", [("rebound", 10.0, 0.0), ("compression", 10.0, 0.0)])
+    with pytest.raises(inputs.InputError, match=r"no damping ratio in .* gives such a mass"):
+        _results(damper_csv, spring_csv=spring, masses="1000")
+    lift_fig5_mass_check(monkeypatch)
     r = _results(damper_csv, spring_csv=spring, masses="1000")
     shock = r.mass_per_shock
     assert r.response_span == pytest.approx(chapter.MOST_HALF_CYCLES * _half_period(shock, 10.0, 1e6), rel=1e-9)
@@ -443,12 +449,17 @@ def test_a_lightly_damped_mass_bounds_the_span_to_its_most_half_cycles(tmp_path)
 
 
 @pytest.mark.timeout(120)
-def test_a_long_span_is_drawn_on_at_most_most_points(tmp_path):
+def test_a_long_span_is_drawn_on_at_most_most_points(tmp_path, monkeypatch):
     """Overdamped far beyond critical (k = 1 kN/m, c = 100 kN s/m): Figure 5's mass, c^2 / (4 k 0.25^2) = 4e7 kg,
     decays over an hour, and 200 points a second would be 780,000 of them for each response. Fails if the grid
-    loses its MOST_POINTS bound (or, by the timeout, if the 50 kg mass's stiff creep is integrated by DOP853)."""
+    loses its MOST_POINTS bound (or, by the timeout, if the 50 kg mass's stiff creep is integrated by DOP853). The
+    inputs refuse such a Figure 5 mass (none of 1 to 1000 kg has a damping ratio below 1 with these files): the
+    check is lifted, so that the bound is still tried."""
     spring = _write_spring(tmp_path / "soft.csv", 1e3)
     damper_csv = _write_damper(tmp_path / "hard.csv", [("rebound", 1e5, 0.0), ("compression", 1e5, 0.0)])
+    with pytest.raises(inputs.InputError, match=r"no damping ratio in .* gives such a mass"):
+        _results(damper_csv, spring_csv=spring)
+    lift_fig5_mass_check(monkeypatch)
     r = _results(damper_csv, spring_csv=spring)
     m_fig5 = 1e5**2 / (4 * 1e3 * 0.25**2)
     assert r.m_fig5 == pytest.approx(m_fig5, rel=1e-9)

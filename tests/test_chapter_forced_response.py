@@ -16,7 +16,7 @@ from scipy import optimize, signal
 from suspension import inputs, report
 from suspension.chapters import forced_response
 
-from .test_chapter_plausibility import bench_reference
+from .test_chapter_plausibility import SPRING, bench_reference, soft_spring
 
 
 def _t(f, m, c, k):
@@ -128,11 +128,15 @@ def test_the_edges_of_the_damping_words():
     ]
 
 
-@pytest.mark.parametrize(("zeta", "where"), [("0.05", "below"), ("0.25", "within"), ("0.6", "above")])
-def test_where_the_figure_5_resonance_lies_against_the_motion_sickness_band(zeta, where):
-    k, c, _, _ = bench_reference()
+# a spring of a tenth of the committed rate: below the band, the committed files' Figure 5 mass is over 1000 kg
+@pytest.mark.parametrize(
+    ("zeta", "scale", "where"), [("0.65", 0.1, "below"), ("0.25", 1, "within"), ("0.6", 1, "above")]
+)
+def test_where_the_figure_5_resonance_lies_against_the_motion_sickness_band(tmp_path, zeta, scale, where):
+    spring = SPRING if scale == 1 else soft_spring(tmp_path, scale)
+    k, c, _, _ = bench_reference(spring)
     m = c * c / (4 * k * float(zeta) ** 2)
-    r = _results(SUSPENSION_ZETA=zeta)
+    r = _results(SUSPENSION_ZETA=zeta, SUSPENSION_SPRING_CSV=str(spring))
     f_peak = _argmax(lambda f: float(_t(f, m, c, k)[0]), 0.0, 2 * math.sqrt(k / m) / (2 * math.pi))[0]
     assert r.resonance["fig5"] == pytest.approx(f_peak, rel=1e-6)
     assert r.resonance_fig5_sickness == where

@@ -8,7 +8,9 @@ curves from a tight ``solve_ivp``, never from the package's model.
 
 import csv
 import dataclasses
+import math
 import pathlib
+import re
 from fractions import Fraction
 
 import mpmath
@@ -387,6 +389,58 @@ def test_other_masses_damping_ratio_and_start(committed):
     gap5 = _gap(r.t_fig5, [(r.m_fig5, c, k)], [(640.0, 700.0, 3065.0)], -0.05, 0.2)
     assert r.gap_fig5 == pytest.approx(gap5, abs=1e-9)
     assert r.circles_fig5.startswith("up to ")
+
+
+@pytest.mark.parametrize(
+    "chapter", ["free_response", "plausibility", "forced_response", "asymmetric_damper", "ride_comfort"]
+)
+def test_a_damping_ratio_whose_figure_5_mass_is_outside_the_masses_range_is_refused(chapter):
+    """ζ = 0.01 is in SUSPENSION_ZETA's range, but c²/(4kζ²) with the fitted k and c is 397,000 kg (1270 m of sag)."""
+    import importlib
+
+    k, c = (float(v) for v in _fits())
+    module = importlib.import_module(f"suspension.chapters.{chapter}")
+    with pytest.raises(inputs.InputError) as caught:
+        module.results(inputs.current({"SUSPENSION_ZETA": "0.01"}))
+    message = str(caught.value)
+    mass = quantities.text("m_fig5", c * c / (4 * k * 0.01**2))
+    low = math.ceil(c / (2 * math.sqrt(1000 * k)) * 1000) / 1000  # the mass at 1000 kg, rounded up: 0.2
+    assert message.startswith(f"SUSPENSION_ZETA=0.01 gives Figure 5 a mass c²/(4kζ²) = {mass} with the fitted")
+    assert message.endswith(
+        f"outside {inputs.MASS} ({inputs.MASS.why}): with these k and c, set SUSPENSION_ZETA in [{low:g}, 0.99]"
+    )
+
+
+def test_the_damping_ratios_allowed_give_masses_in_range_and_the_next_ones_do_not():
+    from suspension.chapters import bench
+
+    for k, c in [(3065.8, 697.8), (20000.0, 900.0), (3065.8, 8000.0), (1e5, 20.0)]:
+        allowed = bench.zeta_range(k, c)
+        exact = (max(0.01, c / (2 * math.sqrt(1000 * k))), min(0.99, c / (2 * math.sqrt(k))))
+        if exact[0] > exact[1]:
+            assert allowed is None
+            with pytest.raises(inputs.InputError, match=r"no damping ratio in .0\.01, 0\.99. gives such a mass"):
+                bench.fig5_mass(0.5, k, c)
+            continue
+        low, high = allowed
+        assert exact[0] <= low < exact[0] * 1.01 and exact[1] * 0.99 < high <= exact[1]  # inside, 3 digits
+        for zeta in (low, high):
+            assert 1 <= bench.fig5_mass(zeta, k, c) <= 1000
+        for zeta in (exact[0] * 0.999, exact[1] * 1.001):
+            if 0.01 <= zeta <= 0.99:
+                with pytest.raises(inputs.InputError, match=re.escape(f"set SUSPENSION_ZETA in [{low:g}, {high:g}]")):
+                    bench.fig5_mass(zeta, k, c)
+
+
+def test_the_caption_of_the_figure_5_table_glues_its_damping_ratio():
+    """The caption said "The mass of ζ = 0.25" in typed text, whatever SUSPENSION_ZETA was."""
+    import json
+
+    cells = json.loads((ROOT / "notebooks" / "free_response.ipynb").read_text())["cells"]
+    caption = next(
+        "".join(c["source"]) for c in cells if "".join(c["source"]).startswith("```{glued-table} tbl-figure-5")
+    )
+    assert "{glue:text}`zeta_fig5`" in caption and "0.25" not in caption
 
 
 # --- the phrase and cell functions --------------------------------------------------------------

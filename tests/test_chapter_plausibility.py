@@ -144,13 +144,32 @@ def test_other_bench_data_a_stiff_spring_in_mm_and_a_hard_damper(tmp_path):
     assert r.bench_files == f"{spring} and {damper}"
 
 
+def soft_spring(tmp_path, scale):
+    """The committed spring test with its forces times ``scale``: a softer spring, whose Figure 5 mass is lighter."""
+    import pandas as pd
+
+    frame = pd.read_csv(SPRING)
+    frame["force_N"] *= scale
+    path = tmp_path / "soft_spring.csv"
+    frame.to_csv(path, index=False)
+    return path
+
+
+# below the sickness band the Figure 5 mass of the committed files is over 1000 kg (zeta < 0.072), refused: a
+# spring of a tenth of their rate puts zeta = 0.65 (939 kg) at 0.091 Hz
 @pytest.mark.parametrize(
-    ("zeta", "sickness", "car"),
-    [("0.05", "below", "below"), ("0.25", "within", "below"), ("0.6", "above", "below"), ("0.99", "above", "within")],
+    ("zeta", "scale", "sickness", "car"),
+    [
+        ("0.65", 0.1, "below", "below"),
+        ("0.25", 1, "within", "below"),
+        ("0.6", 1, "above", "below"),
+        ("0.99", 1, "above", "within"),
+    ],
 )
-def test_the_frequency_words_of_the_figure_5_mass_follow_its_frequency(zeta, sickness, car):
-    k, c, _, _ = bench_reference()
-    r = _results(SUSPENSION_ZETA=zeta)
+def test_the_frequency_words_of_the_figure_5_mass_follow_its_frequency(tmp_path, zeta, scale, sickness, car):
+    spring = SPRING if scale == 1 else soft_spring(tmp_path, scale)
+    k, c, _, _ = bench_reference(spring)
+    r = _results(SUSPENSION_ZETA=zeta, SUSPENSION_SPRING_CSV=str(spring))
     fn = k * float(zeta) / (math.pi * c)  # sqrt(k/m)/2 pi at m = c^2/(4 k zeta^2)
     assert r.fn["fig5"] == pytest.approx(fn, rel=1e-12)
     assert (r.fig5_sickness, r.fig5_car) == (sickness, car)

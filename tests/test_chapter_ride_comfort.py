@@ -483,7 +483,8 @@ def test_other_bench_data_a_stiff_spring_and_a_hard_damper(tmp_path):
 
 def test_a_rebound_only_damper_has_no_compression_row(tmp_path):
     _, damper = _write_other_bench(tmp_path, rebound_only=True)
-    r = _results(SUSPENSION_DAMPER_CSV=str(damper))
+    # with the committed spring, this damper's Figure 5 mass at 0.25 is 2900 kg, refused; at 0.5, 726 kg
+    r = _results(SUSPENSION_DAMPER_CSV=str(damper), SUSPENSION_ZETA="0.5")
     assert r.c_comp_fit is None and "damping" not in set(r.sensitivity["change"])
     assert r.n_variant_cases == {"shock": 21, "fig5": 21}
     assert r.bench_status == "only the spring test is the committed reconstruction"

@@ -412,11 +412,16 @@ def test_the_readme_tables_every_setting_with_its_configured_value_its_range_and
 
 def test_the_readme_states_the_derived_and_the_fitted_limits():
     from suspension import data
+    from suspension.chapters import bench
 
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert f"must lie in the range of the masses, {inputs._g(inputs.MASS.low)} to {inputs._g(inputs.MASS.high)} kg" in (
         readme
     )
+    fitted = bench.bench(inputs.current({}))
+    zeta_low, zeta_high = bench.zeta_range(fitted.k, fitted.c)
+    assert "the mass of Figure 5 that the damping ratio gives with the fitted k and c, c²/(4kζ²): with the " in readme
+    assert f"committed bench files, ζ from {zeta_low:g} to {zeta_high:g}" in readme
     (k_low, k_high), (c_low, c_high) = data.SPRING_RATE_LIMITS, data.DAMPING_LIMITS
     assert f"spring rate outside {inputs._g(k_low)} to {inputs._g(k_high)} N/m" in readme
     assert f"outside {inputs._g(c_low)} to {inputs._g(c_high)} N s/m" in readme

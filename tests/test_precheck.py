@@ -25,6 +25,13 @@ def test_the_committed_inputs_pass():
     ("environ", "message"),
     [
         ({"SUSPENSION_ZETA": "abc"}, "SUSPENSION_ZETA='abc': not a number"),
+        # in SUSPENSION_ZETA's range, but its Figure 5 mass with the fitted k and c is not (1270 m of sag)
+        (
+            {"SUSPENSION_ZETA": "0.01"},
+            "SUSPENSION_ZETA=0.01 gives Figure 5 a mass c²/(4kζ²) = 397030.0 kg with the fitted k = 3065.8 N/m and "
+            "c = 697.8 N s/m, outside [1, 1000] kg",
+        ),
+        ({"SUSPENSION_ZETA": "0.199"}, "with these k and c, set SUSPENSION_ZETA in [0.2, 0.99]"),
         ({"SOURCE_DATE_EPOCH": "abc"}, "SOURCE_DATE_EPOCH='abc': not a build time"),
         ({"SOURCE_DATE_EPOCH": "1e9"}, "SOURCE_DATE_EPOCH='1e9': not a build time"),
         ({"SUSPENSION_SPRING_CSV": "{bad}"}, "row 3, column displacement_m: 'nan' is not a finite number"),

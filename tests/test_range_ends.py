@@ -42,9 +42,16 @@ def _end(name, which):
 
 def _settings(which):
     """Every numeric setting at one end of its range, but for those the scenario's sprung mass per shock (which
-    must itself lie in 1 to 1000 kg) and the spring test (98 mm: the shock must be longer) hold elsewhere."""
+    must itself lie in 1 to 1000 kg), the spring test (98 mm: the shock must be longer) and the damping ratio of
+    Figure 5 (its mass too: 0.01 gives 397,000 kg with the committed fits, from 0.2 on it is 1000 kg or less) hold
+    elsewhere."""
+    from suspension.chapters import bench
+
     names = ("zeta", "x0", "v0", "tyre_stiffness", "motion_ratio", "speed_kmh", "seed", "rider_mass")
     environ = {f"SUSPENSION_{name.upper()}": _end(name, which) for name in names}
+    fitted = bench.bench(inputs.current({}))
+    low, high = bench.zeta_range(fitted.k, fitted.c)
+    environ["SUSPENSION_ZETA"] = repr(low if which == "low" else high)
     if which == "low":
         # 20 kg x 0.1 - 1 kg on one shock: 1 kg, the lower end of the masses' range
         scenario = {"MACHINE_MASS": "20", "REAR_SHARE": "0.1", "UNSPRUNG_MASS": "1", "REAR_SHOCKS": "1"}
@@ -61,7 +68,8 @@ def _settings(which):
 
 def test_the_settings_at_the_ends_are_what_they_say():
     low, high = inputs.current(_settings("low")), inputs.current(_settings("high"))
-    assert (low.speed_kmh, low.x0, low.v0, low.zeta, low.mass_per_shock) == (1.0, 1e-6, -10.0, 0.01, 1.0)
+    assert (low.speed_kmh, low.x0, low.v0, low.zeta, low.mass_per_shock) == (1.0, 1e-6, -10.0, 0.2, 1.0)
+    assert high.zeta == 0.99
     assert (high.speed_kmh, high.x0, high.tyre_stiffness, high.seed, len(high.masses)) == (
         400.0,
         1.0,
@@ -100,17 +108,26 @@ def _strokes(frame):
 @pytest.mark.timeout(600)
 @pytest.mark.parametrize("k", [data.SPRING_RATE_LIMITS[0] * 1.01, data.SPRING_RATE_LIMITS[1] * 0.99])
 @pytest.mark.parametrize("c", [data.DAMPING_LIMITS[0] * 1.01, data.DAMPING_LIMITS[1] * 0.99])
-def test_the_asymmetric_damper_finishes_at_the_corners_of_the_fits_limits(tmp_path, k, c):
+def test_the_asymmetric_damper_finishes_at_the_corners_of_the_fits_limits(tmp_path, monkeypatch, k, c):
     """The committed files scaled to each corner (both strokes to c), their intercepts, read as friction, scaled
     with them; with the heaviest mass, the damping ratios reach 1e-10 and 1e5. Fails if the chapter's span, grid or
-    stiff integration loses its bound (suspension.chapters.asymmetric_damper, suspension.damper.STIFF_ZETA)."""
+    stiff integration loses its bound (suspension.chapters.asymmetric_damper, suspension.damper.STIFF_ZETA).
+
+    At these corners no damping ratio gives Figure 5 a mass of 1 to 1000 kg, and the chapter refuses the files
+    (suspension.chapters.bench.fig5_mass); the check is lifted here, so that the integration is still tried at
+    damping ratios far beyond those that the inputs now let through."""
     from suspension.chapters import asymmetric_damper
+
+    from . import lift_fig5_mass_check
 
     spring = _scaled(
         ROOT / "data" / "spring_test.csv", tmp_path / "spring.csv", "displacement_m", k, lambda f: [f.index]
     )
     damper = _scaled(ROOT / "data" / "damper_test.csv", tmp_path / "damper.csv", "velocity_m_per_s", c, _strokes)
     environ = {"SUSPENSION_SPRING_CSV": str(spring), "SUSPENSION_DAMPER_CSV": str(damper), "SUSPENSION_MASSES": "1000"}
+    with pytest.raises(inputs.InputError, match=r"no damping ratio in .* gives such a mass"):
+        asymmetric_damper.results(inputs.current(environ))
+    lift_fig5_mass_check(monkeypatch)
     r = asymmetric_damper.results(inputs.current(environ))
     assert r.k_fit == pytest.approx(k, rel=1e-9) and r.c_fit == pytest.approx(c, rel=1e-9)
     assert len(r.t) <= asymmetric_damper.MOST_POINTS and math.isfinite(r.response_span)

@@ -1,9 +1,11 @@
 """Check the book's inputs before a build, so that a bad one stops it with one message.
 
-``make book`` runs ``python book/_ext/precheck.py`` before Jupyter Book. It resolves every input
-(:func:`suspension.inputs.current`, which refuses a number outside its range), derives the
-sprung mass per shock from the scenario, loads and fits the two bench files
-(:func:`suspension.chapters.bench.bench`), checks that the spring test's largest deflection is no
+``make book`` runs ``python book/_ext/precheck.py`` before Jupyter Book. It
+resolves every input (:func:`suspension.inputs.current`, which refuses a number outside its range),
+derives the sprung mass per shock from the scenario, loads and fits the two bench files
+(:func:`suspension.chapters.bench.bench`), checks that the mass of Figure 5 that
+``SUSPENSION_ZETA`` gives with the fitted k and c lies in the masses' range
+(:func:`suspension.chapters.bench.fig5_mass`) and that the spring test's largest deflection is no
 longer than the shock (``SUSPENSION_SHOCK_LENGTH``, which the sag chapter needs) and reads
 ``SOURCE_DATE_EPOCH`` as the build's footer does (``provenance.build_date``). An ``InputError``, a
 ``DataError`` or a bad build time is printed as its message alone, naming the setting or the file,
@@ -57,13 +59,15 @@ def problem(environ=None):
     except inputs.InputError as err:
         return str(err)
 
-    from suspension.chapters.bench import bench
+    from suspension.chapters.bench import bench, fig5_mass
     from suspension.data import DataError
 
     try:
-        tested = bench(inp).tested_deflection
+        fitted = bench(inp)
+        fig5_mass(inp.zeta, fitted.k, fitted.c)  # the mass of Figure 5 that SUSPENSION_ZETA gives with the fits
     except (inputs.InputError, DataError) as err:
         return str(err)
+    tested = fitted.tested_deflection
     if tested > inp.shock_length:  # the sag chapter grades sags against a shock longer than the test
         return (
             f"{inp.spring_csv}: the spring test deflects {tested * 1e3:.4g} mm, more than the shock's "

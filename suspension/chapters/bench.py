@@ -11,12 +11,25 @@ Examples
 """
 
 import dataclasses
+import math
 
 import pandas as pd
 
-from .. import data, fit, inputs, paper
+from .. import data, fit, inputs, model, paper, quantities
 
-__all__ = ["SHOWN_ROWS", "Bench", "Name", "bench", "mass_origin", "rows_note", "shown_rows", "status", "units_note"]
+__all__ = [
+    "SHOWN_ROWS",
+    "Bench",
+    "Name",
+    "bench",
+    "fig5_mass",
+    "mass_origin",
+    "rows_note",
+    "shown_rows",
+    "status",
+    "units_note",
+    "zeta_range",
+]
 
 
 #: The most rows of a bench file a page lists: the first and the last half of them.
@@ -147,6 +160,96 @@ def bench(inp):  # numpydoc ignore=EX01
         damper_test=damper_test,
         k_fit=fit.spring_rate(spring_test),
         c_fits=fit.damping_coefficients(damper_test),
+    )
+
+
+def _rounded(value, up):
+    """``value`` to three significant digits, rounded up or down, so that the bound shown is inside."""
+    scale = 10.0 ** (2 - math.floor(math.log10(value)))
+    return (math.ceil if up else math.floor)(value * scale) / scale
+
+
+def zeta_range(k, c):
+    """The damping ratios whose Figure 5 mass, c²/(4kζ²), lies in :data:`suspension.inputs.MASS`.
+
+    Parameters
+    ----------
+    k, c : float
+        The fitted spring rate (N/m) and rebound damping coefficient (N s/m).
+
+    Returns
+    -------
+    tuple of float or None
+        The lowest and the highest ζ allowed, within the range of ``SUSPENSION_ZETA``, each rounded
+        inwards to three significant digits (the values a message names are allowed); None when no
+        ζ of that range gives such a mass.
+
+    Examples
+    --------
+    >>> zeta_range(3065.8, 697.8)
+    (0.2, 0.99)
+    """
+    allowed = inputs.RANGES["zeta"]
+    low = max(allowed.low, float(model.damping_ratio(inputs.MASS.high, c, k)))
+    high = min(allowed.high, float(model.damping_ratio(inputs.MASS.low, c, k)))
+    low, high = _rounded(low, up=True), _rounded(high, up=False)
+    return (low, high) if low <= high else None
+
+
+def fig5_mass(zeta, k, c):
+    """The mass of Figure 5, c²/(4kζ²), refused when it lies outside the masses' range.
+
+    ``SUSPENSION_ZETA`` is checked against its own range when it is read; the mass it implies
+    depends on the bench files too, so it is checked here, where the chapters and the build's
+    precheck get it.
+
+    Parameters
+    ----------
+    zeta : float
+        The damping ratio of Figure 5 (``SUSPENSION_ZETA``).
+    k, c : float
+        The fitted spring rate (N/m) and rebound damping coefficient (N s/m).
+
+    Returns
+    -------
+    float
+        The mass (kg), in :data:`suspension.inputs.MASS`.
+
+    Raises
+    ------
+    suspension.inputs.InputError
+        If the mass is outside :data:`suspension.inputs.MASS`, naming ``SUSPENSION_ZETA``, the mass and
+        the damping ratios allowed with these k and c.
+
+    Examples
+    --------
+    >>> round(fig5_mass(0.25, 3065.8, 697.8), 1)
+    635.3
+    >>> import textwrap
+    >>> try:
+    ...     fig5_mass(0.01, 3065.8, 697.8)
+    ... except inputs.InputError as err:
+    ...     print(textwrap.fill(str(err), 100))
+    SUSPENSION_ZETA=0.01 gives Figure 5 a mass c²/(4kζ²) = 397061.8 kg with the fitted k = 3065.8 N/m
+    and c = 697.8 N s/m, outside [1, 1000] kg (from 1 kg to more than a heavy motorcycle with two riders
+    weighs): with these k and c, set SUSPENSION_ZETA in [0.2, 0.99]
+    """
+    m = float(model.mass_for_damping_ratio(zeta, c, k))
+    mass = inputs.MASS
+    if mass.low <= m <= mass.high:
+        return m
+    allowed = zeta_range(k, c)
+    if allowed is None:
+        fix = (
+            f"no damping ratio in {inputs.RANGES['zeta']} gives such a mass with these k and c (their critical "
+            f"mass, c²/4k, is {quantities.text('m_critical', float(model.critical_mass(c, k)))})"
+        )
+    else:
+        fix = f"with these k and c, set SUSPENSION_ZETA in [{allowed[0]:g}, {allowed[1]:g}]"
+    raise inputs.InputError(
+        f"SUSPENSION_ZETA={zeta!r} gives Figure 5 a mass c²/(4kζ²) = {quantities.text('m_fig5', m)} with the "
+        f"fitted k = {quantities.text('k_fit', k)} and c = {quantities.text('c_fit', c)}, outside {mass} "
+        f"({mass.why}): {fix}"
     )
 
 

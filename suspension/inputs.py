@@ -65,9 +65,11 @@ __all__ = [
     "changed",
     "current",
     "describe",
+    "log_problem",
     "record_file",
     "resolve",
     "sha256",
+    "unknown",
     "warn",
 ]
 
@@ -119,6 +121,21 @@ def _shown(text):
     if len(text) <= SHOWN:
         return repr(text)
     return f"{text[:SHOWN]!r}... ({len(text)} characters)"
+
+
+def _shown_path(text):
+    """A path quoted for a message as :func:`_shown` quotes a value, but cut in its middle: its end names the file.
+
+    Examples
+    --------
+    >>> print(_shown_path("data/spring_test.csv\\n"), _shown_path("/" + "a" * 100 + "/spring.csv"))
+    'data/spring_test.csv\\n' '/aaaaaaaaaaaaaaaaaaa'...'aaaaaaaaaaaaaaaaaaaaaaaaaaaaa/spring.csv' (112 characters)
+    """
+    text = str(text)
+    if len(text) <= SHOWN:
+        return repr(text)
+    head = SHOWN // 3
+    return f"{text[:head]!r}...{text[head - SHOWN :]!r} ({len(text)} characters)"
 
 
 def _g(value):
@@ -413,11 +430,59 @@ def _jsonable(value):
     return value
 
 
+def log_problem(environ=None):
+    """Why ``SUSPENSION_INPUT_LOG`` names no file the inputs can be appended to, or None when it does (or is unset).
+
+    The build sets it (see the module notes); set by hand to a missing folder or to a directory, it
+    would stop a notebook with a raw ``FileNotFoundError`` or ``IsADirectoryError``.
+
+    Parameters
+    ----------
+    environ : mapping, optional
+        The environment to read (default :data:`os.environ`).
+
+    Returns
+    -------
+    str or None
+        A one-line message naming the variable and the value, or None.
+
+    Examples
+    --------
+    >>> log_problem({}), log_problem({"SUSPENSION_INPUT_LOG": "/no/such/folder/inputs.jsonl"})
+    (None, "SUSPENSION_INPUT_LOG='/no/such/folder/inputs.jsonl': its folder does not exist (a file of the \
+inputs a kernel reads, which the build sets; unset it)")
+    """
+    environ = os.environ if environ is None else environ
+    target = environ.get(LOG_VARIABLE)
+    if not target:
+        return None
+    try:
+        path = pathlib.Path(target)
+        if path.is_dir():
+            what = "is a directory, not a file"
+        elif not path.parent.is_dir():
+            what = "its folder does not exist"
+        elif path.exists() and not path.is_file():
+            what = "not a regular file"
+        else:
+            return None
+    except (OSError, ValueError) as err:  # a folder it cannot enter, a NUL byte
+        what = f"not a usable path ({err})"
+    why = "a file of the inputs a kernel reads, which the build sets; unset it"
+    return f"{LOG_VARIABLE}={_shown_path(target)}: {what} ({why})"
+
+
 def _log(record):
     target = os.environ.get(LOG_VARIABLE)
     if target:
-        with open(target, "a", encoding="utf-8") as log:
-            log.write(json.dumps(record, sort_keys=True) + "\n")
+        problem = log_problem()
+        if problem is not None:
+            raise InputError(problem)
+        try:
+            with open(target, "a", encoding="utf-8") as log:
+                log.write(json.dumps(record, sort_keys=True) + "\n")
+        except OSError as err:  # no permission, a full disk
+            raise InputError(f"{LOG_VARIABLE}={_shown_path(target)}: cannot be written: {err.strerror}") from None
 
 
 def record_file(path, digest):  # numpydoc ignore=EX01
@@ -585,6 +650,42 @@ def current(environ=None):
     SUSPENSION_SPEED_KMH='1e-300': must be in [1, 400] km/h: from walking pace to beyond any motorcycle's top speed
     """
     return Inputs({setting.name: setting.resolve(environ) for setting in SETTINGS})
+
+
+def unknown(environ=None):
+    """The first ``SUSPENSION_*`` variable of the environment that is no setting, with the closest name, or None.
+
+    A mistyped setting (``SUSPENSION_ZETTA=0.5``) would be ignored, and the book built with the
+    configured value; the build's precheck refuses it. The case of the prefix is ignored, so that
+    ``suspension_zeta`` is caught too.
+
+    Parameters
+    ----------
+    environ : mapping, optional
+        The environment to read (default :data:`os.environ`).
+
+    Returns
+    -------
+    str or None
+        A one-line message naming the variable and suggesting the known name closest to it.
+
+    Examples
+    --------
+    >>> unknown({"SUSPENSION_ZETA": "0.3"}) is None
+    True
+    >>> unknown({"SUSPENSION_ZETTA": "0.5"})
+    'SUSPENSION_ZETTA is no setting of the book: did you mean SUSPENSION_ZETA? (the settings are in the README)'
+    """
+    import difflib
+
+    environ = os.environ if environ is None else environ
+    known = [setting.variable for setting in SETTINGS] + [LOG_VARIABLE]
+    for name in sorted(environ):
+        if name.upper().startswith("SUSPENSION_") and name not in known:
+            closest = difflib.get_close_matches(name.upper(), known, n=1, cutoff=0.0)[0]
+            shown = name if name.isascii() and name.isprintable() and len(name) <= SHOWN else _shown(name)
+            return f"{shown} is no setting of the book: did you mean {closest}? (the settings are in the README)"
+    return None
 
 
 def changed(records, environ=None):

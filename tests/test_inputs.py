@@ -167,6 +167,22 @@ def test_changed_reports_a_switch_an_edit_a_removal_and_nothing_else(tmp_path):
     assert len(unusable) == 1 and "unusable" in unusable[0]
 
 
+@pytest.mark.parametrize(
+    ("where", "what"), [("missing/inputs.jsonl", "its folder does not exist"), ("", "is a directory")]
+)
+def test_an_input_log_that_cannot_be_written_is_named_in_one_line(tmp_path, monkeypatch, where, what):
+    """It raised a raw FileNotFoundError or IsADirectoryError from inside the kernel."""
+    target = str(tmp_path / where) if where else str(tmp_path)
+    monkeypatch.setenv(inputs.LOG_VARIABLE, target)
+    now = inputs.current({})
+    with pytest.raises(inputs.InputError) as caught:
+        _ = now.zeta
+    assert str(caught.value) == (
+        f"SUSPENSION_INPUT_LOG={inputs._shown_path(target)}: {what}{', not a file' if not where else ''} "
+        "(a file of the inputs a kernel reads, which the build sets; unset it)"
+    )
+
+
 def test_a_warning_is_recorded_and_returned(tmp_path, monkeypatch):
     log = _log(tmp_path, monkeypatch)
     assert inputs.warn("k = 20 N/m") == "k = 20 N/m"

@@ -32,6 +32,13 @@ def test_the_committed_inputs_pass():
             "c = 697.8 N s/m, outside [1, 1000] kg",
         ),
         ({"SUSPENSION_ZETA": "0.199"}, "with these k and c, set SUSPENSION_ZETA in [0.2, 0.99]"),
+        # a mistyped setting was ignored, and the book built with the configured value
+        ({"SUSPENSION_ZETTA": "0.5"}, "SUSPENSION_ZETTA is no setting of the book: did you mean SUSPENSION_ZETA?"),
+        ({"suspension_masses": "30"}, "suspension_masses is no setting of the book: did you mean SUSPENSION_MASSES?"),
+        ({"SUSPENSION_SPRING": "x.csv"}, "did you mean SUSPENSION_SPRING_CSV?"),
+        ({"SUSPENSION_INPUT_LOG": "{tmp}/no/such/inputs.jsonl"}, "SUSPENSION_INPUT_LOG='/"),
+        ({"SUSPENSION_INPUT_LOG": "{tmp}/no/such/inputs.jsonl"}, ": its folder does not exist (a file of the inputs"),
+        ({"SUSPENSION_INPUT_LOG": "{tmp}"}, ": is a directory, not a file (a file of the inputs a kernel reads"),
         ({"SOURCE_DATE_EPOCH": "abc"}, "SOURCE_DATE_EPOCH='abc': not a build time"),
         ({"SOURCE_DATE_EPOCH": "1e9"}, "SOURCE_DATE_EPOCH='1e9': not a build time"),
         ({"SUSPENSION_SPRING_CSV": "{bad}"}, "row 3, column displacement_m: 'nan' is not a finite number"),
@@ -52,11 +59,21 @@ def test_a_bad_setting_or_file_is_named(tmp_path, environ, message):
     mm.write_text((ROOT / "data" / "spring_test.csv").read_text())
     if "{mm}" in environ.values():
         environ = {**environ, "SUSPENSION_SHOCK_LENGTH": "0.05"}
-    environ = {key: value.format(bad=bad, flat=flat, mm=mm) for key, value in environ.items()}
+    environ = {key: value.format(bad=bad, flat=flat, mm=mm, tmp=tmp_path) for key, value in environ.items()}
     before = os.environ.get("SOURCE_DATE_EPOCH")
     found = precheck.problem(environ)
     assert found is not None and message in found
     assert os.environ.get("SOURCE_DATE_EPOCH") == before  # the check leaves this process's environment as it was
+
+
+def test_every_known_setting_and_the_input_log_pass(tmp_path):
+    """The check of the names refuses no setting of the book, nor a log in an existing folder."""
+    from suspension import inputs
+
+    environ = {setting.variable: "" for setting in inputs.SETTINGS}
+    assert inputs.unknown(environ) is None
+    assert inputs.log_problem({inputs.LOG_VARIABLE: str(tmp_path / "inputs.jsonl")}) is None
+    assert precheck.problem({inputs.LOG_VARIABLE: str(tmp_path / "inputs.jsonl"), "SUSPENSION_ZETA": "0.3"}) is None
 
 
 def test_the_script_prints_one_line_and_no_traceback():

@@ -1,6 +1,8 @@
 """Check the book's inputs before a build, so that a bad one stops it with one message.
 
-``make book`` runs ``python book/_ext/precheck.py`` before Jupyter Book. It
+``make book`` runs ``python book/_ext/precheck.py`` before Jupyter Book. It refuses a
+``SUSPENSION_*`` variable that is no setting (:func:`suspension.inputs.unknown`, which suggests the
+closest name) and an input log that cannot be written (:func:`suspension.inputs.log_problem`),
 resolves every input (:func:`suspension.inputs.current`, which refuses a number outside its range),
 derives the sprung mass per shock from the scenario, loads and fits the two bench files
 (:func:`suspension.chapters.bench.bench`), checks that the mass of Figure 5 that
@@ -53,6 +55,9 @@ def problem(environ=None):
 
     from suspension import inputs
 
+    for found in (inputs.unknown(environ), inputs.log_problem(environ)):  # a mistyped setting would be ignored
+        if found is not None:
+            return found
     try:  # before numpy, pandas and scipy are imported: a bad setting is named in a tenth of a second
         inp = inputs.current(environ)
         _ = inp.mass_per_shock  # derived from five settings, and read by the chapters of the scenario

@@ -27,8 +27,9 @@ A relative path is taken from the project folder (the folder of the ``Makefile``
 An empty variable, a missing file or a bad value raises :class:`InputError` naming the
 variable and the value. Each numeric setting has a :class:`Range` (:data:`RANGES`, the
 README's table of the settings): a value outside it, the physics of no motorcycle, is refused
-with the range and why, and so is a scenario that leaves a rear shock a sprung mass outside
-:data:`MASS`.
+with the range and why, and so are settings each in range that no motorcycle has together: a
+scenario that leaves a rear shock a sprung mass outside :data:`MASS` or lighter than the unsprung
+mass it rides on, an initial displacement longer than the shock, a mass or a road class given twice.
 
 When the environment variable ``SUSPENSION_INPUT_LOG`` names a file, every input a kernel
 uses is appended to it, one JSON record a line: each setting read (``{"setting": name,
@@ -241,7 +242,20 @@ def _masses(text, variable):
             f"{variable}={_shown(text)}: {len(items)} masses, at most {MOST_MASSES} allowed: Figure 4 draws, and "
             "its tables list, one curve and one row per mass"
         )
-    return tuple(_number(item, f"{variable} (item {i + 1})", MASS) for i, item in enumerate(items))
+    masses = tuple(_number(item, f"{variable} (item {i + 1})", MASS) for i, item in enumerate(items))
+    _once(masses, text, variable, lambda mass: f"the mass {mass:g} kg", "each mass is one curve of Figure 4")
+    return masses
+
+
+def _once(values, text, variable, name, why):
+    """Refuse a value given twice in a list, naming it and the items that give it."""
+    for i, value in enumerate(values):
+        if value in values[:i]:
+            first = values.index(value)
+            raise InputError(
+                f"{variable}={_shown(text)}: {name(value)} is given twice (items {first + 1} and {i + 1}): {why}, "
+                "so give it once"
+            )
 
 
 def _roads(text, variable):
@@ -254,6 +268,7 @@ def _roads(text, variable):
             f"{variable}={_shown(text)}: {len(items)} classes, at most {len(ROAD_CLASSES)} allowed, one per ISO 8608 "
             "class A to H"
         )
+    _once(items, text, variable, lambda road: f"road class {road}", "each class is one road of the ride chapter")
     return tuple(items)
 
 
@@ -536,6 +551,10 @@ def sha256(path):
     return hashlib.sha256(pathlib.Path(path).read_bytes()).hexdigest()
 
 
+#: The settings that make the scenario's sprung mass, which a message on it names.
+_SPRUNG = "SUSPENSION_MACHINE_MASS, SUSPENSION_RIDER_MASS, SUSPENSION_REAR_SHARE and SUSPENSION_UNSPRUNG_MASS"
+
+
 class Inputs:  # numpydoc ignore=EX01
     """The inputs in force, read as attributes (``inputs.current().spring_csv``).
 
@@ -586,13 +605,23 @@ class Inputs:  # numpydoc ignore=EX01
         total = (self.machine_mass + self.rider_mass) * self.rear_share - self.unsprung_mass
         formula = f"({self.machine_mass:g} + {self.rider_mass:g}) kg x {self.rear_share:g} - {self.unsprung_mass:g} kg"
         if not total > 0:
-            raise InputError(f"the scenario leaves no sprung mass on the rear shocks: {formula} = {total:g} kg")
+            raise InputError(
+                f"the scenario leaves no sprung mass on the rear shocks: {formula} = {total:g} kg (set by "
+                f"{_SPRUNG}: raise the first three or lower the unsprung mass)"
+            )
         per_shock = total / self.rear_shocks
         if not MASS.low <= per_shock <= MASS.high:
             raise InputError(
                 f"the scenario's sprung mass per rear shock, ({formula}) / {self.rear_shocks} = {per_shock:.4g} kg, "
-                f"must be in {MASS}: {MASS.why} (set by SUSPENSION_MACHINE_MASS, SUSPENSION_RIDER_MASS, "
-                "SUSPENSION_REAR_SHARE, SUSPENSION_UNSPRUNG_MASS and SUSPENSION_REAR_SHOCKS)"
+                f"must be in {MASS}: {MASS.why} (set by {_SPRUNG} and SUSPENSION_REAR_SHOCKS)"
+            )
+        unsprung = self.unsprung_mass_per_shock
+        if per_shock < unsprung:
+            raise InputError(
+                f"the scenario's sprung mass per rear shock, ({formula}) / {self.rear_shocks} = {per_shock:.4g} kg, "
+                f"is less than the unsprung mass it rides on, {self.unsprung_mass:g} kg / {self.rear_shocks} = "
+                f"{unsprung:.4g} kg: no motorcycle's wheel outweighs what its suspension carries (set by {_SPRUNG}: "
+                "raise the first three or lower the unsprung mass)"
             )
         return per_shock
 
@@ -649,7 +678,20 @@ def current(environ=None):
     ...     print(err)
     SUSPENSION_SPEED_KMH='1e-300': must be in [1, 400] km/h: from walking pace to beyond any motorcycle's top speed
     """
-    return Inputs({setting.name: setting.resolve(environ) for setting in SETTINGS})
+    values = {setting.name: setting.resolve(environ) for setting in SETTINGS}
+    x0, length = values["x0"], values["shock_length"]
+    if abs(x0) > length:
+        environ = os.environ if environ is None else environ
+        given = {
+            name: environ.get(_BY_NAME[name].variable, _text(_BY_NAME[name].configured))
+            for name in ("x0", "shock_length")
+        }
+        raise InputError(
+            f"SUSPENSION_X0={_shown(given['x0'])}: the initial displacement, {abs(x0):g} m, is more than the shock "
+            f"can travel, its length {length:g} m (SUSPENSION_SHOCK_LENGTH={_shown(given['shock_length'])}): set a "
+            "smaller SUSPENSION_X0 or a longer SUSPENSION_SHOCK_LENGTH"
+        )
+    return Inputs(values)
 
 
 def unknown(environ=None):

@@ -183,8 +183,9 @@ def test_band_where_includes_the_ends_and_a_mass_above_both_bands():
         "above",
     ]
     k, _, _, _ = bench_reference()
-    r = _results(SUSPENSION_RIDER_MASS="1", SUSPENSION_MACHINE_MASS="40")  # a light mass per shock
-    m = ((40 + 1) * 0.6 - 15) / 2
+    # a light mass per shock, on a wheel lighter still (the inputs refuse a sprung mass below the unsprung)
+    r = _results(SUSPENSION_RIDER_MASS="1", SUSPENSION_MACHINE_MASS="40", SUSPENSION_UNSPRUNG_MASS="5")
+    m = ((40 + 1) * 0.6 - 5) / 2
     assert r.mass_per_shock == pytest.approx(m) and r.fn["shock"] == pytest.approx(math.sqrt(k / m) / (2 * math.pi))
     assert (r.shock_sickness, r.shock_car, r.verdict["shock"]) == ("above", "above", "tested")
 

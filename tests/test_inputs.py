@@ -102,10 +102,53 @@ def test_a_bad_input_names_its_variable_and_value(variable, value, message):
         inputs.current({variable: value})
 
 
-def test_a_scenario_without_sprung_mass_is_refused():
+def test_a_scenario_without_sprung_mass_is_refused_naming_the_settings_to_change():
     now = inputs.current({"SUSPENSION_MACHINE_MASS": "20", "SUSPENSION_RIDER_MASS": "0"})
-    with pytest.raises(inputs.InputError, match=r"no sprung mass on the rear shocks: \(20 \+ 0\) kg x 0.6 - 15 kg"):
+    with pytest.raises(inputs.InputError) as err:
         _ = now.mass_per_shock
+    assert str(err.value) == (
+        "the scenario leaves no sprung mass on the rear shocks: (20 + 0) kg x 0.6 - 15 kg = -3 kg (set by "
+        "SUSPENSION_MACHINE_MASS, SUSPENSION_RIDER_MASS, SUSPENSION_REAR_SHARE and SUSPENSION_UNSPRUNG_MASS: raise "
+        "the first three or lower the unsprung mass)"
+    )
+
+
+@pytest.mark.parametrize(("x0", "length"), [("-1", "0.1"), ("0.36", "0.35"), ("-0.1", "0.0999")])
+def test_an_initial_displacement_longer_than_the_shock_is_refused(x0, length):
+    """Each in its range, together no suspension: |x0| beyond the length of the shock that travels it."""
+    with pytest.raises(inputs.InputError) as err:
+        inputs.current({"SUSPENSION_X0": x0, "SUSPENSION_SHOCK_LENGTH": length})
+    assert str(err.value) == (
+        f"SUSPENSION_X0={x0!r}: the initial displacement, {abs(float(x0)):g} m, is more than the shock can travel, "
+        f"its length {float(length):g} m (SUSPENSION_SHOCK_LENGTH={length!r}): set a smaller SUSPENSION_X0 or a "
+        "longer SUSPENSION_SHOCK_LENGTH"
+    )
+
+
+@pytest.mark.parametrize(("x0", "length"), [("-0.1", "0.1"), ("0.1", "0.1"), ("1", "3")])
+def test_an_initial_displacement_up_to_the_shock_length_is_accepted(x0, length):
+    now = inputs.current({"SUSPENSION_X0": x0, "SUSPENSION_SHOCK_LENGTH": length})
+    assert (now.x0, now.shock_length) == (float(x0), float(length))
+
+
+def test_the_configured_x0_is_named_when_a_short_shock_refuses_it():
+    with pytest.raises(inputs.InputError, match=r"^SUSPENSION_X0='0.1': the initial displacement, 0.1 m, is more"):
+        inputs.current({"SUSPENSION_SHOCK_LENGTH": "0.05"})
+
+
+@pytest.mark.parametrize(
+    ("variable", "value", "message"),
+    [
+        ("SUSPENSION_MASSES", "30,30,50", "the mass 30 kg is given twice (items 1 and 2): each mass is one curve"),
+        ("SUSPENSION_MASSES", "30, 50, 30.0", "the mass 30 kg is given twice (items 1 and 3)"),
+        ("SUSPENSION_ROADS", "A,a", "road class A is given twice (items 1 and 2): each class is one road"),
+        ("SUSPENSION_ROADS", "B,C,D,c", "road class C is given twice (items 2 and 4)"),
+    ],
+)
+def test_a_mass_or_a_road_given_twice_is_refused_naming_it(variable, value, message):
+    with pytest.raises(inputs.InputError) as err:
+        inputs.current({variable: value})
+    assert str(err.value).startswith(f"{variable}={value!r}: {message}")
 
 
 def _log(tmp_path, monkeypatch):
@@ -295,7 +338,9 @@ BEYOND = [(setting.variable, value) for setting in NUMERIC for value in _ends(se
 def test_each_end_of_a_range_is_accepted(variable, value):
     """Fails if a bound is tightened past its stated end, or an end is excluded (< for <=)."""
     setting = BY_VARIABLE[variable]
-    resolved = getattr(inputs.current({variable: value}), setting.name)
+    # |x0| may be no longer than the shock: each end of one is taken with the other at a compatible value
+    companion = {"x0": {"SUSPENSION_SHOCK_LENGTH": "3"}, "shock_length": {"SUSPENSION_X0": "0.05"}}
+    resolved = getattr(inputs.current({variable: value, **companion.get(setting.name, {})}), setting.name)
     assert resolved == ((float(value),) if setting.name == "masses" else type(resolved)(value))
 
 
@@ -402,6 +447,30 @@ def test_a_sprung_mass_per_shock_outside_the_mass_range_is_refused_naming_the_se
         assert f"SUSPENSION_{variable}" in message
 
 
+@pytest.mark.parametrize(
+    ("environ", "sprung", "unsprung"),
+    [
+        # 1 kg sprung on a 100 kg wheel: each setting, and the sprung mass, in range
+        (_scenario(HEAVIEST, RIDER_MASS="0", REAR_SHARE="0.101"), "1 kg", "100 kg / 1 = 100 kg"),
+        (_scenario(LIGHTEST, MACHINE_MASS="40", UNSPRUNG_MASS="2.1", REAR_SHOCKS="1"), "1.9 kg", "2.1 kg / 1 = 2.1 kg"),
+    ],
+)
+def test_a_sprung_mass_lighter_than_the_unsprung_mass_it_rides_on_is_refused(environ, sprung, unsprung):
+    now = inputs.current(environ)
+    with pytest.raises(inputs.InputError) as err:
+        _ = now.mass_per_shock
+    message = str(err.value)
+    assert f"= {sprung}, is less than the unsprung mass it rides on, {unsprung}" in message
+    for variable in ("MACHINE_MASS", "RIDER_MASS", "REAR_SHARE", "UNSPRUNG_MASS"):
+        assert f"SUSPENSION_{variable}" in message
+
+
+def test_a_sprung_mass_as_heavy_as_the_unsprung_mass_is_accepted():
+    """20 kg x 0.1 - 1 kg = 1 kg on one shock, over 1 kg: the ratio's end, taken (the range-ends test rides it)."""
+    now = inputs.current(_scenario(LIGHTEST))
+    assert now.mass_per_shock == now.unsprung_mass_per_shock == 1.0
+
+
 def _configured(value):
     if isinstance(value, tuple):
         return inputs._text(value)
@@ -434,6 +503,9 @@ def test_the_readme_states_the_derived_and_the_fitted_limits():
     assert f"must lie in the range of the masses, {inputs._g(inputs.MASS.low)} to {inputs._g(inputs.MASS.high)} kg" in (
         readme
     )
+    assert "no lighter than the unsprung mass per shock (unsprung / shocks)" in readme
+    assert "displacement no longer than the shock (|`SUSPENSION_X0`| up to `SUSPENSION_SHOCK_LENGTH`)" in readme
+    assert "a mass of `SUSPENSION_MASSES` or a class of `SUSPENSION_ROADS` is given once" in readme
     fitted = bench.bench(inputs.current({}))
     zeta_low, zeta_high = bench.zeta_range(fitted.k, fitted.c)
     assert "the mass of Figure 5 that the damping ratio gives with the fitted k and c, c²/(4kζ²): with the " in readme

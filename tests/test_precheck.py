@@ -58,7 +58,7 @@ def test_a_bad_setting_or_file_is_named(tmp_path, environ, message):
     mm = tmp_path / "spring_mm.csv"  # the committed test, with SUSPENSION_SHOCK_LENGTH below its 98 mm
     mm.write_text((ROOT / "data" / "spring_test.csv").read_text())
     if "{mm}" in environ.values():
-        environ = {**environ, "SUSPENSION_SHOCK_LENGTH": "0.05"}
+        environ = {**environ, "SUSPENSION_SHOCK_LENGTH": "0.05", "SUSPENSION_X0": "0.05"}
     environ = {key: value.format(bad=bad, flat=flat, mm=mm, tmp=tmp_path) for key, value in environ.items()}
     before = os.environ.get("SOURCE_DATE_EPOCH")
     found = precheck.problem(environ)

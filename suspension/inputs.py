@@ -213,14 +213,28 @@ class Range:
         return value
 
 
+#: A number as the settings and the bench files write it: ASCII digits, an optional sign, point and exponent.
+DECIMAL = re.compile(r"[+-]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][+-]?[0-9]+)?")
+#: A whole number as the settings write it: ASCII digits and an optional sign.
+WHOLE = re.compile(r"[+-]?[0-9]+")
+
+
 def _number(text, variable, allowed=None, integer=False):
+    kind = "a whole number" if integer else "a number"
     try:
         value = int(text) if integer else float(text)
     except (TypeError, ValueError):
-        kind = "a whole number" if integer else "a number"
         raise InputError(f"{variable}={_shown(text)}: not {kind}") from None
     if not math.isfinite(value):
         raise InputError(f"{variable}={_shown(text)}: not a finite number")
+    # Python reads other scripts' digits ('٢', full-width '０.５') and underscores ('5_0' is 50); the CSV
+    # loader does not, and neither does a setting
+    if not (WHOLE if integer else DECIMAL).fullmatch(str(text).strip()):
+        example = "2" if integer else "0.25 or 1e4"
+        raise InputError(
+            f"{variable}={_shown(text)}: not {kind} in ASCII decimal notation (digits 0 to 9, such as {example}; "
+            "no '_', no other script's digits)"
+        )
     return value if allowed is None else allowed.check(value, variable, text)
 
 

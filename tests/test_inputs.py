@@ -567,3 +567,40 @@ def test_a_bench_path_that_is_no_regular_file_or_no_usable_path_is_named(tmp_pat
     for value, message in cases.items():
         with pytest.raises(inputs.InputError, match=re.escape(f"SUSPENSION_SPRING_CSV={value}: {message}")):
             inputs.current({"SUSPENSION_SPRING_CSV": value})
+
+
+# --- numbers in ASCII decimal notation, as the CSV loader reads them ---------------------------------
+
+
+@pytest.mark.parametrize(
+    ("variable", "value", "kind"),
+    [
+        ("SUSPENSION_ZETA", "０.５", "a number"),  # full-width digits, which float() reads as 0.5
+        ("SUSPENSION_ZETA", "0.٣", "a number"),  # an Arabic-Indic digit
+        ("SUSPENSION_SPEED_KMH", "5_0", "a number"),  # float() reads 50
+        ("SUSPENSION_X0", "1_0e-2", "a number"),
+        ("SUSPENSION_REAR_SHOCKS", "٢", "a whole number"),  # int() reads 2
+        ("SUSPENSION_SEED", "1_000", "a whole number"),
+        ("SUSPENSION_SEED", "２０２３", "a whole number"),
+    ],
+)
+def test_a_number_in_other_digits_or_with_underscores_is_refused(variable, value, kind):
+    """Python's float() and int() read these; suspension.data's loader, and so the bench files, do not."""
+    with pytest.raises(inputs.InputError) as err:
+        inputs.current({variable: value})
+    assert str(err.value).startswith(f"{variable}={value!r}: not {kind} in ASCII decimal notation (digits 0 to 9")
+
+
+def test_a_mass_in_other_digits_is_refused_naming_its_item():
+    with pytest.raises(inputs.InputError, match=re.escape("SUSPENSION_MASSES (item 2)='４０': not a number in ASCII")):
+        inputs.current({"SUSPENSION_MASSES": "30,４０"})
+
+
+@pytest.mark.parametrize("value", ["0.3", " 0.3 ", "+0.3", ".3", "0.30", "3e-1", "3E-1", "30e-2", "0.3\n"])
+def test_a_number_in_decimal_notation_is_read(value):
+    assert inputs.current({"SUSPENSION_ZETA": value}).zeta == 0.3
+
+
+@pytest.mark.parametrize("value", ["2", "+2", " 2 ", "02"])
+def test_a_whole_number_in_decimal_notation_is_read(value):
+    assert inputs.current({"SUSPENSION_REAR_SHOCKS": value}).rear_shocks == 2

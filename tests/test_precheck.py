@@ -41,6 +41,10 @@ def test_the_committed_inputs_pass():
         ({"SUSPENSION_INPUT_LOG": "{tmp}"}, ": is a directory, not a file (a file of the inputs a kernel reads"),
         ({"SOURCE_DATE_EPOCH": "abc"}, "SOURCE_DATE_EPOCH='abc': not a build time"),
         ({"SOURCE_DATE_EPOCH": "1e9"}, "SOURCE_DATE_EPOCH='1e9': not a build time"),
+        # int() reads other scripts' digits and underscores; a build time is ASCII digits
+        ({"SOURCE_DATE_EPOCH": "１７００００００００"}, "SOURCE_DATE_EPOCH='１７００００００００': not a build time"),
+        ({"SOURCE_DATE_EPOCH": "1_700_000_000"}, "SOURCE_DATE_EPOCH='1_700_000_000': not a build time"),
+        ({"SUSPENSION_ZETA": "０.５"}, "SUSPENSION_ZETA='０.５': not a number in ASCII decimal notation"),
         ({"SUSPENSION_SPRING_CSV": "{bad}"}, "row 3, column displacement_m: 'nan' is not a finite number"),
         ({"SUSPENSION_DAMPER_CSV": "{flat}"}, "the compression damping coefficient is undetermined"),
         ({"SUSPENSION_SPRING_CSV": "{mm}"}, "the spring test deflects 97.97 mm, more than the shock's length, 50 mm"),

@@ -15,6 +15,7 @@ emphasis, not a mark of computed numbers.
 import datetime
 import os
 import pathlib
+import re
 import subprocess
 import tomllib
 
@@ -48,9 +49,9 @@ def build_date():
     if epoch is None:
         return datetime.datetime.now(datetime.UTC).date().isoformat()
     try:
-        seconds = int(epoch.strip())
-        if seconds < 0:
+        if not re.fullmatch(r"[0-9]+", epoch.strip()):  # int() reads '１７００' and '1_700' too
             raise ValueError
+        seconds = int(epoch.strip())
         return datetime.datetime.fromtimestamp(seconds, datetime.UTC).date().isoformat()
     except (ValueError, OverflowError, OSError):
         raise ValueError(

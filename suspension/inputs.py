@@ -95,12 +95,15 @@ class InputError(ValueError):  # numpydoc ignore=EX01
 
 
 def _path(text, variable):
+    # the path is quoted as a value is (_shown_path): a control character (a trailing newline) is shown escaped,
+    # and a long path is cut, so that the message stays one short line
     try:
         path = pathlib.Path(text).expanduser()
         path = (ROOT / path if not path.is_absolute() else path).resolve()
         regular, directory, present = path.is_file(), path.is_dir(), path.exists()
-    except (OSError, RuntimeError) as err:  # a folder it cannot enter, a symlink loop, an unknown ~user
-        raise InputError(f"{variable}={text}: not a usable path: {err}") from None
+    except (OSError, RuntimeError, ValueError) as err:  # a folder it cannot enter, a symlink loop, an unknown ~user
+        reason = err.strerror if isinstance(err, OSError) and err.strerror else _shown(err)
+        raise InputError(f"{variable}={_shown_path(text)}: not a usable path: {reason}") from None
     if not regular:
         if directory:
             what = "is a directory, not a file"
@@ -108,7 +111,8 @@ def _path(text, variable):
             what = "not a regular file (a device, pipe or socket), not a CSV file"
         else:
             what = "no such file"
-        raise InputError(f"{variable}={text}: {what} ({path}; a relative path is taken from {ROOT})")
+        where = "" if str(path) == text else f"{_shown_path(path)}; "
+        raise InputError(f"{variable}={_shown_path(text)}: {what} ({where}a relative path is taken from {ROOT})")
     return path
 
 

@@ -77,8 +77,8 @@ def test_a_relative_path_is_taken_from_the_project_folder_wherever_python_runs(t
     [
         ("SUSPENSION_SPRING_CSV", "", "SUSPENSION_SPRING_CSV is set but empty"),
         ("SUSPENSION_DAMPER_CSV", "  ", "SUSPENSION_DAMPER_CSV is set but empty"),
-        ("SUSPENSION_SPRING_CSV", "no/such.csv", "SUSPENSION_SPRING_CSV=no/such.csv: no such file"),
-        ("SUSPENSION_DAMPER_CSV", "data", "SUSPENSION_DAMPER_CSV=data: is a directory"),
+        ("SUSPENSION_SPRING_CSV", "no/such.csv", "SUSPENSION_SPRING_CSV='no/such.csv': no such file"),
+        ("SUSPENSION_DAMPER_CSV", "data", "SUSPENSION_DAMPER_CSV='data': is a directory"),
         ("SUSPENSION_MASSES", "30,,50", "SUSPENSION_MASSES='30,,50': give masses in kg"),
         ("SUSPENSION_MASSES", "30,-4", r"SUSPENSION_MASSES \(item 2\)='-4': must be in \[1, 1000\] kg"),
         ("SUSPENSION_ZETA", "0", r"SUSPENSION_ZETA='0': must be in \[0.01, 0.99\]"),
@@ -565,7 +565,9 @@ def test_a_bench_path_that_is_no_regular_file_or_no_usable_path_is_named(tmp_pat
         "~no-such-user-here/x.csv": "not a usable path",
     }
     for value, message in cases.items():
-        with pytest.raises(inputs.InputError, match=re.escape(f"SUSPENSION_SPRING_CSV={value}: {message}")):
+        with pytest.raises(
+            inputs.InputError, match=re.escape(f"SUSPENSION_SPRING_CSV={inputs._shown_path(value)}: {message}")
+        ):
             inputs.current({"SUSPENSION_SPRING_CSV": value})
 
 
@@ -604,3 +606,33 @@ def test_a_number_in_decimal_notation_is_read(value):
 @pytest.mark.parametrize("value", ["2", "+2", " 2 ", "02"])
 def test_a_whole_number_in_decimal_notation_is_read(value):
     assert inputs.current({"SUSPENSION_REAR_SHOCKS": value}).rear_shocks == 2
+
+
+# --- paths in messages: control characters escaped, long paths cut -------------------------------------
+
+
+def test_a_path_with_a_trailing_newline_is_shown_escaped_in_one_line():
+    """The newline split the one-line message, and was invisible in it."""
+    with pytest.raises(inputs.InputError) as err:
+        inputs.current({"SUSPENSION_SPRING_CSV": "data/spring_test.csv\n"})
+    message = str(err.value)
+    assert "\n" not in message and message.startswith("SUSPENSION_SPRING_CSV='data/spring_test.csv\\n': no such file")
+
+
+@pytest.mark.parametrize("value", ["/tmp/" + "x" * 5245, "x/" * 2625])
+def test_a_long_path_is_cut_in_the_message(value):
+    """A path of 5,250 characters was printed twice in full: 10,621 characters of message."""
+    with pytest.raises(inputs.InputError) as err:
+        inputs.current({"SUSPENSION_DAMPER_CSV": value})
+    message = str(err.value)
+    assert len(message) < 300 and f"({len(value)} characters)" in message
+    assert message.startswith(f"SUSPENSION_DAMPER_CSV={value[:20]!r}...{value[-40:]!r} ({len(value)} characters): ")
+
+
+def test_a_relative_path_is_shown_as_given_and_as_resolved():
+    with pytest.raises(inputs.InputError) as err:
+        inputs.current({"SUSPENSION_SPRING_CSV": "no/such.csv"})
+    assert str(err.value) == (
+        f"SUSPENSION_SPRING_CSV='no/such.csv': no such file ({str(inputs.ROOT / 'no' / 'such.csv')!r}; a relative "
+        f"path is taken from {inputs.ROOT})"
+    )

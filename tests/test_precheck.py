@@ -45,6 +45,9 @@ def test_the_committed_inputs_pass():
         ({"SOURCE_DATE_EPOCH": "１７００００００００"}, "SOURCE_DATE_EPOCH='１７００００００００': not a build time"),
         ({"SOURCE_DATE_EPOCH": "1_700_000_000"}, "SOURCE_DATE_EPOCH='1_700_000_000': not a build time"),
         ({"SUSPENSION_ZETA": "０.５"}, "SUSPENSION_ZETA='０.５': not a number in ASCII decimal notation"),
+        # a newline in a path stays on the message's one line
+        ({"SUSPENSION_SPRING_CSV": "{mm}\n"}, "spring_mm.csv\\n' ("),
+        ({"SUSPENSION_SPRING_CSV": "{mm}\n"}, " characters): no such file (a relative path is taken from"),
         ({"SUSPENSION_SPRING_CSV": "{bad}"}, "row 3, column displacement_m: 'nan' is not a finite number"),
         ({"SUSPENSION_DAMPER_CSV": "{flat}"}, "the compression damping coefficient is undetermined"),
         ({"SUSPENSION_SPRING_CSV": "{mm}"}, "the spring test deflects 97.97 mm, more than the shock's length, 50 mm"),

@@ -75,8 +75,8 @@ def problem(environ=None):
     tested = fitted.tested_deflection
     if tested > inp.shock_length:  # the sag chapter grades sags against a shock longer than the test
         return (
-            f"{inp.spring_csv}: the spring test deflects {tested * 1e3:.4g} mm, more than the shock's "
-            f"length, {inp.shock_length * 1e3:.4g} mm (SUSPENSION_SHOCK_LENGTH): are millimetres written "
+            f"{inputs._shown_path(inp.spring_csv)}: the spring test deflects {tested * 1e3:.4g} mm, more than the "
+            f"shock's length, {inp.shock_length * 1e3:.4g} mm (SUSPENSION_SHOCK_LENGTH): are millimetres written "
             "under a displacement_m header? Otherwise set SUSPENSION_SHOCK_LENGTH (in m) to the shock's length"
         )
     return None

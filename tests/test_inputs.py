@@ -412,6 +412,18 @@ def test_a_long_value_that_is_no_number_is_quoted_cut():
     assert str(err.value) == f"SUSPENSION_SEED={'1' * inputs.SHOWN!r}... (5000 characters): not a whole number"
 
 
+def test_a_value_of_sixty_characters_is_quoted_whole_and_one_of_sixty_one_is_cut():
+    """SHOWN's documented 60 characters, at its edge, written out: fails if the cut moves by one either way
+    (``SHOWN = 61``, ``len(text) < SHOWN``), which the tests above, reading SHOWN, cannot see."""
+    sixty = "x" * 60
+    with pytest.raises(inputs.InputError) as err:
+        inputs.current({"SUSPENSION_ZETA": sixty})
+    assert str(err.value) == "SUSPENSION_ZETA='" + sixty + "': not a number"
+    with pytest.raises(inputs.InputError) as err:
+        inputs.current({"SUSPENSION_ZETA": sixty + "y"})
+    assert str(err.value) == "SUSPENSION_ZETA='" + sixty + "'... (61 characters): not a number"
+
+
 # (machine, rider, share, unsprung, shocks) and the sprung mass per shock they leave
 LIGHTEST = {"MACHINE_MASS": "20", "RIDER_MASS": "0", "REAR_SHARE": "0.1", "UNSPRUNG_MASS": "1", "REAR_SHOCKS": "1"}
 HEAVIEST = {"MACHINE_MASS": "1000", "RIDER_MASS": "100", "REAR_SHARE": "1", "UNSPRUNG_MASS": "100", "REAR_SHOCKS": "1"}

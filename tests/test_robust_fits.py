@@ -377,3 +377,23 @@ def test_a_damping_coefficient_beyond_the_limits_is_a_data_error_naming_the_stro
 def test_a_damping_coefficient_within_the_limits_is_fitted(tmp_path, c):
     fits = fit.damping_coefficients(load_damper_test(_scaled_damper(tmp_path, c)))
     assert [fits[stroke].slope for stroke in ("rebound", "compression")] == pytest.approx([c, c], rel=1e-2)
+
+
+@pytest.mark.parametrize("k", [1.0, 1e9])
+def test_a_spring_rate_exactly_at_a_limit_is_fitted(tmp_path, k):
+    """The limits are 'both ends included': F = k x at deflections of whole eighths of a metre (binary fractions, so
+    every force and the least-squares slope are exact) gives k to the last bit, which is fitted, not refused. Fails
+    if an end is excluded (< for <= in fit._within)."""
+    x = [0.0, 0.125, 0.25, 0.375, 0.5]
+    path = _write(tmp_path, "force_N,displacement_m\n" + "".join(f"{k * d!r},{d!r}\n" for d in x))
+    assert fit.spring_rate(load_spring_test(path)).slope == k
+
+
+@pytest.mark.parametrize("c", [0.01, 1e8])
+def test_a_damping_coefficient_exactly_at_a_limit_is_fitted_on_either_stroke(tmp_path, c):
+    """F = c v on both strokes at 0.25 to 1 m/s in quarters: the slope is c to the last bit (checked), and fitted."""
+    v = [0.25, 0.5, 0.75, 1.0]
+    rows = [f"rebound,{s!r},{c * s!r}" for s in v] + [f"compression,{-s!r},{-c * s!r}" for s in v]
+    path = _write(tmp_path, "stroke,velocity_m_per_s,force_N\n" + "\n".join(rows) + "\n")
+    fits = fit.damping_coefficients(load_damper_test(path))
+    assert [fits[stroke].slope for stroke in ("rebound", "compression")] == [c, c]

@@ -473,3 +473,52 @@ def test_the_committed_spans_bound_nothing():
     assert r.response_span == 9.0 and len(r.t) == 9 * chapter.RATE + 1
     for key in KEYS:
         assert r.reversals_span_linear[key] < chapter.MOST_HALF_CYCLES
+
+
+def _zeta_for_half_cycles(n):
+    """The damping ratio whose swing decays to 1e-15 of its start in ``n`` half cycles: each half cycle multiplies it
+    by exp(-pi zeta / sqrt(1 - zeta^2)) (the logarithmic decrement), so ln(1e15) sqrt(1 - zeta^2) / (pi zeta) = n."""
+    return math.log(1e15) / math.hypot(math.pi * n, math.log(1e15))
+
+
+@pytest.mark.parametrize(("n", "bound"), [(499.5, False), (500.5, True)])
+def test_a_mass_bounds_the_span_only_if_it_swings_past_500_half_cycles(n, bound):
+    """A 10 kg mass damped to decay to rounding (1e-15) in 499.5 or 500.5 half cycles, beside a 1000 kg one (ten times
+    its half period, and swinging some 5000 half cycles: it always bounds the span). At 500.5 the 10 kg mass bounds the
+    span to 500 of its own half periods; at 499.5 it does not, and the 1000 kg mass's 500 half periods are the span.
+    Fails if every underdamped mass bounds the span (zeta == 0 or ...: == for !=), or the count moves."""
+    k, light, heavy = 3065.0, 10.0, 1000.0
+    zeta = _zeta_for_half_cycles(n)
+    c = 2 * zeta * math.sqrt(light * k)
+    binding = light if bound else heavy
+    zeta_binding = c / (2 * math.sqrt(binding * k))
+    expected = 500 * math.pi / (math.sqrt(k / binding) * math.sqrt(1 - zeta_binding**2))
+    assert chapter._span([light, heavy], c, k) == pytest.approx(expected, rel=1e-12)
+
+
+def test_the_lighter_stroke_s_coefficient_decides_which_mass_swings_on():
+    """Rebound 100 N s/m, compression 1 N s/m on 3065 N/m: on the rebound coefficient alone neither 1 kg (zeta 0.9) nor
+    1000 kg (0.029, some 380 half cycles to rounding) swings past 500 half cycles, and the span would be the 1000 kg
+    mass's decay to 2 %, 98 s; on the compression stroke's 1 N s/m the 1 kg mass (zeta 0.009) swings some 1200, and
+    bounds the span to 500 of its half periods, 28 s. Fails if _span ignores c_lighter."""
+    k, c_rebound, c_compression = 3065.0, 100.0, 1.0
+    assert chapter._span([1.0, 1000.0], c_rebound, k) == math.ceil(1.25 * math.log(50) / (c_rebound / (2 * 1000.0)))
+    zeta = c_compression / (2 * math.sqrt(1.0 * k))
+    expected = 500 * math.pi / (math.sqrt(k / 1.0) * math.sqrt(1 - zeta**2))
+    assert chapter._span([1.0, 1000.0], c_rebound, k, c_compression) == pytest.approx(expected, rel=1e-12)
+
+
+def test_an_undamped_stroke_bounds_the_span_to_500_half_periods():
+    """c_lighter = 0: the swing never decays, and the 1 kg mass's 500 undamped half periods, 500 pi sqrt(m / k) = 28 s,
+    bound the span (the 1000 kg mass's decay on 100 N s/m, 98 s); a ratio of 0 is not divided by."""
+    k = 3065.0
+    assert chapter._span([1.0, 1000.0], 100.0, k, 0.0) == pytest.approx(500 * math.pi * math.sqrt(1.0 / k), rel=1e-12)
+
+
+def test_an_overdamped_mass_does_not_swing_and_its_span_is_its_creep_s():
+    """30 kg on 3065 N/m and 700 N s/m (zeta 1.15, the paper's lightest mass on the committed rebound): no half cycle to
+    count; the span is its slow root's decay to 2 % with the margin, ceil(1.25 ln 50 / (sigma - sqrt(sigma^2 - k/m)))."""
+    m, c, k = 30.0, 700.0, 3065.0
+    sigma = c / (2 * m)
+    assert c / (2 * math.sqrt(m * k)) > 1
+    assert chapter._span([m], c, k) == math.ceil(1.25 * math.log(50) / (sigma - math.sqrt(sigma**2 - k / m)))

@@ -516,8 +516,9 @@ def test_an_undamped_stroke_bounds_the_span_to_500_half_periods():
 
 
 def test_an_overdamped_mass_does_not_swing_and_its_span_is_its_creep_s():
-    """30 kg on 3065 N/m and 700 N s/m (zeta 1.15, the paper's lightest mass on the committed rebound): no half cycle to
-    count; the span is its slow root's decay to 2 % with the margin, ceil(1.25 ln 50 / (sigma - sqrt(sigma^2 - k/m)))."""
+    """30 kg on 3065 N/m and 700 N s/m (zeta 1.15, the paper's lightest mass on the committed rebound): no half cycle
+    to count; the span is its slow root's decay to 2 %, with a margin: ceil(1.25 ln 50 / (sigma - sqrt(sigma^2-k/m))).
+    Fails if the check of a swing takes in overdamped ratios (zeta < 2 for < 1: the square root of a negative)."""
     m, c, k = 30.0, 700.0, 3065.0
     sigma = c / (2 * m)
     assert c / (2 * math.sqrt(m * k)) > 1

@@ -141,6 +141,11 @@ EQUIVALENT = {
     "damper:bilinear_response:0 -> 1 in `state[0]` #4": (
         "records the velocity 0 instead of a position below 1e-15 x scale"
     ),
+    # damper.STIFF_ZETA: which of two integrators, at the same rtol, takes a stroke of zeta in (10, 11]
+    "damper:<module>:10.0 -> 11.0 in `STIFF_ZETA = 10.0`": (
+        "DOP853 instead of Radau at zeta in (10, 11]: the motions agree to 1e-10 x0 (measured at 10, 10.5, 11), "
+        "in under a second each; the tests of the switch read STIFF_ZETA"
+    ),
     # settling_time: brentq's tolerances; the brackets, which only have to hold the one root
     "measures:settling_time.root:1e-14 -> 1.1e-14 in `xtol=1e-14`": (
         "brentq's tolerance 10 % looser at 1e-14: below the double's resolution of t"

@@ -481,12 +481,13 @@ def _zeta_for_half_cycles(n):
     return math.log(1e15) / math.hypot(math.pi * n, math.log(1e15))
 
 
-@pytest.mark.parametrize(("n", "bound"), [(499.5, False), (500.5, True)])
+@pytest.mark.parametrize(("n", "bound"), [(499.9, False), (500.1, True)])
 def test_a_mass_bounds_the_span_only_if_it_swings_past_500_half_cycles(n, bound):
-    """A 10 kg mass damped to decay to rounding (1e-15) in 499.5 or 500.5 half cycles, beside a 1000 kg one (ten times
-    its half period, and swinging some 5000 half cycles: it always bounds the span). At 500.5 the 10 kg mass bounds the
-    span to 500 of its own half periods; at 499.5 it does not, and the 1000 kg mass's 500 half periods are the span.
-    Fails if every underdamped mass bounds the span (zeta == 0 or ...: == for !=), or the count moves."""
+    """A 10 kg mass damped to decay to rounding (1e-15) in 499.9 or 500.1 half cycles, beside a 1000 kg one (ten times
+    its half period, and swinging some 5000 half cycles: it always bounds the span). At 500.1 the 10 kg mass bounds the
+    span to 500 of its own half periods; at 499.9 it does not, and the 1000 kg mass's 500 half periods are the span.
+    Fails if every underdamped mass bounds the span (zeta == 0 or ...: == for !=), or the count moves by 0.05 %
+    (sqrt(1 - zeta^2) divided, not multiplied; 500 or 1e15 changed)."""
     k, light, heavy = 3065.0, 10.0, 1000.0
     zeta = _zeta_for_half_cycles(n)
     c = 2 * zeta * math.sqrt(light * k)

@@ -14,7 +14,8 @@ a device (``/dev/null``) or a socket is refused as "not a regular file" before
 a byte is read (the file is opened without waiting for a FIFO's writer, and
 checked on the descriptor it is read from), and every failure to open or read
 it (``PermissionError``, any ``OSError``) is a :class:`DataError` naming the
-file and the reason.
+file and the reason. A file over :data:`MAX_FILE_BYTES` (1 GiB) is refused, by
+its size on the descriptor, before a byte is read.
 
 Files are comma-separated UTF-8 with a header row and ``.`` as the decimal
 separator. A byte that is not UTF-8 is named by its row and column (with the
@@ -105,6 +106,7 @@ __all__ = [
     "DAMPING_LIMITS",
     "MAX_DEFLECTION",
     "MAX_PISTON_SPEED",
+    "MAX_FILE_BYTES",
     "DataError",
     "load_damper_test",
     "load_spring_test",
@@ -150,6 +152,11 @@ DAMPING_RANGE = (10.0, 1e5)
 SPRING_RATE_LIMITS = (SPRING_RATE_RANGE[0] / 1e3, SPRING_RATE_RANGE[1] * 1e3)
 #: The damping coefficients a fit may give, on either stroke (N s/m).
 DAMPING_LIMITS = (DAMPING_RANGE[0] / 1e3, DAMPING_RANGE[1] * 1e3)
+
+#: The largest bench file the loaders read (bytes), 1 GiB: checked with ``fstat`` before a byte is read, so that a
+#: file of many gigabytes is a DataError, not a MemoryError. The loaders read 10^7 rows (about 0.3 GB) in under
+#: 1 GB of memory (tests/test_large_files.py); a bench test has some hundreds of rows, a logger's some millions.
+MAX_FILE_BYTES = 1 << 30
 
 _NUMBER = re.compile(r"[+-]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][+-]?[0-9]+)?")  # ASCII digits only
 _DECIMAL_COMMA = re.compile(r"[+-]?\d+,\d+")
@@ -310,12 +317,21 @@ def _reason(err):
     return reason[:1].lower() + reason[1:]
 
 
+def _too_large(path, size, at_least=""):
+    """The message of a file over MAX_FILE_BYTES."""
+    return (
+        f"{path}: the file is {at_least}{size} bytes ({size / 2**30:.3g} GiB), over the limit of {MAX_FILE_BYTES} "
+        f"bytes ({MAX_FILE_BYTES / 2**30:g} GiB) that the loaders read; a bench test needs far fewer rows"
+    )
+
+
 def _read_bytes(path):
     """The bytes of the file ``path``, which must be a regular file; any failure is a DataError naming it.
 
     The file is opened without blocking (``O_NONBLOCK``: opening a FIFO does not wait for a writer) and checked
     with ``fstat`` on the open descriptor, before a byte is read: a FIFO, a device (``/dev/null``), a socket or
-    a directory is refused as "not a regular file", and the file checked is the file read.
+    a directory is refused as "not a regular file", and the file checked is the file read. A file over
+    :data:`MAX_FILE_BYTES` is refused before it is read.
     """
     flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0) | getattr(os, "O_BINARY", 0)
     try:
@@ -333,11 +349,16 @@ def _read_bytes(path):
     except ValueError as err:  # a NUL character in the name
         raise DataError(f"{path!r}: not a file name: {err}") from None
     try:
-        mode = os.fstat(fd).st_mode
-        if not stat.S_ISREG(mode):
-            raise DataError(f"{path}: not a regular file ({_kind(mode)}), not a CSV file")
+        status = os.fstat(fd)
+        if not stat.S_ISREG(status.st_mode):
+            raise DataError(f"{path}: not a regular file ({_kind(status.st_mode)}), not a CSV file")
+        if status.st_size > MAX_FILE_BYTES:
+            raise DataError(_too_large(path, status.st_size))
         with open(fd, "rb", closefd=False) as file:
-            return file.read()
+            raw = file.read(MAX_FILE_BYTES + 1)  # a file that grew since fstat is not read past the limit
+        if len(raw) > MAX_FILE_BYTES:
+            raise DataError(_too_large(path, len(raw), "at least "))
+        return raw
     except OSError as err:
         raise DataError(f"{path}: cannot be read: {_reason(err)}") from None
     finally:

@@ -337,3 +337,52 @@ def test_describing_a_bench_file_that_cannot_be_read_is_a_data_error_that_names_
         path = tmp_path / "no such.csv"
     with pytest.raises(DataError, match=re.escape(str(path.resolve()))):
         inputs.describe(path)
+
+
+# --- a file too large to read (a MemoryError, not a message, before the limit) ---------------------
+
+
+@pytest.mark.parametrize("loader", LOADERS)
+def test_a_file_over_the_size_limit_is_refused_before_it_is_read(tmp_path, monkeypatch, loader):
+    """A sparse file of 6 GiB (no disk written): refused from its size, naming the file, its size and the limit.
+    Fails if the loader reads the file (the read is made to fail loudly) or checks no size."""
+    path = _write(tmp_path, OK[loader])
+    os.truncate(path, 6 << 30)
+
+    def no_open(*args, **kwargs):
+        raise AssertionError("the file was opened for reading")
+
+    monkeypatch.setattr(data, "open", no_open, raising=False)  # the loader's open(fd, "rb"): found before builtins
+    with pytest.raises(DataError) as err:
+        loader(path)
+    assert str(err.value) == (
+        f"{path}: the file is {6 << 30} bytes (6 GiB), over the limit of 1073741824 bytes (1 GiB) that the loaders "
+        "read; a bench test needs far fewer rows"
+    )
+
+
+def test_the_size_limit_is_1_gib_and_a_file_at_it_is_read(tmp_path, monkeypatch):
+    """The limit itself: a file one byte over is refused, a file at it read (the limit lowered, to write little)."""
+    assert data.MAX_FILE_BYTES == 1 << 30
+    path = _write(tmp_path, SPRING_OK)
+    size = path.stat().st_size
+    monkeypatch.setattr(data, "MAX_FILE_BYTES", size)
+    assert len(load_spring_test(path)) > 0
+    monkeypatch.setattr(data, "MAX_FILE_BYTES", size - 1)
+    with pytest.raises(DataError, match=rf"the file is {size} bytes .* over the limit of {size - 1} bytes"):
+        load_spring_test(path)
+
+
+def test_a_file_that_grows_past_the_limit_after_its_size_was_checked_is_not_read_past_it(tmp_path, monkeypatch):
+    """fstat saw a small file; the read finds more: at most the limit and one byte are read, then refused."""
+    path = _write(tmp_path, SPRING_OK)
+    monkeypatch.setattr(data, "MAX_FILE_BYTES", 20)
+    real_fstat = os.fstat
+
+    def small(fd):
+        status = real_fstat(fd)
+        return os.stat_result((status.st_mode, *status[1:6], 10, *status[7:]))
+
+    monkeypatch.setattr(os, "fstat", small)
+    with pytest.raises(DataError, match=r"the file is at least 21 bytes .* over the limit of 20 bytes"):
+        load_spring_test(path)

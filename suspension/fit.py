@@ -312,15 +312,39 @@ def _determined(line, frame, what, unit, x_name):
         )
 
 
+#: The rounding allowed a fitted rate at a limit, in units in the last place: the fit of data exactly at a limit (forces
+#: of 0.001 to 0.005 N at 0.1 to 0.5 m/s, c = 0.01 N s/m) gives the limit to a few ulps (0.009999999999999998).
+_LIMIT_ULPS = 4
+
+
+def _outside(value, low, high):
+    """True if ``value`` lies outside [low, high] by more than _LIMIT_ULPS units in the last place of the limit."""
+    return value < low - _LIMIT_ULPS * math.ulp(low) or value > high + _LIMIT_ULPS * math.ulp(high)
+
+
+def _shown_beside(value, limit):
+    """``value`` to 3 significant digits, or to as many more as tell it from ``limit`` (0.0099999, not 0.01)."""
+    for digits in range(3, 18):
+        text = f"{value:.{digits}g}"
+        if text != f"{limit:.{digits}g}":
+            return text
+    return repr(value)
+
+
 def _within(line, frame, what, unit, limits, plausible, columns):
-    """Raise if the slope lies outside ``limits``: ``what`` is no rate of a vehicle's spring or damper (see data)."""
+    """Raise if the slope lies outside ``limits``: ``what`` is no rate of a vehicle's spring or damper (see data).
+
+    A slope within _LIMIT_ULPS of a limit is the limit, rounded (see _LIMIT_ULPS); a slope refused is shown
+    with the digits that tell it from the limit, so that no message calls the limit itself outside the range.
+    """
     low, high = limits
-    if not low <= line.slope <= high:
+    if _outside(line.slope, low, high):
         where = frame.attrs.get("path", "the data") if hasattr(frame, "attrs") else "the data"
         conversions = frame.attrs.get("conversions", ()) if hasattr(frame, "attrs") else ()
         named = [next((o for o, si, _ in conversions if si == column), column) for column in columns]
+        shown = _shown_beside(line.slope, low if line.slope < low else high)
         raise DataError(
-            f"{where}: {what} is {line.slope:.3g} {unit}, outside the range allowed, {low:g} to {high:g} {unit}: "
+            f"{where}: {what} is {shown} {unit}, outside the range allowed, {low:g} to {high:g} {unit}: "
             f"1000 times beyond any vehicle's ({plausible[0]:g} to {plausible[1]:g} {unit}); check the units of "
             f"{named[0]!r} and {named[1]!r}"
         )

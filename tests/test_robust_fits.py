@@ -9,6 +9,7 @@ coefficient out of range is warned about as the rebound one is.
 import math
 
 import numpy as np
+import pandas as pd
 import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
@@ -397,3 +398,39 @@ def test_a_damping_coefficient_exactly_at_a_limit_is_fitted_on_either_stroke(tmp
     path = _write(tmp_path, "stroke,velocity_m_per_s,force_N\n" + "\n".join(rows) + "\n")
     fits = fit.damping_coefficients(load_damper_test(path))
     assert [fits[stroke].slope for stroke in ("rebound", "compression")] == [c, c]
+
+
+# --- a rate at a limit is accepted, and no refused value prints as the limit ----------------------
+
+
+def test_a_damping_coefficient_at_the_limit_to_rounding_is_accepted(tmp_path):
+    """The reviewer's file: c exactly 0.01 N s/m, fitted to 0.009999999999999998, was refused as 'c is 0.01 N s/m,
+    outside the range allowed, 0.01 to ...'. Fails if the limits are compared without a tolerance."""
+    rows = "".join(f"rebound,{v / 10!r},{v / 1000!r}\n" for v in range(1, 6))
+    damper = load_damper_test(_write(tmp_path, "stroke,velocity_m_per_s,force_N\n" + rows))
+    line = fit.damping_coefficients(damper)["rebound"]
+    assert line.slope != 0.01 and line.slope == pytest.approx(0.01, rel=1e-15)  # the case: the limit, rounded
+
+
+def test_a_spring_rate_at_each_limit_to_rounding_is_accepted(monkeypatch):
+    """k 4 ulps beside 1 and 1e9 N/m is accepted; 5 ulps beyond is refused, shown with the digits that tell it from
+    the limit (not '1' or '1e+09'). The fitted slope is set (a fit gives the limit to some ulps, not chosen ones).
+    Fails if the tolerance is dropped or widened, or the message rounds to 3 digits."""
+    import dataclasses
+
+    x = np.array([0.0, 0.001, 0.002, 0.003])
+    spring = pd.DataFrame({"force_N": 500.0 * x, "displacement_m": x})
+    spring.attrs["path"] = "k.csv"
+    real = fit.line_fit(spring["displacement_m"], spring["force_N"])
+    for limit, sign in ((1.0, -1), (1e9, 1)):
+        for steps, accepted in ((4, True), (5, False)):
+            k = limit + sign * steps * math.ulp(limit)
+            line = dataclasses.replace(real, slope=k, slope_ci=(0.5 * k, 2 * k))
+            monkeypatch.setattr(fit, "line_fit", lambda *args, line=line: line)
+            if accepted:
+                assert fit.spring_rate(spring).slope == k
+                continue
+            with pytest.raises(DataError) as err:
+                fit.spring_rate(spring)
+            shown = str(err.value).removeprefix("k.csv: the spring rate k is ").partition(" N/m")[0]
+            assert float(shown) != limit and float(shown) == pytest.approx(k, rel=1e-15)

@@ -26,7 +26,11 @@ the loaders of :mod:`suspension.data`), the parameter otherwise:
   allowed for;
 * a result beyond the range of a double (an infinite slope, standard error or
   quadratic coefficient);
-* in :func:`spring_rate` and :func:`damping_coefficients`, an R^2 near 0: a
+* in :func:`spring_rate` and :func:`damping_coefficients`, forces (or
+  displacements, or a stroke's velocities) that are all one value: checked
+  before the fit, whose flat line would fit constant forces exactly (R^2 = 1)
+  and determine nothing;
+* in the same two, an R^2 near 0: a
   slope that its own confidence interval does not tell from 0 (R^2 at most
   t^2 / (t^2 + n - 2), t the interval's Student quantile), so that the data do
   not determine the spring rate or damping coefficient whose interval the book
@@ -350,6 +354,24 @@ def _within(line, frame, what, unit, limits, plausible, columns):
         )
 
 
+def _not_constant(frame, rows, column, what, on=""):
+    """Raise, before a fit, if the column ``column`` of ``rows`` holds one value: ``what`` (the forces) are all it.
+
+    Constant forces fit the flat line exactly (R^2 = 1, slope 0 with no error), which determines no rate; constant
+    x leave the slope undetermined. The message names the file, the column as the file writes it, and the value.
+    """
+    values = rows[column].to_numpy(dtype=float)
+    if len(values) and np.all(values == values[0]):
+        attrs = getattr(frame, "attrs", None) or {}
+        where = attrs.get("path", "the data")
+        named = next((o for o, si, _ in attrs.get("conversions", ()) if si == column), column)
+        unit = column.partition("_")[2].replace("_per_", "/")
+        raise DataError(
+            f"{where}, column {named}{on}: the {what} are all the same value, {float(values[0])!r} {unit} in each of "
+            f"the {len(values)} rows: a line through them determines no slope; check the file's columns"
+        )
+
+
 def spring_rate(spring_test, level=0.95):
     """The spring rate k: slope of force against displacement (paper, Figure 2).
 
@@ -368,7 +390,8 @@ def spring_rate(spring_test, level=0.95):
     Raises
     ------
     suspension.data.DataError
-        If the fit is near-singular or overflows (see :func:`line_fit`), the
+        If the forces or the displacements are all one value, the fit is
+        near-singular or overflows (see :func:`line_fit`), the
         slope's confidence interval holds 0 (an R^2 near 0: the forces do not
         determine a spring rate), or the rate is outside
         :data:`suspension.data.SPRING_RATE_LIMITS`; the message names the file.
@@ -381,6 +404,8 @@ def spring_rate(spring_test, level=0.95):
     >>> fit.n, bool(fit.slope_ci[0] < fit.slope < fit.slope_ci[1])
     (13, True)
     """
+    _not_constant(spring_test, spring_test, "displacement_m", "displacements")
+    _not_constant(spring_test, spring_test, "force_N", "forces")
     line = line_fit(spring_test["displacement_m"], spring_test["force_N"], level)
     _determined(line, spring_test, "the spring rate k", "N/m", "displacements")
     columns = ("force_N", "displacement_m")
@@ -409,7 +434,8 @@ def damping_coefficients(damper_test, level=0.95):
     Raises
     ------
     suspension.data.DataError
-        If a stroke's fit is near-singular or overflows (see :func:`line_fit`),
+        If a stroke's forces or velocities are all one value, its fit is
+        near-singular or overflows (see :func:`line_fit`),
         its slope's confidence interval holds 0 (an R^2 near 0), or its
         coefficient is outside :data:`suspension.data.DAMPING_LIMITS`; the
         message names the file and the stroke.
@@ -427,6 +453,8 @@ def damping_coefficients(damper_test, level=0.95):
         rows = damper_test[damper_test["stroke"] == stroke]
         if len(rows):
             on = f" on the {stroke} stroke"
+            _not_constant(damper_test, rows, "velocity_m_per_s", "velocities", on)
+            _not_constant(damper_test, rows, "force_N", "forces", on)
             v, f = rows["velocity_m_per_s"], rows["force_N"]
             line = _line_fit(v, f, level, _Source.of(v, f, on))
             what = f"the {stroke} damping coefficient"

@@ -49,7 +49,10 @@ def test_the_committed_inputs_pass():
         ({"SUSPENSION_SPRING_CSV": "{mm}\n"}, "spring_mm.csv\\n' ("),
         ({"SUSPENSION_SPRING_CSV": "{mm}\n"}, " characters): no such file (a relative path is taken from"),
         ({"SUSPENSION_SPRING_CSV": "{bad}"}, "row 3, column displacement_m: 'nan' is not a finite number"),
-        ({"SUSPENSION_DAMPER_CSV": "{flat}"}, "the compression damping coefficient is undetermined"),
+        (
+            {"SUSPENSION_DAMPER_CSV": "{flat}"},
+            "column force_N on the compression stroke: the forces are all the same value, 0.0 N",
+        ),
         ({"SUSPENSION_SPRING_CSV": "{mm}"}, "the spring test deflects 97.97 mm, more than the shock's length, 50 mm"),
     ],
 )

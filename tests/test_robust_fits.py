@@ -253,7 +253,10 @@ def test_a_compression_stroke_of_zero_forces_is_an_error_that_names_the_file(tmp
     damper = load_damper_test(path)
     with pytest.raises(DataError, match="compression") as raised:
         fit.damping_coefficients(damper)
-    assert str(raised.value).startswith(f"{path}: ") and "undetermined" in str(raised.value)
+    assert str(raised.value).startswith(
+        f"{path}, column force_N on the compression stroke: the forces are all the same value, 0.0 N in each of the 4 "
+        "rows"
+    )
     (warning,) = plausibility(damper=damper, c=700.0)
     assert warning == (
         f"{path}: the compression coefficient c = 0 N s/m is below 10 N s/m, softer than any vehicle damper: "
@@ -270,7 +273,7 @@ def test_a_spring_whose_force_falls_or_stays_flat_is_an_error_that_names_the_fil
         fit.spring_rate(load_spring_test(falling))
     flat = tmp_path / "flat.csv"
     flat.write_text("force_N,displacement_m\n" + "".join(f"100,{0.01 * i}\n" for i in range(6)))
-    with pytest.raises(DataError, match=r"flat\.csv: the spring rate k is undetermined"):
+    with pytest.raises(DataError, match=r"flat\.csv, column force_N: the forces are all the same value, 100\.0 N"):
         fit.spring_rate(load_spring_test(flat))
 
 
@@ -434,3 +437,47 @@ def test_a_spring_rate_at_each_limit_to_rounding_is_accepted(monkeypatch):
                 fit.spring_rate(spring)
             shown = str(err.value).removeprefix("k.csv: the spring rate k is ").partition(" N/m")[0]
             assert float(shown) != limit and float(shown) == pytest.approx(k, rel=1e-15)
+
+
+# --- constant forces: refused before the fit, whose flat line would report R² = 1 ------------------
+
+
+@pytest.mark.parametrize("force", [100.0, 0.0, 2.5e-3])
+def test_constant_spring_forces_are_refused_naming_the_file_and_the_value(tmp_path, force):
+    """The reviewer's 'undetermined: R² = 1 from 5 rows ... holds 0'. Fails if the check is dropped (the fit's own
+    message, which calls a perfect fit undetermined) or names no value."""
+    path = _spring(tmp_path, [0.0, 0.01, 0.02, 0.03, 0.04], [force] * 5)
+    with pytest.raises(DataError) as err:
+        fit.spring_rate(load_spring_test(path))
+    assert str(err.value) == (
+        f"{path}, column force_N: the forces are all the same value, {force!r} N in each of the 5 rows: a line "
+        "through them determines no slope; check the file's columns"
+    )
+
+
+def test_constant_forces_are_named_under_the_files_header():
+    """A frame in kN (converted): the column as the file writes it, and the value in SI."""
+    spring = pd.DataFrame({"force_N": [500.0] * 4, "displacement_m": [0.0, 0.01, 0.02, 0.03]})
+    spring.attrs.update(path="k.csv", conversions=[("force_kN", "force_N", 1e3)])
+    with pytest.raises(DataError, match=r"^k\.csv, column force_kN: the forces are all the same value, 500\.0 N"):
+        fit.spring_rate(spring)
+
+
+def test_constant_displacements_of_a_frame_are_refused_naming_it():
+    """The loader refuses constant x; a frame made otherwise gets the same check before the fit (not the plain
+    ValueError of line_fit, which names no file)."""
+    spring = pd.DataFrame({"force_N": [0.0, 10.0, 20.0, 30.0], "displacement_m": [0.02] * 4})
+    spring.attrs["path"] = "x.csv"
+    with pytest.raises(DataError, match=r"^x\.csv, column displacement_m: the displacements are all the same value, "):
+        fit.spring_rate(spring)
+
+
+def test_constant_rebound_forces_name_the_stroke(tmp_path):
+    rows = "".join(f"rebound,{0.1 * i!r},150\n" for i in range(1, 6))
+    path = _write(tmp_path, "stroke,velocity_m_per_s,force_N\n" + rows)
+    with pytest.raises(DataError) as err:
+        fit.damping_coefficients(load_damper_test(path))
+    assert str(err.value).startswith(
+        f"{path}, column force_N on the rebound stroke: the forces are all the same value, 150.0 N in each of the 5 "
+        "rows"
+    )

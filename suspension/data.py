@@ -39,7 +39,9 @@ a thousands separator: the message then names both readings (``1.000`` or
 by tabs is named as such. Too few rows for the book's fits (see
 :data:`MIN_ROWS`), or an x column (``displacement_m``; ``velocity_m_per_s`` on a
 stroke) with fewer than 3 distinct values, is rejected too. Rows are counted as
-a spreadsheet does: the header is row 1, the first data row is row 2. Of several bad cells, the first (in the
+a spreadsheet does: the header is row 1, the first data row is row 2. A cell
+(or a header) that a message quotes is cut to its first :data:`SHOWN` (60)
+characters, with its length. Of several bad cells, the first (in the
 order of the columns, then of the rows) is named.
 
 Large files. A plain file (no NUL or ASCII blank, LF or CRLF line ends, every
@@ -107,6 +109,7 @@ __all__ = [
     "MAX_DEFLECTION",
     "MAX_PISTON_SPEED",
     "MAX_FILE_BYTES",
+    "SHOWN",
     "DataError",
     "load_damper_test",
     "load_spring_test",
@@ -169,6 +172,25 @@ _NOT_FINITE = re.compile(r"[+-]?(nan|inf|infinity)", re.IGNORECASE)
 # A character that no number of _NUMBER has. A cell free of them that float() parses matches _NUMBER: float()
 # accepts more (blanks, '_' between digits, 'inf', 'nan', non-ASCII digits), but only with other characters.
 _NOT_A_NUMBER_CHAR = re.compile(r"[^0-9eE.+-]")
+
+#: The most characters of a cell (or a header) that a message quotes, as :mod:`suspension.inputs` cuts a setting: a
+#: cell may be megabytes long, and the message is read on one line of a build log.
+SHOWN = 60
+
+
+def _shown(text):
+    """``text`` quoted for a message, cut to :data:`SHOWN` characters, saying how long it was."""
+    text = str(text)
+    if len(text) <= SHOWN:
+        return repr(text)
+    return f"{text[:SHOWN]!r}... ({len(text)} characters)"
+
+
+def _bare(text):
+    """``text`` for a message, unquoted, cut as :func:`_shown` cuts it."""
+    text = str(text)
+    return text if len(text) <= SHOWN else f"{text[:SHOWN]}... ({len(text)} characters)"
+
 
 # Bytes that a blank row may start with: ASCII blanks and the separator (a row of blanks and commas is blank);
 # a row may also start with a non-ASCII blank, whose first byte is 0x80 or above.
@@ -437,7 +459,7 @@ def _drop_unnamed_columns(path, header, cells):
         i = int(filled[0])
         j = int(np.argmax((extra.iloc[i] != "").to_numpy()))
         raise DataError(
-            f"{path}, row {i + 2}, column {named + j + 1}: {extra.iat[i, j]!r} lies in a column without a name "
+            f"{path}, row {i + 2}, column {named + j + 1}: {_shown(extra.iat[i, j])} lies in a column without a name "
             f"(the header names {named} columns, then {len(header) - named} empty ones); name the column in row 1 "
             "or delete the cell"
         )
@@ -459,17 +481,17 @@ def _read_cells(path, raw):
     first, _, body = text.partition("\n")
     if ";" in first and "," not in first:
         raise DataError(
-            f"{path}, row 1: the header {first!r} is separated by ';'; the files are comma-separated, "
+            f"{path}, row 1: the header {_shown(first)} is separated by ';'; the files are comma-separated, "
             "with '.' as the decimal separator"
         )
     if "\t" in first and "," not in first:
         raise DataError(
-            f"{path}, row 1: the header {first!r} is separated by tabs; the files are comma-separated, "
+            f"{path}, row 1: the header {_shown(first)} is separated by tabs; the files are comma-separated, "
             "with '.' as the decimal separator"
         )
     parsed = list(csv.reader([first, ""]))  # a quote left open in the header swallows the next line
     if len(parsed) == 1:
-        raise DataError(f"{path}, row 1: the header {first!r} opens a '\"' that it does not close")
+        raise DataError(f"{path}, row 1: the header {_shown(first)} opens a '\"' that it does not close")
     header = [name.strip() for name in parsed[0]]
     if not body:
         raise DataError(f"{path}: has a header but no data rows")
@@ -744,7 +766,7 @@ def _find_columns(path, header, quantities, text=()):
     """
     duplicated = sorted({name for name in header if header.count(name) > 1})
     if duplicated:
-        raise DataError(f"{path}, row 1: column {duplicated[0]!r} appears more than once")
+        raise DataError(f"{path}, row 1: column {_shown(duplicated[0])} appears more than once")
     found = {}
     for position, name in enumerate(header):
         quantity, _, unit = name.partition("_")
@@ -754,22 +776,27 @@ def _find_columns(path, header, quantities, text=()):
         si = f"{quantity}_{next(iter(units))}"
         unit = unit.replace("/", "_per_")
         if unit not in units:
-            what = f"{unit!r} is not a unit of {quantity}" if unit else "no unit"
+            what = f"{_shown(unit)} is not a unit of {quantity}" if unit else "no unit"
             same = [u for u in units if u.lower() == unit.lower()]
             if same:
                 what += f" (units are case-sensitive: {same[0]!r}?)"
             accepted = ", ".join(units) + (" ('/' may be written for '_per_')" if quantity == "velocity" else "")
-            raise DataError(f"{path}, row 1, column {name}: {what}; the accepted units are {accepted}, as in {si!r}")
+            raise DataError(
+                f"{path}, row 1, column {_bare(name)}: {what}; the accepted units are {accepted}, as in {si!r}"
+            )
         if quantity in found:
             raise DataError(
-                f"{path}, row 1: columns {found[quantity].name!r} and {name!r} both hold the {quantity}; keep one"
+                f"{path}, row 1: columns {_shown(found[quantity].name)} and {_shown(name)} both hold the {quantity}; "
+                "keep one"
             )
         found[quantity] = _Column(position, name, unit, units[unit], si)
-    found_names = ", ".join(repr(h) for h in header)
+    found_names = ", ".join(_shown(h) for h in header[:SHOWN])
+    if len(header) > SHOWN:
+        found_names += f", ... ({len(header)} columns)"
     for name in text:
         if name not in header:
             close = difflib.get_close_matches(name, header, n=1, cutoff=0.6)
-            hint = f"; is {close[0]!r} meant to be {name!r}?" if close else ""
+            hint = f"; is {_shown(close[0])} meant to be {name!r}?" if close else ""
             raise DataError(f"{path}, row 1: missing column {name!r} (found {found_names}){hint}")
     for quantity in quantities:
         if quantity not in found:
@@ -781,7 +808,7 @@ def _find_columns(path, header, quantities, text=()):
             others = [name for name in header if name not in text]
             pairs = [(difflib.SequenceMatcher(None, name, a).ratio(), name, a) for name in others for a in accepted]
             ratio, name, meant = max(pairs, default=(0, "", ""))
-            hint = f"; is {name!r} meant to be {meant!r}?" if ratio >= 0.6 else ""
+            hint = f"; is {_shown(name)} meant to be {meant!r}?" if ratio >= 0.6 else ""
             raise DataError(f"{path}, row 1: missing column {si!r} (found {found_names}){hint}")
     return found
 
@@ -795,20 +822,21 @@ def _number(path, row, column, cell):
     if _NUMBER.fullmatch(cell):
         value = float(cell)
         if not np.isfinite(value):
-            raise DataError(f"{where}: {cell!r} overflows: it is beyond the largest number, about 1.8e308")
+            raise DataError(f"{where}: {_shown(cell)} overflows: it is beyond the largest number, about 1.8e308")
         return value
     if cell == "":
         raise DataError(f"{where}: empty cell, a number is required")
     if _THOUSANDS.fullmatch(cell):
         raise DataError(
-            f"{where}: {cell!r} has a comma that is either a decimal comma or a thousands separator; write "
-            f"{cell.replace(',', '.')!r} (if a decimal comma) or {cell.replace(',', '')!r} (if a thousands separator)"
+            f"{where}: {_shown(cell)} has a comma that is either a decimal comma or a thousands separator; write "
+            f"{_shown(cell.replace(',', '.'))} (if a decimal comma) or {_shown(cell.replace(',', ''))} (if a thousands "
+            "separator)"
         )
     if _DECIMAL_COMMA.fullmatch(cell):
-        raise DataError(f"{where}: {cell!r} uses a decimal comma; write {cell.replace(',', '.')!r}")
+        raise DataError(f"{where}: {_shown(cell)} uses a decimal comma; write {_shown(cell.replace(',', '.'))}")
     if _NOT_FINITE.fullmatch(cell):
-        raise DataError(f"{where}: {cell!r} is not a finite number")
-    raise DataError(f"{where}: {cell!r} is not a number")
+        raise DataError(f"{where}: {_shown(cell)} is not a finite number")
+    raise DataError(f"{where}: {_shown(cell)} is not a number")
 
 
 def _numbers(path, column, cells):
@@ -858,16 +886,19 @@ def _check_split_numbers(path, header, cells, columns, checked):
     if found:
         i, column, after = min(found, key=lambda item: (item[0], item[1].position))
         number, decimals = cells.iat[i, column.position], cells.iat[i, column.position + 1]
-        where = f"{path}, row {cells.index[i]}, column {column.name}: {number!r} followed by {decimals!r} in column"
+        where = (
+            f"{path}, row {cells.index[i]}, column {column.name}: {_shown(number)} followed by {_shown(decimals)} in "
+            "column"
+        )
         if _THOUSANDS.fullmatch(f"{number},{decimals}"):
             raise DataError(
-                f"{where} {after} looks like the number {number},{decimals} split by a comma that is either a decimal "
-                f"comma or a thousands separator; write {number}.{decimals} (if a decimal comma) or "
+                f"{where} {_bare(after)} looks like the number {number},{decimals} split by a comma that is either a "
+                f"decimal comma or a thousands separator; write {number}.{decimals} (if a decimal comma) or "
                 f"{number}{decimals} (if a thousands separator)"
             )
         raise DataError(
-            f"{where} {after} looks like the number {number},{decimals} split by a decimal comma; write "
-            f"{number}.{decimals}"
+            f"{where} {_bare(after)} looks like the number {_bare(f'{number},{decimals}')} split by a decimal comma; "
+            f"write {_bare(f'{number}.{decimals}')}"
         )
 
 
@@ -934,7 +965,7 @@ def _checked_columns(path, header, cells, quantities, text):
         if not np.all(np.isfinite(values)):
             i = int(np.argmax(~np.isfinite(values)))
             raise DataError(
-                f"{path}, row {cells.index[i]}, column {column.name}: {cells.iat[i, position]!r} "
+                f"{path}, row {cells.index[i]}, column {column.name}: {_shown(cells.iat[i, position])} "
                 f"{_unit_text(column.unit)} overflows when converted to {_unit_text(column.si.partition('_')[2])}"
             )
     return columns, written, texts
@@ -1084,7 +1115,8 @@ def load_damper_test(path):
             close = difflib.get_close_matches(label.lower(), STROKES, n=1, cutoff=0.5)
             hint = f"; did you mean {close[0]!r}?" if close else ""
             raise DataError(
-                f"{path}, row {row}, column stroke: {label!r} is not a stroke (use 'rebound' or 'compression'){hint}"
+                f"{path}, row {row}, column stroke: {_shown(label)} is not a stroke (use 'rebound' or "
+                f"'compression'){hint}"
             )
         for quantity in ("velocity", "force"):
             column = columns[quantity]

@@ -938,3 +938,50 @@ def test_a_force_of_zero_is_allowed_in_either_stroke(tmp_path, old, new):
     """A force of 0 N (a damper that does not yet resist) has either sign: the rule is f >= 0, f <= 0."""
     damper = load_damper_test(_write(tmp_path, DAMPER_OK.replace(old, new)))
     assert (damper["force_N"] == 0).sum() == 1
+
+
+# --- a long cell is quoted cut, saying how long it was ---------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "what"),
+    [
+        ("force_N,displacement_m\n0,0\n{cell},0.01\n20,0.02\n30,0.03\n", "is not a number"),
+        ('force_N,displacement_m\n0,0\n"{cell}1",0.01\n20,0.02\n30,0.03\n', "uses a decimal comma"),
+        ("stroke,velocity_m_per_s,force_N\n{cell},0.1,10\n", "is not a stroke"),
+        ("force_N,displacement_m,,\n0,0,,{cell}\n", "lies in a column without a name"),
+    ],
+)
+def test_a_cell_of_100000_characters_is_quoted_cut_to_60(tmp_path, text, what):
+    """The reviewer's 100,000-character cell, quoted in full. Fails if a message quotes a cell uncut."""
+    from suspension import data
+
+    cell = "x" * 100_000 if "decimal" not in what else "1" * 99_998 + ","
+    path = tmp_path / "long.csv"
+    path.write_text(text.format(cell=cell))
+    loader = load_damper_test if text.startswith("stroke") else load_spring_test
+    with pytest.raises(DataError) as err:
+        loader(path)
+    message = str(err.value)
+    assert what in message and len(message) < 400
+    assert f"{cell[: data.SHOWN]!r}... ({len(cell) + (what == 'uses a decimal comma')} characters)" in message
+
+
+def test_a_cell_of_60_characters_is_quoted_whole(tmp_path):
+    """At the limit the cell is quoted as it is: fails if the cut comes a character early."""
+    from suspension import data
+
+    cell = "y" * data.SHOWN
+    path = tmp_path / "sixty.csv"
+    path.write_text(f"force_N,displacement_m\n0,0\n{cell},0.01\n20,0.02\n30,0.03\n")
+    with pytest.raises(DataError) as err:
+        load_spring_test(path)
+    assert str(err.value) == f"{path}, row 3, column force_N: {cell!r} is not a number"
+
+
+def test_a_long_header_is_quoted_cut(tmp_path):
+    path = tmp_path / "header.csv"
+    path.write_text("force_N;" + "z" * 5000 + "\n0;0\n")
+    with pytest.raises(DataError) as err:
+        load_spring_test(path)
+    assert "... (5008 characters) is separated by ';'" in str(err.value) and len(str(err.value)) < 300

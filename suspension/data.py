@@ -74,6 +74,14 @@ and renamed to the SI name, so the loaders always return ``force_N`` and
 * ``"conversions"``: one ``(original column, SI column, factor)`` tuple per
   column not already named in SI, in the order of the file (empty if none).
 
+Magnitudes. A number that no bench test of a vehicle's spring or damper gives is
+refused, naming the file, row, column and value (in the file's unit, and in SI):
+a spring test whose largest deflection lies outside :data:`DEFLECTION_LIMITS`
+(1 mm to 1 m) or any deflection over 1 m; a stroke whose fastest piston speed
+is under 1 mm/s or any speed over 20 m/s (:data:`SPEED_LIMITS`); a force over
+:data:`MAX_FORCE` (1 MN) in size. Where a unit slip is the likely cause
+(millimetres under a metre header), the message names it.
+
 After a successful load the file and its SHA-256 are passed to
 :func:`suspension.inputs.record_file`. :func:`plausibility` flags numbers that
 look like a unit mistake (millimetres under a metre header, for instance) and a
@@ -109,6 +117,9 @@ __all__ = [
     "MAX_DEFLECTION",
     "MAX_PISTON_SPEED",
     "MAX_FILE_BYTES",
+    "DEFLECTION_LIMITS",
+    "MAX_FORCE",
+    "SPEED_LIMITS",
     "SHOWN",
     "DataError",
     "load_damper_test",
@@ -155,6 +166,25 @@ DAMPING_RANGE = (10.0, 1e5)
 SPRING_RATE_LIMITS = (SPRING_RATE_RANGE[0] / 1e3, SPRING_RATE_RANGE[1] * 1e3)
 #: The damping coefficients a fit may give, on either stroke (N s/m).
 DAMPING_LIMITS = (DAMPING_RANGE[0] / 1e3, DAMPING_RANGE[1] * 1e3)
+
+# Hard limits on the numbers of a bench file, beyond which the loaders refuse it (a DataError naming the file, the
+# column, the row and the value): no bench test of a vehicle's spring or damper measures such numbers, and the fits
+# and the pages would print nonsense (forces of 1e-300 N over deflections of 1e-303 m give k = 1000 N/m, and a table
+# of zeros). Between the plausible bounds above and these limits, plausibility() warns.
+#: The largest deflection of a spring test must lie in this range (m). Below 1 mm the test measured nothing of a
+#: suspension spring, which travels tens of millimetres (and a page, which shows millimetres to two decimals, would
+#: say the test reached 0.00 mm); beyond 1 m, twice MAX_DEFLECTION, no bench deflects a vehicle's spring, and the
+#: numbers are most likely millimetres under a metre header. Every deflection must be at most the upper limit.
+DEFLECTION_LIMITS = (1e-3, 1.0)
+#: The largest piston speed of each stroke of a damper test must lie in this range (m/s), and every speed must be at
+#: most the upper limit. Below 1 mm/s a stroke measured no damping (damper dynos test from some 10 mm/s); beyond
+#: 20 m/s, twice MAX_PISTON_SPEED, no damper dyno drives a piston, and the numbers are most likely mm/s under an m/s
+#: header.
+SPEED_LIMITS = (1e-3, 20.0)
+#: The largest force (N, in magnitude) of either test: the stiffest plausible damper (DAMPING_RANGE, 1e5 N s/m) at
+#: the fastest plausible piston speed (MAX_PISTON_SPEED, 10 m/s), twice the stiffest plausible spring
+#: (SPRING_RATE_RANGE, 1e6 N/m) at the longest plausible deflection (MAX_DEFLECTION, 0.5 m): 1 MN, some 100 tonnes.
+MAX_FORCE = DAMPING_RANGE[1] * MAX_PISTON_SPEED
 
 #: The largest bench file the loaders read (bytes), 1 GiB: checked with ``fstat`` before a byte is read, so that a
 #: file of many gigabytes is a DataError, not a MemoryError. The loaders read 10^7 rows (about 0.3 GB) in under
@@ -1000,6 +1030,59 @@ def _too_few_distinct(path, column, written, what=""):
         )
 
 
+def _value_text(column, written, si):
+    """A value as the file writes it, with its unit, and in SI if the column is converted: ``'97.0 m'``."""
+    text = f"{float(written)!r} {_unit_text(column.unit)}"
+    if column.factor != 1:
+        text += f" ({si:.3g} {_unit_text(column.si.partition('_')[2])})"
+    return text
+
+
+def _unit_hint(column, slip, meant, noun):
+    """The likely unit slip of ``column``, if it is written under the header ``slip``; else 'check the unit'."""
+    if column.name == slip:
+        return f"are the {noun} in {_unit_text(meant.partition('_')[2])} under the header {slip!r}? Use {meant!r}"
+    return f"check the unit of {column.name!r}"
+
+
+def _small_hint(column, slips, meant, noun):
+    """The likely unit slip of numbers too small for ``column``: SI numbers under a millimetre (or cm) header."""
+    if column.unit.replace("/", "_per_") in [slip.partition("_")[2] for slip in slips]:
+        return (
+            f"are the {noun} in {_unit_text(meant.partition('_')[2])} under the header {column.name!r}? Use {meant!r}"
+        )
+    return f"check the file's numbers and the unit of {column.name!r}"
+
+
+def _check_magnitudes(path, frame, column, written, limits, beyond, hint, on=None, what=""):
+    """Raise if a value of ``column`` exceeds ``limits[1]`` in magnitude, or (``limits[0]`` not None) if its largest
+    magnitude (of the rows of ``on``, a stroke) is below ``limits[0]``: a DataError naming the row and the value."""
+    low, high = limits
+    magnitude = np.abs(frame[column.si].to_numpy())
+    si_unit = _unit_text(column.si.partition("_")[2])
+    over = magnitude > high
+    if on is not None:
+        over &= on
+    if over.any():
+        i = int(np.argmax(over))
+        value = frame[column.si].iat[i]
+        bound = f"over {high:g} {si_unit}" if value > 0 else f"below {-high:g} {si_unit}"
+        raise DataError(
+            f"{path}, row {frame.index[i]}, column {column.name}: {_value_text(column, written[i], value)} is "
+            f"{bound}, {beyond}: {hint}"
+        )
+    if low is None:
+        return
+    if on is not None:
+        magnitude = np.where(on, magnitude, -1.0)
+    i = int(np.argmax(magnitude))
+    if magnitude[i] < low:
+        raise DataError(
+            f"{path}, row {frame.index[i]}, column {column.name}: the largest {what}, "
+            f"{_value_text(column, written[i], frame[column.si].iat[i])}, is under {low:g} {si_unit}: {hint}"
+        )
+
+
 def load_spring_test(path):
     """Load a spring load test: applied force against the spring's deflection.
 
@@ -1026,9 +1109,10 @@ def load_spring_test(path):
         missing, duplicated or in
         an unknown unit; a cell is not a finite number, overflows, or looks like
         a number split by a decimal comma; a value is negative; there are
-        fewer than :data:`MIN_ROWS` rows; or the displacements have fewer than 3
+        fewer than :data:`MIN_ROWS` rows; the displacements have fewer than 3
         distinct values (the fit and its curvature test need 4 rows at 3
-        distinct x).
+        distinct x); or a number is beyond its limit
+        (:data:`DEFLECTION_LIMITS`, :data:`MAX_FORCE`).
 
     Examples
     --------
@@ -1050,6 +1134,36 @@ def load_spring_test(path):
             )
     _too_few(path, len(frame))
     _too_few_distinct(path, columns["displacement"], written["displacement_m"])
+    displacement, force = columns["displacement"], columns["force"]
+    _check_magnitudes(
+        path,
+        frame,
+        displacement,
+        written["displacement_m"],
+        (None, DEFLECTION_LIMITS[1]),
+        "more than any bench deflects a vehicle's suspension spring",
+        _unit_hint(displacement, "displacement_m", "displacement_mm", "deflections"),
+    )
+    _check_magnitudes(
+        path,
+        frame,
+        displacement,
+        written["displacement_m"],
+        (DEFLECTION_LIMITS[0], np.inf),
+        "",
+        "a spring test deflects a suspension spring by millimetres at least: "
+        + _small_hint(displacement, ("displacement_mm", "displacement_cm"), "displacement_m", "deflections"),
+        what="deflection",
+    )
+    _check_magnitudes(
+        path,
+        frame,
+        force,
+        written["force_N"],
+        (None, MAX_FORCE),
+        "more than any bench loads a vehicle's suspension spring or damper",
+        _unit_hint(force, "force_kN", "force_N", "forces"),
+    )
     inputs.record_file(path, digest)
     return frame
 
@@ -1084,9 +1198,10 @@ def load_damper_test(path):
         a number split by a decimal comma; a stroke label is unknown; the sign
         of a velocity or force contradicts its stroke; the rebound stroke has
         fewer than :data:`MIN_ROWS` rows; the compression stroke has some
-        rows, but fewer than :data:`MIN_ROWS`; or the velocities of a stroke
+        rows, but fewer than :data:`MIN_ROWS`; the velocities of a stroke
         have fewer than 3 distinct values (the fit and its curvature test need
-        4 rows at 3 distinct x).
+        4 rows at 3 distinct x); or a number is beyond its limit
+        (:data:`SPEED_LIMITS`, :data:`MAX_FORCE`).
 
     Examples
     --------
@@ -1139,6 +1254,39 @@ def load_damper_test(path):
     for name, n in (("rebound", n_rebound), ("compression", n_compression)):
         if n:
             _too_few_distinct(path, columns["velocity"], velocity[on[name]], f" on the {name} stroke")
+    speed, force = columns["velocity"], columns["force"]
+    _check_magnitudes(
+        path,
+        frame,
+        speed,
+        velocity,
+        (None, SPEED_LIMITS[1]),
+        "faster than any damper dyno drives a piston",
+        _unit_hint(speed, "velocity_m_per_s", "velocity_mm_per_s", "speeds"),
+    )
+    _check_magnitudes(
+        path,
+        frame,
+        force,
+        written["force_N"],
+        (None, MAX_FORCE),
+        "more than any bench loads a vehicle's suspension spring or damper",
+        _unit_hint(force, "force_kN", "force_N", "forces"),
+    )
+    for name, n in (("rebound", n_rebound), ("compression", n_compression)):
+        if n:
+            _check_magnitudes(
+                path,
+                frame,
+                speed,
+                velocity,
+                (SPEED_LIMITS[0], np.inf),
+                "",
+                "a damper test drives its piston at some 10 mm/s at least: "
+                + _small_hint(speed, ("velocity_mm_per_s", "velocity_cm_per_s"), "velocity_m_per_s", "speeds"),
+                on=on[name],
+                what=f"piston speed on the {name} stroke",
+            )
     inputs.record_file(path, digest)
     return frame
 
@@ -1226,6 +1374,44 @@ def _compression_coefficient(damper):
         return None
 
 
+def _lines(spring, damper):
+    """The least-squares lines of the frames given: ``{"spring": line, "rebound": line, ...}``, without the fits that
+    the book's own calls refuse (too few rows, constant x)."""
+    from .fit import line_fit  # suspension.fit imports this module
+
+    sets = []
+    if spring is not None:
+        sets.append(("spring", spring["displacement_m"], spring["force_N"]))
+    if damper is not None:
+        for stroke in STROKES:
+            rows = damper[damper["stroke"] == stroke]
+            sets.append((stroke, rows["velocity_m_per_s"], rows["force_N"]))
+    lines = {}
+    for name, x, y in sets:
+        if len(x) >= MIN_ROWS:
+            try:
+                lines[name] = line_fit(x, y)
+            except ValueError:  # a fit the book's own call refuses, with its message
+                pass
+    return lines
+
+
+def _intercept_warning(name, intercept, slope, forces, what, at_zero, x_unit, origin, measured="force"):
+    """A warning if the line's force at zero x, ``intercept``, exceeds in size every force measured, else None.
+
+    A spring's line meets 0 N near no deflection, a damper stroke's near no speed: an intercept beyond the largest
+    force means the line meets zero force far from the origin (the x values are counted from elsewhere).
+    """
+    largest = float(np.max(np.abs(forces))) if len(forces) else 0.0
+    if abs(intercept) <= largest:
+        return None
+    crossing = f"; it meets 0 N at {-intercept / slope:.3g} {x_unit}" if slope else ""
+    return (
+        f"{name}: {what} gives {intercept:.3g} N at zero {at_zero}, more in size than the largest {measured} "
+        f"measured, {largest:.3g} N{crossing}: {origin}"
+    )
+
+
 def _damping_warnings(c, stroke, damper, damper_name, velocity, damper_force, too_fast):
     """The warnings about a damping coefficient ``c`` of the ``stroke``, outside DAMPING_RANGE."""
     name = "c" if stroke == "rebound" else "the compression coefficient c"
@@ -1260,7 +1446,51 @@ def _damping_warnings(c, stroke, damper, damper_name, velocity, damper_force, to
     return found
 
 
-def plausibility(spring=None, damper=None, k=None, c=None, c_compression=None):
+def _intercept_warnings(spring, damper, spring_name, damper_name, preload, friction, slopes):
+    """The warnings about a spring's preload or a stroke's friction (the lines' intercepts) beyond every force."""
+    friction = dict(friction or {})
+    lines = {}
+    if (spring is not None and preload is None) or (damper is not None and not friction):
+        lines = _lines(spring if preload is None else None, damper if not friction else None)
+    found = []
+    if spring is not None and (preload is not None or "spring" in lines):
+        b = preload if preload is not None else lines["spring"].intercept
+        slope = lines["spring"].slope if "spring" in lines else slopes.get("spring")
+        found.append(
+            _intercept_warning(
+                spring_name,
+                b,
+                slope,
+                spring["force_N"].to_numpy(),
+                "the line of force against deflection",
+                "deflection (a preload)",
+                "m",
+                "are the deflections counted from the spring's unloaded length, and the loads from 0?",
+            )
+        )
+    for stroke in STROKES if damper is not None else ():
+        if stroke not in friction and stroke not in lines:
+            continue
+        b = friction[stroke] if stroke in friction else lines[stroke].intercept
+        slope = lines[stroke].slope if stroke in lines else slopes.get(stroke)
+        forces = damper.loc[damper["stroke"] == stroke, "force_N"].to_numpy()
+        found.append(
+            _intercept_warning(
+                damper_name,
+                b,
+                slope,
+                forces,
+                f"the {stroke} line",
+                "speed (its friction)",
+                "m/s",
+                "are the velocities counted from rest, and the forces from 0?",
+                f"{stroke} force",
+            )
+        )
+    return [warning for warning in found if warning]
+
+
+def plausibility(spring=None, damper=None, k=None, c=None, c_compression=None, preload=None, friction=None):
     """Warn about bench data whose numbers look like a unit mistake, or a table pasted twice.
 
     Millimetres under a metre header load without error (the numbers are
@@ -1268,8 +1498,11 @@ def plausibility(spring=None, damper=None, k=None, c=None, c_compression=None):
     spring rate outside :data:`SPRING_RATE_RANGE`, a damping coefficient of
     either stroke outside :data:`DAMPING_RANGE` (a compression stroke whose
     forces are all 0 among them), a spring deflection over
-    :data:`MAX_DEFLECTION` and a piston speed over :data:`MAX_PISTON_SPEED`.
-    It also flags a file whose data rows are copies of one block of rows, end
+    :data:`MAX_DEFLECTION` and a piston speed over :data:`MAX_PISTON_SPEED`;
+    a spring line whose force at zero deflection (a preload), or a stroke's
+    line whose force at zero speed (its friction), is larger in size than
+    every force measured: the line meets 0 N far from the origin, as when
+    the deflections are not counted from the unloaded length. It also flags a file whose data rows are copies of one block of rows, end
     to end: the whole table pasted twice (or more), which the fits would take
     for twice as many measurements. Rows that repeat otherwise are
     legitimate and not flagged: some points measured again, or a long log
@@ -1290,6 +1523,12 @@ def plausibility(spring=None, damper=None, k=None, c=None, c_compression=None):
         of the compression rows of ``damper``, if it has at least
         :data:`MIN_ROWS` of them. It is checked against the same
         :data:`DAMPING_RANGE` as ``c``.
+    preload : float, optional
+        The intercept of the spring's line, in N; by default fitted to
+        ``spring``.
+    friction : dict of str to float, optional
+        The intercept of each stroke's line, in N (``{"rebound": ...}``); by
+        default fitted to the rows of each stroke of ``damper``.
 
     Returns
     -------
@@ -1360,6 +1599,8 @@ def plausibility(spring=None, damper=None, k=None, c=None, c_compression=None):
             f"{damper_name}, row {row}, column {velocity}: a piston speed of {value:.3g} m/s is over "
             f"{MAX_PISTON_SPEED:g} m/s, beyond any damper test: {likely}"
         )
+    slopes = {"spring": k, "rebound": c, "compression": c_compression}
+    found.extend(_intercept_warnings(spring, damper, spring_name, damper_name, preload, friction, slopes))
     for frame, name in ((spring, spring_name), (damper, damper_name)):
         repeated = _repeated(frame, name)
         if repeated:

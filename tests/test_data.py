@@ -14,6 +14,7 @@ import pandas as pd
 import pytest
 from frictionless import validate
 
+from suspension import data as suspension_data
 from suspension import inputs
 from suspension.data import UNITS, DataError, load_damper_test, load_spring_test, plausibility
 
@@ -464,7 +465,9 @@ def _factor(header, factor):
 )
 def test_spring_units_convert_to_si(tmp_path, header, written, si, values, factor):
     other = "displacement_m" if si == "force_N" else "force_N"
-    text = f"{header},{other}\n" + "".join(f"{w},{i}\n" for i, w in enumerate(written))
+    text = f"{header},{other}\n" + "".join(
+        f"{w},{i / 100 if other == 'displacement_m' else i}\n" for i, w in enumerate(written)
+    )
     df = load_spring_test(_write(tmp_path, text))
     assert list(df.columns) == [si, other]
     # float(cell) * factor: within three roundings (each under 1.2e-16) of the value written in SI
@@ -547,7 +550,7 @@ def test_a_rebound_only_damper_file_loads(tmp_path):
     ("loader", "text"),
     [
         (load_spring_test, "force_N,displacement_m,run\n0,0,1\n100,0.0327,2\n200,0.0652,3\n300,0.0979,10\n"),
-        (load_spring_test, "force_N,displacement_m,run\n0,0,0\n100,1,1\n200,2,2\n300,3,3\n"),
+        (load_spring_test, "displacement_m,force_N,run\n0,0,0\n0.01,100,1\n0.02,200,2\n0.03,300,3\n"),
         (load_spring_test, "force_N,displacement_m,note\n0,0,start\n100,0.0327,\n200,0.0652,0.03\n300,0.1,x\n"),
         (
             load_damper_test,
@@ -569,36 +572,73 @@ def test_an_integer_extra_column_is_not_a_decimal_comma(tmp_path, loader, text):
 # --- plausibility -------------------------------------------------------------------------------
 
 
-def test_plausibility_flags_millimetres_under_a_metre_header(tmp_path):
+def test_millimetres_under_a_metre_header_are_refused_naming_the_slip(tmp_path):
+    """97.9 'm' is no bench deflection: the loader refuses it, with the likely slip (it was a warning only)."""
     path = _write(tmp_path, "force_N,displacement_m\n0,0\n100,32.7\n200,65.2\n300,97.9\n")
-    spring = load_spring_test(path)
+    with pytest.raises(DataError) as err:
+        load_spring_test(path)
+    assert str(err.value) == (
+        f"{path}, row 3, column displacement_m: 32.7 m is over 1 m, more than any bench deflects a vehicle's "
+        "suspension spring: are the deflections in mm under the header 'displacement_m'? Use 'displacement_mm'"
+    )
+
+
+def test_plausibility_flags_millimetres_under_a_metre_header():
+    """A frame of millimetres under a metre header (the loader refuses such a file; plausibility still reads)."""
+    spring = _spring_frame([0.0, 100.0, 200.0, 300.0], [0.0, 32.7, 65.2, 97.9])
+    spring.attrs["path"] = "mm.csv"
+    spring.index = pd.RangeIndex(2, 6, name="row")
     k = np.polyfit(spring.displacement_m, spring.force_N, 1)[0]
     rate, deflection = plausibility(spring=spring, k=k)
-    assert rate.startswith(f"{path}: k = 3.07 N/m is below 1000 N/m")
+    assert rate.startswith("mm.csv: k = 3.07 N/m is below 1000 N/m")
     # Both readings, deflections in mm first: 97.9 m is no deflection, so the metres are the likely mistake.
     assert rate.endswith(
         ": are the deflections in mm under the header 'displacement_m'? Use 'displacement_mm'; "
         "or are the loads in kN under the header 'force_N'? Use 'force_kN'"
     )
-    assert deflection.startswith(f"{path}, row 5, column displacement_m: a deflection of 97.9 m is over 0.5 m")
+    assert deflection.startswith("mm.csv, row 5, column displacement_m: a deflection of 97.9 m is over 0.5 m")
     assert deflection.endswith("Use 'displacement_mm'")
 
 
-def test_plausibility_flags_metres_under_a_millimetre_header(tmp_path):
+def test_metres_under_a_millimetre_header_are_refused_naming_the_slip(tmp_path):
     path = _write(tmp_path, "force_N,displacement_mm\n0,0\n100,0.0327\n200,0.0652\n300,0.0979\n")
-    spring = load_spring_test(path)
+    with pytest.raises(DataError) as err:
+        load_spring_test(path)
+    assert str(err.value) == (
+        f"{path}, row 5, column displacement_mm: the largest deflection, 0.0979 mm (9.79e-05 m), is under 0.001 m: "
+        "a spring test deflects a suspension spring by millimetres at least: are the deflections in m under the "
+        "header 'displacement_mm'? Use 'displacement_m'"
+    )
+
+
+def test_plausibility_flags_metres_under_a_millimetre_header():
+    spring = _spring_frame([0.0, 100.0, 200.0, 300.0], [0.0, 0.0327e-3, 0.0652e-3, 0.0979e-3])
+    spring.attrs.update(path="m.csv", conversions=[("displacement_mm", "displacement_m", 1e-3)])
     k = np.polyfit(spring.displacement_m, spring.force_N, 1)[0]
     (rate,) = plausibility(spring=spring, k=k)
-    assert rate.startswith(f"{path}: k = 3.07e+06 N/m is above 1e+06 N/m")
+    assert rate.startswith("m.csv: k = 3.07e+06 N/m is above 1e+06 N/m")
     assert rate.endswith("are the deflections in m under the header 'displacement_mm'? Use 'displacement_m'")
 
 
-def test_plausibility_flags_millimetres_per_second_under_a_metre_header(tmp_path):
+def test_millimetres_per_second_under_a_metre_header_are_refused_naming_the_slip(tmp_path):
     text = DAMPER_OK
     for v in ("0.2", "0.4", "0.6", "0.8"):
         text = text.replace(f"{v},", f"{float(v) * 1000:.0f},")
     path = _write(tmp_path, text)
-    compression, speed = plausibility(damper=load_damper_test(path))
+    with pytest.raises(DataError) as err:
+        load_damper_test(path)
+    assert str(err.value) == (
+        f"{path}, row 2, column velocity_m_per_s: -200.0 m/s is below -20 m/s, faster than any damper dyno drives a "
+        f"piston: {IN_MM_PER_S}"
+    )
+
+
+def test_plausibility_flags_millimetres_per_second_under_a_metre_header(tmp_path):
+    """A frame of mm/s under an m/s header (the loader refuses such a file; plausibility still reads)."""
+    damper = load_damper_test(_write(tmp_path, DAMPER_OK))
+    damper["velocity_m_per_s"] *= 1000
+    path = damper.attrs["path"]
+    compression, speed = plausibility(damper=damper)
     assert speed.startswith(f"{path}, row 5, column velocity_m_per_s: a piston speed of 800 m/s is over 10 m/s")
     assert speed.endswith("Use 'velocity_mm_per_s'")
     # the compression coefficient, fitted by plausibility itself, is 1000 times too small as well
@@ -985,3 +1025,197 @@ def test_a_long_header_is_quoted_cut(tmp_path):
     with pytest.raises(DataError) as err:
         load_spring_test(path)
     assert "... (5008 characters) is separated by ';'" in str(err.value) and len(str(err.value)) < 300
+
+
+# --- hard limits on the numbers (the reviewer's absurd magnitudes, accepted silently) -------------
+
+
+def _spring_file(tmp_path, forces, displacements, header="force_N,displacement_m"):
+    rows = "".join(f"{f!r},{x!r}\n" for f, x in zip(forces, displacements, strict=True))
+    return _write(tmp_path, f"{header}\n{rows}")
+
+
+def _damper_file(tmp_path, rebound, compression=(), header="stroke,velocity_m_per_s,force_N"):
+    rows = [f"rebound,{v!r},{f!r}" for v, f in rebound] + [f"compression,{v!r},{f!r}" for v, f in compression]
+    return _write(tmp_path, header + "\n" + "\n".join(rows) + "\n")
+
+
+REBOUND = [(0.1, 70.0), (0.2, 140.0), (0.3, 210.0), (0.4, 280.0)]
+
+
+def test_the_hard_limits_are_stated_and_lie_beyond_the_plausible_bounds():
+    assert suspension_data.DEFLECTION_LIMITS == (1e-3, 1.0) and suspension_data.SPEED_LIMITS == (1e-3, 20.0)
+    assert suspension_data.MAX_FORCE == 1e6
+    assert (
+        suspension_data.DEFLECTION_LIMITS[1] > suspension_data.MAX_DEFLECTION
+        and suspension_data.SPEED_LIMITS[1] > suspension_data.MAX_PISTON_SPEED
+    )
+
+
+def test_forces_of_1e300_over_deflections_of_1e303_are_refused(tmp_path):
+    """The reviewer's file: k = 1000 N/m, and a page of zeros ('the spring test reached 0.00 mm')."""
+    path = _spring_file(tmp_path, [1e-300, 2e-300, 3e-300, 4e-300], [1e-303, 2e-303, 3e-303, 4e-303])
+    with pytest.raises(DataError) as err:
+        load_spring_test(path)
+    assert str(err.value) == (
+        f"{path}, row 5, column displacement_m: the largest deflection, 4e-303 m, is under 0.001 m: a spring test "
+        "deflects a suspension spring by millimetres at least: check the file's numbers and the unit of "
+        "'displacement_m'"
+    )
+
+
+def test_subnormal_displacements_are_refused(tmp_path):
+    path = _spring_file(tmp_path, [0.0, 10.0, 20.0, 30.0], [0.0, 1e-313, 2e-313, 3e-313])
+    with pytest.raises(DataError, match=r"row 5, column displacement_m: the largest deflection, 3e-313 m, is under"):
+        load_spring_test(path)
+
+
+@pytest.mark.parametrize(("largest", "refused"), [(1e-3, False), (0.999e-3, True), (1.0, False), (1.0000001, True)])
+def test_the_deflection_limits_are_inclusive(tmp_path, largest, refused):
+    """Fails if a limit moves, or becomes exclusive."""
+    path = _spring_file(tmp_path, [0.0, 10.0, 20.0, 30.0], [0.0, largest / 3, largest / 2, largest])
+    if refused:
+        with pytest.raises(DataError, match=rf"row 5, column displacement_m: .*{largest!r} m"):
+            load_spring_test(path)
+    else:
+        assert load_spring_test(path)["displacement_m"].max() == largest
+
+
+def test_a_deflection_over_1_m_in_another_unit_is_named_in_both_units(tmp_path):
+    path = _spring_file(tmp_path, [0.0, 10.0, 20.0, 30.0], [0.0, 500.0, 1500.0, 900.0], "force_N,displacement_mm")
+    with pytest.raises(DataError) as err:
+        load_spring_test(path)
+    assert str(err.value) == (
+        f"{path}, row 4, column displacement_mm: 1500.0 mm (1.5 m) is over 1 m, more than any bench deflects a "
+        "vehicle's suspension spring: check the unit of 'displacement_mm'"
+    )
+
+
+@pytest.mark.parametrize(("force", "refused"), [(1e6, False), (1.000001e6, True)])
+def test_a_spring_force_over_1_mn_is_refused(tmp_path, force, refused):
+    path = _spring_file(tmp_path, [0.0, force / 3, force / 2, force], [0.0, 0.01, 0.02, 0.03])
+    if refused:
+        with pytest.raises(DataError) as err:
+            load_spring_test(path)
+        assert str(err.value) == (
+            f"{path}, row 5, column force_N: {force!r} N is over 1e+06 N, more than any bench loads a vehicle's "
+            "suspension spring or damper: check the unit of 'force_N'"
+        )
+    else:
+        assert load_spring_test(path)["force_N"].max() == force
+
+
+def test_newtons_under_a_kilonewton_header_are_named_as_the_slip(tmp_path):
+    path = _spring_file(tmp_path, [0.0, 1000.0, 2000.0, 3000.0], [0.0, 0.01, 0.02, 0.03], "force_kN,displacement_m")
+    with pytest.raises(DataError, match=r"2000\.0 kN \(2e\+06 N\) is over .* Use 'force_N'$"):
+        load_spring_test(path)
+
+
+def test_a_piston_speed_of_5e300_is_refused_not_warned_of(tmp_path):
+    """The reviewer's 5.5e300 m/s, which gave only a warning suggesting mm/s."""
+    path = _damper_file(tmp_path, [*REBOUND[:3], (5.5e300, 300.0)])
+    with pytest.raises(DataError) as err:
+        load_damper_test(path)
+    assert str(err.value) == (
+        f"{path}, row 5, column velocity_m_per_s: 5.5e+300 m/s is over 20 m/s, faster than any damper dyno drives a "
+        "piston: are the speeds in mm/s under the header 'velocity_m_per_s'? Use 'velocity_mm_per_s'"
+    )
+
+
+@pytest.mark.parametrize(("speed", "refused"), [(20.0, False), (20.000001, True)])
+def test_the_speed_limit_is_inclusive_on_either_stroke(tmp_path, speed, refused):
+    compression = [(-0.1, -30.0), (-0.2, -60.0), (-0.3, -90.0), (-speed, -120.0)]
+    path = _damper_file(tmp_path, REBOUND, compression)
+    if refused:
+        with pytest.raises(DataError, match=rf"row 9, column velocity_m_per_s: {-speed!r} m/s is below -20 m/s"):
+            load_damper_test(path)
+    else:
+        assert load_damper_test(path)["velocity_m_per_s"].min() == -speed
+
+
+def test_damper_speeds_of_1e300_are_refused_naming_the_stroke(tmp_path):
+    path = _damper_file(tmp_path, [(i * 1e-300, i * 10.0) for i in range(1, 5)])
+    with pytest.raises(DataError) as err:
+        load_damper_test(path)
+    assert str(err.value) == (
+        f"{path}, row 5, column velocity_m_per_s: the largest piston speed on the rebound stroke, 4e-300 m/s, is "
+        "under 0.001 m/s: a damper test drives its piston at some 10 mm/s at least: check the file's numbers and the "
+        "unit of 'velocity_m_per_s'"
+    )
+
+
+def test_a_slow_compression_stroke_is_refused_beside_a_good_rebound(tmp_path):
+    """Each stroke's largest speed is checked: fails if only the file's largest is."""
+    compression = [(-1e-5, -1.0), (-2e-5, -2.0), (-3e-5, -3.0), (-4e-5, -4.0)]
+    path = _damper_file(tmp_path, REBOUND, compression)
+    with pytest.raises(DataError, match=r"row 9, .* the largest piston speed on the compression stroke, -4e-05 m/s"):
+        load_damper_test(path)
+
+
+def test_metres_per_second_under_a_millimetre_header_are_named_as_the_slip(tmp_path):
+    path = _damper_file(tmp_path, REBOUND, header="stroke,velocity_mm_per_s,force_N")
+    with pytest.raises(DataError, match=r"0\.4 mm/s \(0\.0004 m/s\), is under .* Use 'velocity_m_per_s'$"):
+        load_damper_test(path)
+
+
+def test_a_damper_force_over_1_mn_is_refused(tmp_path):
+    path = _damper_file(tmp_path, [*REBOUND[:3], (0.4, 2e6)])
+    with pytest.raises(DataError, match=r"row 5, column force_N: 2000000\.0 N is over 1e\+06 N"):
+        load_damper_test(path)
+
+
+# --- a preload or friction (a line's intercept) beyond every force measured ------------------------
+
+OFFSET_SPRING = "force_N,displacement_m\n0,0.5\n100,0.51\n200,0.52\n300,0.53\n"  # deflections from 0.5 m, not 0
+
+
+def test_a_spring_line_that_meets_zero_far_from_the_origin_is_warned_of(tmp_path):
+    """k = 10000 N/m, intercept -5000 N against loads up to 300 N: the deflections are counted from elsewhere.
+    Fails if the warning is dropped, or compares the intercept with anything but the largest force."""
+    path = _write(tmp_path, OFFSET_SPRING)
+    spring = load_spring_test(path)
+    warnings = plausibility(spring=spring)
+    preload = [w for w in warnings if "at zero deflection" in w]
+    assert preload == [
+        f"{path}: the line of force against deflection gives -5e+03 N at zero deflection (a preload), more in size "
+        "than the largest force measured, 300 N; it meets 0 N at 0.5 m: are the deflections counted from the "
+        "spring's unloaded length, and the loads from 0?"
+    ]
+    assert [w for w in plausibility(spring=spring, k=1e4, preload=-5000.0) if "at zero deflection" in w] == preload
+
+
+@pytest.mark.parametrize(("preload", "warned"), [(-300.0, False), (-300.5, True), (300.5, True), (0.0, False)])
+def test_a_preload_is_warned_of_beyond_the_largest_force_only(preload, warned):
+    spring = _spring_frame([0.0, 100.0, 200.0, 300.0], [0.0, 0.01, 0.02, 0.03])
+    warnings = plausibility(spring=spring, k=1e4, preload=preload)
+    assert any("at zero deflection (a preload)" in w for w in warnings) == warned
+
+
+def test_a_stroke_whose_friction_exceeds_its_forces_is_warned_of_naming_the_stroke(tmp_path):
+    """Rebound speeds from 1 m/s (not from rest): the line gives -700 N at zero speed against forces up to 210 N."""
+    text = "stroke,velocity_m_per_s,force_N\n" + "".join(f"rebound,{1 + i / 10},{70.0 * i}\n" for i in range(4))
+    path = _write(tmp_path, text)
+    warnings = plausibility(damper=load_damper_test(path))
+    assert warnings == [
+        f"{path}: the rebound line gives -700 N at zero speed (its friction), more in size than the largest rebound "
+        "force measured, 210 N; it meets 0 N at 1 m/s: are the velocities counted from rest, and the forces from 0?"
+    ]
+
+
+def test_friction_given_is_compared_with_its_own_strokes_forces():
+    """The compression stroke's forces, not the rebound's: fails if the strokes' forces are mixed."""
+    damper = pd.DataFrame(
+        {
+            "stroke": ["rebound"] * 4 + ["compression"] * 4,
+            "velocity_m_per_s": [0.1, 0.2, 0.3, 0.4, -0.1, -0.2, -0.3, -0.4],
+            "force_N": [70.0, 140.0, 210.0, 2800.0, -3.0, -6.0, -9.0, -12.0],
+        }
+    )
+    warnings = plausibility(damper=damper, c=700.0, c_compression=30.0, friction={"rebound": 0.0, "compression": 20.0})
+    (friction,) = [w for w in warnings if "friction" in w]
+    assert friction.startswith("the damper test: the compression line gives 20 N at zero speed (its friction), more in")
+    assert "largest compression force measured, 12 N" in friction
+
+
+def test_the_committed_files_give_no_preload_or_friction_warning():
+    assert plausibility(spring=load_spring_test(SPRING), damper=load_damper_test(DAMPER)) == []

@@ -155,17 +155,18 @@ def test_a_hundred_thousand_masses_are_refused_in_one_short_line():
 @pytest.mark.parametrize(
     ("spring_scale", "damper_scale", "message"),
     [
-        (1e9, 1, "the spring rate k is 3.07e+12 N/m, outside the range allowed, 1 to 1e+09 N/m"),
-        (1e-6, 1, "the spring rate k is 0.00307 N/m, outside the range allowed, 1 to 1e+09 N/m"),
-        (1, 1e9, "the rebound damping coefficient is 6.98e+11 N s/m, outside the range allowed, 0.01 to 1e+08"),
-        (1, 1e-6, "the rebound damping coefficient is 0.000698 N s/m, outside the range allowed, 0.01 to 1e+08"),
+        (1e9, 1, ", row 3, column force_N: 26000000000.0 N is over 1e+06 N, more than any bench loads"),
+        (1e-6, 1, ": the spring rate k is 0.00307 N/m, outside the range allowed, 1 to 1e+09 N/m"),
+        (1, 1e9, ", row 2, column force_N: -42000000000.0 N is below -1e+06 N, more than any bench loads"),
+        (1, 1e-6, ": the rebound damping coefficient is 0.000698 N s/m, outside the range allowed, 0.01 to 1e+08"),
     ],
 )
 def test_bench_forces_scaled_beyond_any_vehicle_stop_the_check_naming_the_file(
     tmp_path, spring_scale, damper_scale, message
 ):
-    """The issue's forces scaled by 1e9 or 1e-6: fitted, they hung or crashed later chapters. Fails if the fits lose
-    their limits (suspension.data.SPRING_RATE_LIMITS, DAMPING_LIMITS)."""
+    """The issue's forces scaled by 1e9 or 1e-6: fitted, they hung or crashed later chapters. Fails if the loaders
+    lose their limit on forces (suspension.data.MAX_FORCE: 1e9 times the committed forces) or the fits theirs
+    (suspension.data.SPRING_RATE_LIMITS, DAMPING_LIMITS: 1e-6 times)."""
     environ = {}
     for name, scale, variable in ((SPRING, spring_scale, "SPRING"), (DAMPER, damper_scale, "DAMPER")):
         if scale != 1:
@@ -175,7 +176,7 @@ def test_bench_forces_scaled_beyond_any_vehicle_stop_the_check_naming_the_file(
             frame.to_csv(path, index=False)
             environ[f"SUSPENSION_{variable}_CSV"] = str(path)
     found = precheck.problem(environ)
-    assert found is not None and found.startswith(f"{path}: {message}")
+    assert found is not None and found.startswith(f"{path}{message}")
 
 
 @pytest.mark.timing

@@ -90,11 +90,16 @@ def test_a_chapter_finishes_with_every_setting_at_an_end_of_its_range(chapter, w
     assert result is not None
 
 
-def _scaled(source, path, column, target, groups):
-    """The committed file with the forces of each group of rows scaled so that its slope is ``target``."""
+def _scaled(source, path, column, target, groups, largest=None):
+    """The committed file with the forces of each group of rows scaled so that its slope is ``target``; with
+    ``largest``, the x of each group first scaled so that its largest magnitude is ``largest`` (the loaders refuse a
+    force over 1 MN, so that a steep slope needs small x)."""
     frame = pd.read_csv(source)
     frame["force_N"] = frame["force_N"].astype(float)
+    frame[column] = frame[column].astype(float)
     for rows in groups(frame):
+        if largest is not None:
+            frame.loc[rows, column] *= largest / frame.loc[rows, column].abs().max()
         slope = np.polyfit(frame.loc[rows, column], frame.loc[rows, "force_N"], 1)[0]
         frame.loc[rows, "force_N"] *= target / slope
     frame.to_csv(path, index=False, float_format="%.17g")
@@ -120,10 +125,24 @@ def test_the_asymmetric_damper_finishes_at_the_corners_of_the_fits_limits(tmp_pa
 
     from . import lift_fig5_mass_check
 
+    # At the high corners, deflections of 1 mm and speeds of 5 mm/s (the loaders' smallest are 1 mm and 1 mm/s) keep
+    # the forces under the loaders' 1 MN (suspension.data.MAX_FORCE).
     spring = _scaled(
-        ROOT / "data" / "spring_test.csv", tmp_path / "spring.csv", "displacement_m", k, lambda f: [f.index]
+        ROOT / "data" / "spring_test.csv",
+        tmp_path / "spring.csv",
+        "displacement_m",
+        k,
+        lambda f: [f.index],
+        largest=1.001e-3 if k > data.SPRING_RATE_RANGE[1] else None,
     )
-    damper = _scaled(ROOT / "data" / "damper_test.csv", tmp_path / "damper.csv", "velocity_m_per_s", c, _strokes)
+    damper = _scaled(
+        ROOT / "data" / "damper_test.csv",
+        tmp_path / "damper.csv",
+        "velocity_m_per_s",
+        c,
+        _strokes,
+        largest=5e-3 if c > data.DAMPING_RANGE[1] else None,
+    )
     environ = {"SUSPENSION_SPRING_CSV": str(spring), "SUSPENSION_DAMPER_CSV": str(damper), "SUSPENSION_MASSES": "1000"}
     with pytest.raises(inputs.InputError, match=r"no damping ratio in .* gives such a mass"):
         asymmetric_damper.results(inputs.current(environ))

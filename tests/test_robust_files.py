@@ -318,7 +318,7 @@ def test_a_header_of_empty_names_is_one_empty_column(tmp_path):
 
 def test_an_empty_column_inside_the_header_is_still_a_column(tmp_path):
     """Only the columns after the last named one are Excel's: an empty name between two names stays a column."""
-    frame = load_spring_test(_write(tmp_path, "force_N,,displacement_m\n0,a,0\n1,b,1\n2,c,2\n3,d,3\n"))
+    frame = load_spring_test(_write(tmp_path, "force_N,,displacement_m\n0,a,0\n1,b,0.1\n2,c,0.2\n3,d,0.3\n"))
     assert list(frame.columns) == ["force_N", "", "displacement_m"]
     assert data.DataError is DataError
 

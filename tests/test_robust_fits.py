@@ -28,6 +28,17 @@ def _write(tmp_path, text, name="bench.csv"):
     return path
 
 
+@pytest.fixture
+def no_bench_limits(monkeypatch):
+    """The loaders' hard limits on the numbers lifted (suspension.data refuses forces over 1 MN, deflections of
+    1e-300 m), so that files of any size reach the fits, whose own scaling and limits are tested here."""
+    from suspension import data
+
+    monkeypatch.setattr(data, "DEFLECTION_LIMITS", (0.0, math.inf))
+    monkeypatch.setattr(data, "SPEED_LIMITS", (0.0, math.inf))
+    monkeypatch.setattr(data, "MAX_FORCE", math.inf)
+
+
 def _spring(tmp_path, x, f):
     rows = "".join(f"{float(b)!r},{float(a)!r}\n" for a, b in zip(x, f, strict=True))
     return _write(tmp_path, "force_N,displacement_m\n" + rows)
@@ -69,7 +80,7 @@ def test_tiny_displacements_give_no_zero_division(x):
         fit.curvature(x, F)
 
 
-def test_forces_of_1e300_have_a_finite_standard_error(tmp_path):
+def test_forces_of_1e300_have_a_finite_standard_error(tmp_path, no_bench_limits):
     """The issue's infinite standard error: forces of 1e300 overflowed the sums of squares. (spring_rate refuses
     such a spring, 3e303 N/m, as no vehicle's, below; the line itself is finite.)"""
     path = _spring(tmp_path, X, F * 1e300)
@@ -82,7 +93,7 @@ def test_forces_of_1e300_have_a_finite_standard_error(tmp_path):
     assert line.r_squared == pytest.approx(ordinary.r_squared, rel=1e-14)
 
 
-def test_a_slope_beyond_any_double_is_a_data_error_that_names_the_file(tmp_path):
+def test_a_slope_beyond_any_double_is_a_data_error_that_names_the_file(tmp_path, no_bench_limits):
     path = _spring(tmp_path, X * 1e-300, F * 1e300)
     with pytest.raises(DataError) as err:
         fit.spring_rate(load_spring_test(path))
@@ -92,7 +103,7 @@ def test_a_slope_beyond_any_double_is_a_data_error_that_names_the_file(tmp_path)
     assert str(err.value).endswith("check the units of 'force_N' and 'displacement_m'")
 
 
-def test_the_curvature_of_a_loaded_file_names_the_file(tmp_path):
+def test_the_curvature_of_a_loaded_file_names_the_file(tmp_path, no_bench_limits):
     spring = load_spring_test(_spring(tmp_path, X * 1e-300, F))
     with pytest.raises(DataError, match=r"bench\.csv, force_N against displacement_m: q, about -?[0-9.]+e\+60[0-9]"):
         fit.curvature(spring["displacement_m"], spring["force_N"])
@@ -198,7 +209,7 @@ def test_a_small_slope_is_refused_only_if_its_interval_holds_0(tmp_path):
     """k = 10 N/m within 0.01: the interval holds 10, not 0, and k is determined (however implausible: a rate
     below 1 N/m is refused as no vehicle's, below); flat forces scattered by 0.01 N give
     a standard error below 1 N/m, and an interval that holds 0."""
-    x = np.arange(6.0)
+    x = np.arange(6.0) / 10
     small = fit.spring_rate(load_spring_test(_spring(tmp_path, x, 100 + 10 * x + [0.01, -0.01, 0.0, 0.01, -0.01, 0])))
     assert small.slope_ci[0] < 10 < small.slope_ci[1] and small.slope_ci[0] > 0
     path = _spring(tmp_path, X, [100.0, 100.01, 99.99, 100.0, 100.01, 99.99])
@@ -325,7 +336,9 @@ def test_the_fits_limits_are_a_factor_of_1000_beyond_the_plausible_ranges():
     ("k", "shown"),
     [(3065.0 * 1e9, "3.06e+12"), (3e12, "3e+12"), (3065.0 * 1e-6, "0.00306"), (0.99, "0.99"), (1.01e9, "1.01e+09")],
 )
-def test_a_spring_rate_beyond_the_limits_is_a_data_error_naming_the_file_the_value_and_the_range(tmp_path, k, shown):
+def test_a_spring_rate_beyond_the_limits_is_a_data_error_naming_the_file_the_value_and_the_range(
+    tmp_path, no_bench_limits, k, shown
+):
     """The committed spring's forces scaled by 1e9 or 1e-6, the issue's 3e12 N/m, and 1 % beyond each limit. Fails if
     spring_rate loses its check (the value is accepted), or the limits are loosened."""
     path = _scaled_spring(tmp_path, k)
@@ -338,7 +351,7 @@ def test_a_spring_rate_beyond_the_limits_is_a_data_error_naming_the_file_the_val
 
 
 @pytest.mark.parametrize("k", [1.01, 500.0, 2e6, 0.99e9])
-def test_a_spring_rate_within_the_limits_but_no_vehicles_is_fitted_and_warned_of(tmp_path, k):
+def test_a_spring_rate_within_the_limits_but_no_vehicles_is_fitted_and_warned_of(tmp_path, no_bench_limits, k):
     """Between the plausible range and the limits a spring exists, and a unit slip is the likely cause: a warning,
     not an error. Fails if the limits are drawn at the plausible range."""
     spring = load_spring_test(_scaled_spring(tmp_path, k))
@@ -348,7 +361,7 @@ def test_a_spring_rate_within_the_limits_but_no_vehicles_is_fitted_and_warned_of
     assert "softer than any vehicle suspension spring" in warning or "stiffer than any" in warning
 
 
-def test_the_message_names_the_columns_as_the_file_writes_them(tmp_path):
+def test_the_message_names_the_columns_as_the_file_writes_them(tmp_path, no_bench_limits):
     """Kilonewtons under force_kN, converted: the message names force_kN, the column a reader fixes."""
     path = _scaled_spring(tmp_path, 3e12, header="force_kN,displacement_m", factor=1e3)
     with pytest.raises(DataError, match=r"check the units of 'force_kN' and 'displacement_m'$"):
@@ -365,7 +378,7 @@ def test_the_message_names_the_columns_as_the_file_writes_them(tmp_path):
     ],
 )
 def test_a_damping_coefficient_beyond_the_limits_is_a_data_error_naming_the_stroke(
-    tmp_path, c_rebound, c_compression, message
+    tmp_path, no_bench_limits, c_rebound, c_compression, message
 ):
     """Either stroke, either limit. Fails if damping_coefficients loses its check or checks the rebound alone."""
     path = _scaled_damper(tmp_path, c_rebound, c_compression)
@@ -378,13 +391,13 @@ def test_a_damping_coefficient_beyond_the_limits_is_a_data_error_naming_the_stro
 
 
 @pytest.mark.parametrize("c", [0.0101, 5.0, 2e5, 0.99e8])
-def test_a_damping_coefficient_within_the_limits_is_fitted(tmp_path, c):
+def test_a_damping_coefficient_within_the_limits_is_fitted(tmp_path, no_bench_limits, c):
     fits = fit.damping_coefficients(load_damper_test(_scaled_damper(tmp_path, c)))
     assert [fits[stroke].slope for stroke in ("rebound", "compression")] == pytest.approx([c, c], rel=1e-2)
 
 
 @pytest.mark.parametrize("k", [1.0, 1e9])
-def test_a_spring_rate_exactly_at_a_limit_is_fitted(tmp_path, k):
+def test_a_spring_rate_exactly_at_a_limit_is_fitted(tmp_path, no_bench_limits, k):
     """The limits are 'both ends included': F = k x at deflections of whole eighths of a metre (binary fractions, so
     every force and the least-squares slope are exact) gives k to the last bit, which is fitted, not refused. Fails
     if an end is excluded (< for <= in fit._within)."""
@@ -394,7 +407,7 @@ def test_a_spring_rate_exactly_at_a_limit_is_fitted(tmp_path, k):
 
 
 @pytest.mark.parametrize("c", [0.01, 1e8])
-def test_a_damping_coefficient_exactly_at_a_limit_is_fitted_on_either_stroke(tmp_path, c):
+def test_a_damping_coefficient_exactly_at_a_limit_is_fitted_on_either_stroke(tmp_path, no_bench_limits, c):
     """F = c v on both strokes at 0.25 to 1 m/s in quarters: the slope is c to the last bit (checked), and fitted."""
     v = [0.25, 0.5, 0.75, 1.0]
     rows = [f"rebound,{s!r},{c * s!r}" for s in v] + [f"compression,{-s!r},{-c * s!r}" for s in v]

@@ -424,7 +424,9 @@ def results(inp):  # numpydoc ignore=EX01
         fits=fits,
         bends=bends,
         conversions=conversions,
-        warnings=tuple(data.plausibility(damper=damper, c=c)),
+        warnings=tuple(
+            data.plausibility(damper=damper, c=c, friction={stroke: line.intercept for stroke, line in fits.items()})
+        ),
         damper_csv=_bench.Name(source.name),
         bench_files=_bench.Name(source.name),
         bench_status=_bench.status(source, source),

@@ -179,7 +179,7 @@ def results(inp):  # numpydoc ignore=EX01
         line=line,
         bend=bend,
         conversions=tuple(spring.attrs.get("conversions", ())),
-        warnings=tuple(data.plausibility(spring=spring, k=line.slope)),
+        warnings=tuple(data.plausibility(spring=spring, k=line.slope, preload=line.intercept)),
         spring_csv=_bench.Name(source.name),
         bench_files=_bench.Name(source.name),
         bench_status=_bench.status(source, source),

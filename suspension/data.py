@@ -1056,30 +1056,36 @@ def _small_hint(column, slips, meant, noun):
 
 def _check_magnitudes(path, frame, column, written, limits, beyond, hint, on=None, what=""):
     """Raise if a value of ``column`` exceeds ``limits[1]`` in magnitude, or (``limits[0]`` not None) if its largest
-    magnitude (of the rows of ``on``, a stroke) is below ``limits[0]``: a DataError naming the row and the value."""
+    magnitude (of the rows of ``on``, a stroke) is below ``limits[0]``: a DataError naming the row and the value.
+
+    Two reductions (the largest and the smallest value) decide; the row is looked for only when one is refused.
+    """
     low, high = limits
-    magnitude = np.abs(frame[column.si].to_numpy())
+    values = frame[column.si].to_numpy()
+    chosen = values if on is None else values[on]
+    if not chosen.size:
+        return
+    largest = max(float(chosen.max()), -float(chosen.min()))
     si_unit = _unit_text(column.si.partition("_")[2])
-    over = magnitude > high
-    if on is not None:
-        over &= on
-    if over.any():
+    if largest > high:
+        over = np.abs(values) > high
+        if on is not None:
+            over &= on
         i = int(np.argmax(over))
-        value = frame[column.si].iat[i]
+        value = values[i]
         bound = f"over {high:g} {si_unit}" if value > 0 else f"below {-high:g} {si_unit}"
         raise DataError(
             f"{path}, row {frame.index[i]}, column {column.name}: {_value_text(column, written[i], value)} is "
             f"{bound}, {beyond}: {hint}"
         )
-    if low is None:
-        return
-    if on is not None:
-        magnitude = np.where(on, magnitude, -1.0)
-    i = int(np.argmax(magnitude))
-    if magnitude[i] < low:
+    if low is not None and largest < low:
+        magnitude = np.abs(values)
+        if on is not None:
+            magnitude = np.where(on, magnitude, -1.0)
+        i = int(np.argmax(magnitude))
         raise DataError(
             f"{path}, row {frame.index[i]}, column {column.name}: the largest {what}, "
-            f"{_value_text(column, written[i], frame[column.si].iat[i])}, is under {low:g} {si_unit}: {hint}"
+            f"{_value_text(column, written[i], values[i])}, is under {low:g} {si_unit}: {hint}"
         )
 
 

@@ -407,7 +407,7 @@ def test_nbval_reports_a_changed_stored_number(tmp_path):
     path = _copy(tmp_path, "spring_test.ipynb")
     nb = _read(path)
     output = _pasted(nb, "k_fit")
-    assert output.data[GLUE_PREFIX + "text/plain"] == "3065.8 N/m"
+    assert output.data[GLUE_PREFIX + "text/plain"] == "3065.8\xa0N/m"  # number and unit held by a no-break space
     output.data[GLUE_PREFIX + "text/plain"] = "3065.9 N/m"
     nbformat.write(nb, path)
     kept = tmp_path / "kept"

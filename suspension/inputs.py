@@ -91,7 +91,14 @@ ROAD_CLASSES = tuple("ABCDEFGH")
 
 
 class InputError(ValueError):  # numpydoc ignore=EX01
-    """An input of the book (an environment variable or its configured value) is unusable."""
+    """An input of the book (an environment variable or its configured value) is unusable.
+
+    Its message is read in a terminal: the no-break spaces that hold a number to its unit on the
+    book's pages (:data:`suspension.quantities.NBSP`) are plain spaces in it.
+    """
+
+    def __init__(self, message, *args):
+        super().__init__(str(message).replace("\N{NO-BREAK SPACE}", " "), *args)
 
 
 def _path(text, variable):

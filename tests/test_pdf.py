@@ -602,6 +602,11 @@ def test_the_paper_numbers_its_own_tables_and_figures_and_prints_what_it_cites()
         f"{name} {year}" for name, year in labels if f"{name}, {year}" not in text and f"{name} ({year})" not in text
     ]
     assert uncited == [], f"paper.pdf lists references it does not cite: {uncited}"
+    # and each reference the text cites, "(Inman, 2014; Rao, 2017)", is listed (ids of citations repeat
+    # across the pages of the single-page build: Rao's link once resolved to another page's citation)
+    listed = {(name.split()[0], year) for name, year in labels}
+    cited = set(re.findall(r"(?:\(|; )([A-Z][A-Za-z-]+)(?: et al\.| and [A-Z][A-Za-z-]+)?, (\d{4}|n\.d\.)", text))
+    assert cited and cited <= listed, f"paper.pdf cites references it does not list: {sorted(cited - listed)}"
     book = re.findall(r"\[([^\[\]]+?) (\d{4}|n\.d\.)\]", " ".join(_pages(PDF)).rpartition("References")[2])
     assert len(book) > len(labels), "the book cites no more than the paper: the check above cannot fail"
     # an erratum whose text ends with "...:" is followed by what it introduces, not the next erratum

@@ -164,10 +164,18 @@ UNFOLD = """
 LINKS = """
 () => {
   const counts = { internal: 0, unlinked: 0 };
+  // a citation's entry in the references gets an id of its own: the single page joins the pages,
+  // whose citations repeat docutils' ids ("id3"), and "#id3" found another page's citation first
+  const entries = new Set();
+  for (const entry of document.querySelectorAll('div.citation[id]')) {
+    entry.id = 'reference-' + entry.id;
+    entries.add(entry.id);
+  }
   for (const a of document.querySelectorAll('a[href]')) {
     const url = new URL(a.getAttribute('href'), document.baseURI);
     if (url.protocol !== 'file:') continue;
-    const id = decodeURIComponent(url.hash.slice(1));
+    let id = decodeURIComponent(url.hash.slice(1));
+    if (a.closest('.bibtex-citation') && entries.has('reference-' + id)) id = 'reference-' + id;
     if (id && document.getElementById(id)) {
       a.setAttribute('href', '#' + id);
       counts.internal += 1;

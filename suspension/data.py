@@ -251,6 +251,13 @@ class DataError(ValueError):  # numpydoc ignore=EX01
 
     Its message is read in a terminal: the no-break spaces that hold a number to its unit on the
     book's pages (:data:`suspension.quantities.NBSP`) are plain spaces in it.
+
+    Parameters
+    ----------
+    message : str
+        What is wrong, naming the input and its value.
+    *args
+        Further arguments, as for :class:`ValueError`.
     """
 
     def __init__(self, message, *args):

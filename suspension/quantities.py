@@ -33,8 +33,9 @@ Examples
 import dataclasses
 import math
 import numbers
+import re
 
-__all__ = ["NBSP", "QUANTITIES", "Quantity", "get", "interval", "number", "text", "with_unit"]
+__all__ = ["NBSP", "QUANTITIES", "Quantity", "get", "hold_units", "interval", "number", "text", "with_unit"]
 
 MINUS = "\N{MINUS SIGN}"
 #: Between a number and its unit, inside a unit and inside a number: a space no line ends at.
@@ -192,6 +193,40 @@ def with_unit(shown, unit):
     ('697.8\xa0N\xa0s/m', '0.25')
     """
     return f"{shown}{NBSP}{unit.replace(' ', NBSP)}" if unit else shown
+
+
+#: A space between a typed number and the unit after it (a whole word), which :func:`hold_units` joins.
+UNIT_SPACE = re.compile(
+    r"(?<=\d) (?=(?:N s/m|kN/m|N/m|kg|mm/s|mm|m/s²|m/s|km/h|Hz|rad/s|1/s|kN|MN|N|m|s|h|%)(?![\w/²]))"
+)
+
+
+def hold_units(text, after_number=False):
+    """Typed text with each number held to its unit, as :func:`with_unit` holds a pasted one.
+
+    Parameters
+    ----------
+    text : str
+        Prose with numbers and units typed in it, such as a statement of the paper.
+    after_number : bool, default False
+        Whether ``text`` follows a number (a formula ``$k = 3065$`` before " N/m"): its first
+        space, before a unit, is joined too.
+
+    Returns
+    -------
+    str
+        ``text`` with a no-break space between each number and its unit, and inside "N s/m".
+
+    Examples
+    --------
+    >>> hold_units("comfort at 640 kg in 2 steps, c = 700 N s/m")
+    'comfort at 640\xa0kg in 2 steps, c = 700\xa0N\xa0s/m'
+    >>> hold_units(" N/m and", after_number=True)
+    '\xa0N/m and'
+    """
+    if after_number and UNIT_SPACE.match("0" + text, 1):
+        text = NBSP + text[1:]
+    return UNIT_SPACE.sub(NBSP, text).replace("N s/m", f"N{NBSP}s/m")
 
 
 def _q(key, meaning, unit="", decimals=0, chapter="", symbol="", **kw):

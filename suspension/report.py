@@ -302,7 +302,8 @@ def typeset(text, html=True):
     Greek names become letters, ``sqrt(`` a radical, digit subscripts Unicode subscripts, a
     minus before a number the minus sign, ``^2`` a superscript; ``e^{...}`` and letter
     subscripts such as ``omega_d`` become ``<sup>``/``<sub>`` (kept as ``^{...}``/``_d`` with
-    ``html=False``). Text that is HTML is escaped first.
+    ``html=False``). Text that is HTML is escaped first; in HTML a typed number is held to its
+    unit by a no-break space (:func:`suspension.quantities.hold_units`).
 
     Parameters
     ----------
@@ -342,6 +343,7 @@ def typeset(text, html=True):
         text = re.sub(r"\^\{([^{}]*)\}", r"<sup>\1</sup>", text)
         text = re.sub(r"\^([\d.]+)", r"<sup>\1</sup>", text)
         text = re.sub(r"(?<=[A-Za-zα-ω])_([A-Za-z]{1,4})\b", r"<sub>\1</sub>", text)
+        text = quantities.hold_units(text)  # a page's line never ends between "640" and "kg"
     return text
 
 

@@ -532,3 +532,23 @@ def test_an_edited_stylesheet_reaches_the_output_when_no_page_is_out_of_date(tmp
     out = tmp_path / "out" / "_static"
     assert (out / "layout.css").read_text() == "new" and (out / "img" / "a.svg").read_text() == "<svg/>"
     assert not (out / "page.html_t").exists()  # a template is Sphinx's to render
+
+
+def test_a_typed_number_keeps_its_unit_and_code_maths_and_names_stay_as_typed():
+    """A line of the HTML or the PDF ended between "640" and "kg" typed in the Markdown (a reader's finding)."""
+    from docutils import nodes
+    from docutils.core import publish_doctree
+
+    book_build = load_extension("book_build")
+    doc = publish_doctree(
+        "The paper takes 640 kg, c = 700 N s/m and 95 %; ``x = 5 kg`` in 2 steps; :math:`3 m`; :math:`k = 3065` N/m.\n"
+    )
+    name = nodes.inline("", "bench 5 kg.csv")  # a name the user supplies, as PasteNameRole marks it
+    name["support_smartquotes"] = False
+    doc[0] += name
+    book_build.UnitSpaces(doc).apply()
+    text = doc[0].astext()
+    assert "640\xa0kg" in text and "700\xa0N\xa0s/m" in text and "95\xa0%" in text
+    assert "k = 3065\xa0N/m" in text  # a formula's number and the unit typed after it
+    assert "x = 5 kg" in text and "3 m" in text and "bench 5 kg.csv" in text  # code, maths, the name
+    assert "in 2 steps" in text  # a word, not a unit

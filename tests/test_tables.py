@@ -92,7 +92,7 @@ def test_text_is_escaped_and_typeset():
 
 def test_two_line_cells():
     t = report.Table(pd.DataFrame({"claim": [("m = 40 kg", "Sec. 3")]}))
-    assert cells(t._repr_html_())[0][0].startswith("m = 40 kg<br><small")
+    assert cells(t._repr_html_())[0][0].startswith("m = 40\xa0kg<br><small")  # number and unit held together
     assert "m = 40 kg (Sec. 3)" in repr(t)
     with pytest.raises(ValueError, match=r"a \(main, detail\) pair, got \('a', 'b', 'c'\)"):
         report.Table(pd.DataFrame({"claim": [("a", "b", "c")]}))

@@ -36,7 +36,11 @@
    ending in ``suspension.inputs.NAME_KEYS``) is kept from Sphinx's smart quotes, which would
    print ``O'Brien "q"...--x.csv`` as ``O’Brien “q”…–x.csv``: ``{glue:text}`` is MyST-NB's role,
    whose node for such a key is marked not smart-quotable, and of class ``pasted-name``.
-7. Jupyter Book 1 always loads sphinx-thebe, which writes an inline script naming a CDN copy of
+7. **A number keeps its unit.** A number typed in the Markdown before its unit ("640 kg",
+   "700 N s/m") is joined to it by a no-break space, as :mod:`suspension.quantities` joins the
+   pasted ones (:class:`UnitSpaces`), so that no line of the HTML or the PDF ends between them.
+   Code, maths, raw HTML and the names the user supplies are left as they are.
+8. Jupyter Book 1 always loads sphinx-thebe, which writes an inline script naming a CDN copy of
    thebe into every page (twice, which raises "Identifier 'THEBE_JS_URL' has already been
    declared" in the browser). This book has no live-code buttons, so those scripts are dropped,
    and any other script registered twice is kept once.
@@ -50,13 +54,15 @@ import re
 import shutil
 import tempfile
 
+from docutils import nodes
 from myst_nb.ext.glue.roles import PasteTextRole
 from myst_nb.sphinx_ import NbMetadataCollector
 from sphinx.errors import ConfigError
+from sphinx.transforms import SphinxTransform
 from sphinx.util import logging
 from sphinx.util.console import bold, red
 
-from suspension import inputs
+from suspension import inputs, quantities
 
 LOGGER = logging.getLogger(__name__)
 PACKAGE = pathlib.Path(inputs.__file__).resolve().parent
@@ -407,7 +413,40 @@ class PasteNameRole(PasteTextRole):
         return pasted, messages
 
 
+#: The nodes whose text is left as it is: code, maths, raw HTML, literal blocks.
+AS_TYPED = (nodes.FixedTextElement, nodes.literal, nodes.math, nodes.raw, nodes.math_block)
+
+
+class UnitSpaces(SphinxTransform):
+    """A number typed before its unit is joined to it by a no-break space (module notes, 7)."""
+
+    default_priority = 760  # after the smart quotes (750), which leave digits and spaces alone
+
+    def apply(self, **kwargs):
+        for text in list(self.document.findall(nodes.Text)):
+            parent = text.parent
+            if parent is None or any(_as_typed(node) for node in _lineage(parent)):
+                continue
+            place = parent.index(text)
+            before = parent[place - 1] if place > 0 else None
+            after_number = isinstance(before, nodes.math) and before.astext().rstrip()[-1:].isdigit()  # $k = 3065$ N/m
+            joined = quantities.hold_units(str(text), after_number=after_number)
+            if joined != str(text):
+                parent.replace(text, nodes.Text(joined))
+
+
+def _as_typed(node):  # code, maths, raw HTML, or a name the user supplies (module notes, 6)
+    return isinstance(node, AS_TYPED) or (isinstance(node, nodes.Element) and node.get("support_smartquotes") is False)
+
+
+def _lineage(node):
+    while node is not None:
+        yield node
+        node = node.parent
+
+
 def setup(app):
+    app.add_transform(UnitSpaces)
     app.add_role_to_domain("glue", "text", PasteNameRole(), override=True)
     app.setup_extension("provenance")  # version, commit, date and licences in every page
     app.setup_extension("citations")  # author and year, in the text and in the list

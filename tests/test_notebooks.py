@@ -444,20 +444,22 @@ def test_a_rebound_only_damper_file_is_reported_not_failed(tmp_path, monkeypatch
     assert str(rebound_only) in shown or "rebound_only.csv" in shown
 
 
-def test_millimetres_under_a_metre_header_are_warned_of_on_the_page_and_in_the_log(tmp_path, monkeypatch):
+def test_millimetres_under_a_metre_header_stop_the_page_naming_the_file_and_the_unit(tmp_path, monkeypatch):
+    """Deflections in mm under 'displacement_m' exceed the loader's 1 m limit (data.DEFLECTION_LIMITS):
+    the page stops with the file, the row and the header to use, not a spring of 3 N/m with a warning."""
+    from nbclient.exceptions import CellExecutionError
+
     lines = (ROOT / "data" / "spring_test.csv").read_text().splitlines()
     in_mm = [lines[0]] + [f"{f},{float(x) * 1e3:.2f}" for f, x in (line.split(",") for line in lines[1:])]
     spring = tmp_path / "spring_mm.csv"
     spring.write_text("\n".join(in_mm) + "\n")
-    log = tmp_path / "inputs.jsonl"
     monkeypatch.setenv("SUSPENSION_SPRING_CSV", str(spring))
-    monkeypatch.setenv("SUSPENSION_INPUT_LOG", str(log))
-    nb = execute.execute(ROOT / "notebooks" / "spring_test.ipynb")
-    warnings = [json.loads(line)["warning"] for line in log.read_text().splitlines() if '"warning"' in line]
-    assert len(warnings) == 2  # the spring rate, and the deflections
-    assert all("spring_mm.csv" in w for w in warnings) and any("Use 'displacement_mm'" in w for w in warnings)
-    shown = json.dumps([cell.outputs for cell in _code_cells(nb)])
-    assert "WARNING:" in shown and 'class=\\"admonition warning\\"' in shown  # plain text, and a warning box
+    monkeypatch.setenv("SUSPENSION_INPUT_LOG", str(tmp_path / "inputs.jsonl"))
+    with pytest.raises(CellExecutionError) as raised:
+        execute.execute(ROOT / "notebooks" / "spring_test.ipynb")
+    message = re.sub(r"\x1b\[[0-9;]*m", "", str(raised.value))
+    assert "DataError" in message and "spring_mm.csv, row 3, column displacement_m" in message
+    assert "Use 'displacement_mm'" in message
 
 
 # For each check of the errata chapter, a wrong input that the check must reject: the cell, the

@@ -246,22 +246,8 @@ _SIGN_RULES = {
 }
 
 
-class DataError(ValueError):  # numpydoc ignore=EX01
-    """A bench-data file is missing, malformed or physically inconsistent.
-
-    Its message is read in a terminal: the no-break spaces that hold a number to its unit on the
-    book's pages (:data:`suspension.quantities.NBSP`) are plain spaces in it.
-
-    Parameters
-    ----------
-    message : str
-        What is wrong, naming the input and its value.
-    *args
-        Further arguments, as for :class:`ValueError`.
-    """
-
-    def __init__(self, message, *args):
-        super().__init__(str(message).replace("\N{NO-BREAK SPACE}", " "), *args)
+class DataError(inputs.UnusableInput):  # numpydoc ignore=EX01,PR01
+    """A bench-data file is missing, malformed or physically inconsistent."""
 
 
 # --- reading the cells --------------------------------------------------------------------------

@@ -90,11 +90,13 @@ DATAPACKAGE = ROOT / "data" / "datapackage.json"
 ROAD_CLASSES = tuple("ABCDEFGH")
 
 
-class InputError(ValueError):  # numpydoc ignore=EX01
-    """An input of the book (an environment variable or its configured value) is unusable.
+class UnusableInput(ValueError):  # numpydoc ignore=EX01
+    """Something a user supplied (a setting or a bench-data file) is unusable.
 
-    Its message is read in a terminal: the no-break spaces that hold a number to its unit on the
-    book's pages (:data:`suspension.quantities.NBSP`) are plain spaces in it.
+    The base of :class:`InputError` and :class:`suspension.data.DataError`: ``except
+    UnusableInput`` catches both. Its message is read in a terminal: the no-break spaces that hold
+    a number to its unit on the book's pages (:data:`suspension.quantities.NBSP`) are plain spaces
+    in it.
 
     Parameters
     ----------
@@ -106,6 +108,10 @@ class InputError(ValueError):  # numpydoc ignore=EX01
 
     def __init__(self, message, *args):
         super().__init__(str(message).replace("\N{NO-BREAK SPACE}", " "), *args)
+
+
+class InputError(UnusableInput):  # numpydoc ignore=EX01,PR01
+    """An input of the book (an environment variable or its configured value) is unusable."""
 
 
 def _path(text, variable):

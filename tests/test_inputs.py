@@ -8,7 +8,7 @@ import shutil
 
 import pytest
 
-from suspension import inputs, paper, scenario
+from suspension import data, inputs, paper, scenario
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SPRING = ROOT / "data" / "spring_test.csv"
@@ -648,3 +648,13 @@ def test_a_relative_path_is_shown_as_given_and_as_resolved():
         f"SUSPENSION_SPRING_CSV='no/such.csv': no such file ({str(inputs.ROOT / 'no' / 'such.csv')!r}; a relative "
         f"path is taken from {inputs.ROOT})"
     )
+
+
+@pytest.mark.parametrize("error", [inputs.InputError, data.DataError])
+def test_both_errors_of_user_input_share_one_base_and_read_in_a_terminal(error):
+    # one `except UnusableInput` catches a bad setting and a bad file; the message a page's quantity
+    # lent its no-break spaces to ("0.5\xa0m") has plain ones, as a terminal shows them
+    with pytest.raises(inputs.UnusableInput) as caught:
+        raise error("x0 = 0.5\xa0m is longer than the shock")
+    assert str(caught.value) == "x0 = 0.5 m is longer than the shock"
+    assert isinstance(caught.value, ValueError)

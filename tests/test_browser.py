@@ -329,9 +329,10 @@ def test_the_book_is_built():
     assert len(PAGES) >= 10
 
 
-# Each page is opened five times: at 1280 px (rendering, the header, then the code widths), at
-# 400 px and at 800 px in the light theme, at 400 and 1280 px in the dark one. Each test collects
-# what is wrong and reports it all at once.
+# Each page is opened twice: at 1280 px (rendering, the header, the tables, the dark theme, then the
+# code widths), and at 400 px (the widths, the figures, the maths, the header and panels, the dark
+# theme, the code widths), then turned to 800 px (the header and panels). Each test collects what
+# is wrong and reports it all at once.
 
 
 def rendering(problems, state):
@@ -357,21 +358,33 @@ def rendering(problems, state):
     return wrong
 
 
-@pytest.mark.parametrize("width", [PHONE, DESKTOP])
-@pytest.mark.parametrize("page_path", PAGES, ids=IDS)
-def test_dark_theme(browser, shots, page_path, width):
-    """The page in the dark theme, for a person to look at: the theme is applied, nothing fails."""
-    with opened(browser, page_path, width, "dark") as (page, problems):
-        state = page.evaluate(WAIT_FOR_MATHJAX)
-        page.screenshot(path=shots / shot_name(page_path, width, "dark"), full_page=True)
-        images = page.evaluate(IMAGES)
-        explorers = page.evaluate(EXPLORERS)
-    assert state["theme"] == "dark"
-    white = [pathlib.Path(i["file"]).name for i in images if "invert" not in i["filter"]]
-    assert white == [], f"figures shown as they are drawn, on white, in the dark theme: {white}"
-    # the explorer, drawn by Bokeh on white, is inverted as the figures are, with no grey box around it
-    assert all("invert" in e["filter"] and e["box"] == "rgba(0, 0, 0, 0)" for e in explorers), explorers
-    assert problems["console"] == [] and problems["page"] == [], problems
+# The theme's own switch, pressed as a reader presses it (it goes round auto, light and dark) until
+# the page is dark; the theme it gives.
+TO_DARK = """() => {
+  const button = document.querySelector('.theme-switch-button');
+  for (let press = 0; button && press < 3 && document.documentElement.dataset.theme !== 'dark'; press++) {
+    button.click();
+  }
+  return document.documentElement.dataset.theme;
+}"""
+
+
+def in_the_dark(page, shot):
+    """The page switched to the dark theme, screenshot to ``shot`` for a person to look at: what is wrong.
+
+    A figure shown as it is drawn, on white, or the explorer (drawn by Bokeh on white) not inverted
+    as the figures are, or in a grey box.
+    """
+    theme = page.evaluate(TO_DARK)
+    if theme != "dark":
+        return [f"the theme's switch gives the theme {theme!r}, never 'dark'"]
+    page.screenshot(path=shot, full_page=True)
+    white = [pathlib.Path(i["file"]).name for i in page.evaluate(IMAGES) if "invert" not in i["filter"]]
+    wrong = [f"figures shown as they are drawn, on white, in the dark theme: {white}"] if white else []
+    explorers = page.evaluate(EXPLORERS)
+    if not all("invert" in e["filter"] and e["box"] == "rgba(0, 0, 0, 0)" for e in explorers):
+        wrong.append(f"the explorer, in the dark theme: {explorers}")
+    return wrong
 
 
 def header_and_search(page):
@@ -421,8 +434,9 @@ def panels(page):
 
 
 @pytest.mark.parametrize("page_path", PAGES, ids=IDS)
-def test_on_a_phone(browser, shots, page_path):
-    """At 400 px: nothing scrolls sideways, one header, one search, and the menu and contents open."""
+def test_on_a_phone_and_a_tablet(browser, shots, page_path):
+    """At 400 px: nothing scrolls sideways, one header, one search, and the menu and contents open;
+    then turned to 800 px, still without the sidebars: one header, one search, the panels open."""
     with opened(browser, page_path, PHONE) as (page, _):
         page.evaluate(WAIT_FOR_MATHJAX)
         page.screenshot(path=shots / shot_name(page_path, PHONE, "light"), full_page=True)
@@ -436,8 +450,11 @@ def test_on_a_phone(browser, shots, page_path):
         wrong += figure_text(page.evaluate(IMAGES))
         wrong += small_maths(page.evaluate(MATH_SIZES))
         wrong += header_and_search(page) + panels(page)
+        wrong += in_the_dark(page, shots / shot_name(page_path, PHONE, "dark"))
         blocks = page.evaluate(CUT_OFF)  # opens the folded cells: last
         wrong += [f"equation cut off, {m['need']} > {m['room']} px: {m['text']}" for m in page.evaluate(EQUATIONS)]
+        page.set_viewport_size({"width": 800, "height": 900})
+        wrong += [f"at 800 px: {fault}" for fault in header_and_search(page) + panels(page)]
     wrong += cut_off(blocks)
     assert wrong == [], "\n".join(wrong)
 
@@ -477,14 +494,6 @@ def cut_off(blocks):
 
 
 @pytest.mark.parametrize("page_path", PAGES, ids=IDS)
-def test_on_a_tablet(browser, page_path):
-    """At 800 px, still without the sidebars: one header, one search, the menu and contents open."""
-    with opened(browser, page_path, 800) as (page, _):
-        wrong = header_and_search(page) + panels(page)
-    assert wrong == [], "\n".join(wrong)
-
-
-@pytest.mark.parametrize("page_path", PAGES, ids=IDS)
 def test_on_the_desktop(browser, shots, page_path):
     """At 1280 px, offline: it renders, one header, one search, no line of code or output cut off."""
     with opened(browser, page_path, DESKTOP) as (page, problems):
@@ -503,7 +512,17 @@ def test_on_the_desktop(browser, shots, page_path):
             for i in images
             if i["figure"] and i["link"] != i["href"]
         ]
-        blocks = page.evaluate(CUT_OFF)  # opens the folded cells: after the screenshot
+        # layout.css: a wide table is set smaller on a desktop, a checksum breaks; none overflows its box
+        wrong += [
+            f"a table wider than the text column: {table}"
+            for table in page.evaluate(
+                """() => [...document.querySelectorAll('.bd-article .pst-scrollable-table-container')]
+                    .filter(box => box.scrollWidth > box.clientWidth + 1)
+                    .map(box => [box.closest('.numbered-table')?.id, box.scrollWidth, box.clientWidth])"""
+            )
+        ]
+        wrong += in_the_dark(page, shots / shot_name(page_path, DESKTOP, "dark"))
+        blocks = page.evaluate(CUT_OFF)  # opens the folded cells: after the screenshots
     wrong += rendering(problems, state) + cut_off(blocks)
     assert wrong == [], "\n".join(wrong)
 
@@ -769,15 +788,3 @@ def test_a_first_visit_follows_the_reader_s_system_colour_scheme(browser, scheme
     finally:
         context.close()
     assert theme == scheme
-
-
-@pytest.mark.parametrize("page_path", PAGES, ids=IDS)
-def test_at_1280_px_no_table_hides_columns_behind_a_sideways_scroll(browser, page_path):
-    """layout.css: a wide table is set smaller on a desktop, a checksum breaks; none overflows its box."""
-    with opened(browser, page_path, DESKTOP) as (page, _):
-        wider = page.evaluate(
-            """() => [...document.querySelectorAll('.bd-article .pst-scrollable-table-container')]
-                .filter(box => box.scrollWidth > box.clientWidth + 1)
-                .map(box => [box.closest('.numbered-table')?.id, box.scrollWidth, box.clientWidth])"""
-        )
-    assert wider == [], f"tables wider than the text column at {DESKTOP} px: {wider}"

@@ -416,11 +416,12 @@ def _bench():
     return module
 
 
-# Every way a large file is written that the loaders read as fast as a plain one (see bench_loaders.VARIANTS): a
-# quote in the header or around the cells once sent a file to the exact reader (9.7 s of CPU and 1.9 GB for 10^7
-# spring rows with a quoted header, 2.8 GB for the damper's).
-LARGE = [("spring", v) for v in ("plain", "quoted-header", "quoted-cells", "crlf", "bom", "excel", "all")]
-LARGE += [("damper", v) for v in ("plain", "quoted-text", "all")]
+# A plain large file, and one written every way at once that the loaders read as fast as a plain one (see
+# bench_loaders.VARIANTS: a quoted header and cells, CRLF, a byte-order mark, Excel's empty columns): a quote in the
+# header or around the cells once sent a file to the exact reader (9.7 s of CPU and 1.9 GB for 10^7 spring rows with
+# a quoted header, 2.8 GB for the damper's). That each way alone takes the fast reader is tested above on small
+# files (test_a_plain_file_is_read_without_the_exact_reader); the file with all of them is the largest to read.
+LARGE = [(kind, variant) for kind in ("spring", "damper") for variant in ("plain", "all")]
 
 
 @pytest.mark.timing

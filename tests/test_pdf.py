@@ -435,7 +435,8 @@ def test_no_heading_is_stranded_at_the_foot_of_a_page(which):
     assert stranded == [], f"{which}: headings or table captions as the last text of a page: {stranded}"
 
 
-TEXT_WIDTH = (210 - 2 * 40) * MM  # the text block of pdf_book.css: A4 less two margins of 40 mm
+# the text blocks of pdf_book.css: A4 less two margins of 40 mm (book.pdf) and of 47 mm (paper.pdf)
+TEXT_WIDTH = {"book.pdf": (210 - 2 * 40) * MM, "paper.pdf": (210 - 2 * 47) * MM}
 
 
 def _figure_widths(pdf, tmp_path):
@@ -460,7 +461,7 @@ def _figure_widths(pdf, tmp_path):
             band = grey[start : int(top * scale) - 1]
             columns = np.flatnonzero((band < 200).any(axis=0))
             if columns.size:
-                widths[number.group(1)] = (columns.max() - columns.min() + 1) / scale / TEXT_WIDTH
+                widths[number.group(1)] = (columns.max() - columns.min() + 1) / scale / TEXT_WIDTH[pdf.name]
     return widths
 
 
@@ -934,3 +935,169 @@ def test_the_single_page_build_keeps_only_pdf_blocks_and_links_its_images(tmp_pa
     assert any(s.endswith(".png") for s in local) and "_static/pdf_book.css" in local
     missing = [s for s in local if not (book / "_build" / "singlehtml" / s).exists()]
     assert missing == [], f"files the single page links that are not in the build: {missing}"
+
+
+# The paper-length version read as a reader reads it: what each table row, erratum and sentence
+# gives, the sizes it is set in, the measure of its lines.
+
+Run = collections.namedtuple("Run", "top left width size face bold italic text")
+
+
+def _runs(pdf):
+    """Per page, the text runs of ``pdf`` in reading order (top, then left): position and width in
+    pixels at 4 × 72 dpi, the font's size (in thirds of a point: 10 pt is 30), its family
+    (``LMRoman10``, ``LMMono10``; MathJax's glyphs are Type 3 fonts that pdftohtml calls ``Times``),
+    bold or not, italic or not, and the text (pdftohtml -xml, from poppler-utils)."""
+    out = _run(_tool("pdftohtml"), "-xml", "-stdout", "-i", "-zoom", "4", str(pdf))
+    fonts = {  # declared on the first page that uses each, used on later ones by its id
+        number: (int(size), family.split("+")[-1])
+        for number, size, family in re.findall(r'<fontspec id="(\d+)" size="(-?\d+)" family="([^"]+)"', out)
+    }
+    pages = []
+    for page in re.finditer(r"<page number=.*?</page>", out, flags=re.S):
+        runs = []
+        for top, left, width, font, inner in re.findall(
+            r'<text top="(-?\d+)" left="(-?\d+)" width="(\d+)" height="\d+" font="(\d+)">(.*?)</text>', page.group(0)
+        ):
+            size, face = fonts[font]
+            text = " ".join(html.unescape(re.sub(r"<[^>]+>", "", inner)).split())
+            runs.append(Run(int(top), int(left), int(width), size, face, "<b>" in inner, "<i>" in inner, text))
+        pages.append(sorted(runs, key=lambda r: (r.top, r.left)))
+    return pages
+
+
+def _body_size(pages):
+    """The size most of the text is set in (by characters of Latin Modern's upright face)."""
+    sizes = collections.Counter()
+    for runs in pages:
+        for run in runs:
+            if run.face == "LMRoman10" and not (run.bold or run.italic):
+                sizes[run.size] += len(run.text)
+    return sizes.most_common(1)[0][0]
+
+
+def test_the_paper_s_tables_set_each_cell_s_lines_at_one_size():
+    """paper.pdf: a table's header, its cells and each cell's second line (a regime below its
+    damping ratio, an interval below its value, a verdict's reason) at one size. The theme sets
+    <small> in rem, and the second lines of Tables 2 and 3 were once larger than the first."""
+    pages = _runs(PAPER)
+    body = _body_size(pages)
+    tables = 0
+    for runs in pages:
+        left = min(r.left for r in runs if r.size == body)  # a table's cells are padded: they start right of it
+        for i, caption in enumerate(runs):
+            if not (caption.bold and re.fullmatch(r"Table \d+", caption.text)):
+                continue
+            # from the header (the first bold text after the caption) to the next paragraph or heading
+            start = next((j for j in range(i + 1, len(runs)) if runs[j].bold and runs[j].top > caption.top + 5), None)
+            if start is None:
+                continue  # the caption's rows begin on the next page
+            sizes = collections.Counter()
+            for run in runs[start:]:
+                paragraph = run.size >= body and run.left <= left + 2
+                if paragraph or (run.bold and run.size > body):
+                    break
+                # a subscript (m_c) or a lone letter is smaller or says nothing of its cell
+                if run.face.startswith("LMRoman") and len(re.sub(r"\W", "", run.text)) >= 3:
+                    sizes[run.size] += 1
+            assert len(sizes) == 1, f"paper.pdf {caption.text}: its text in {len(sizes)} sizes {dict(sizes)}"
+            tables += 1
+    assert tables >= 5, f"only {tables} tables measured in paper.pdf"
+
+
+def test_the_paper_sets_its_errata_at_the_body_s_size():
+    """The errata in brief are text of the paper, not a footnote: the same size as the body."""
+    pages = _runs(PAPER)
+    body = _body_size(pages)
+    sizes, inside = collections.Counter(), False
+    for runs in pages:
+        for run in runs:
+            if re.fullmatch(r"\d+ (Errata|Conclusion)", run.text):
+                inside = run.text.endswith("Errata")
+            elif inside and run.face == "LMRoman10" and not (run.bold or run.italic):
+                sizes[run.size] += len(run.text)
+    assert sum(sizes.values()) > 2000, "no errata found in paper.pdf"
+    assert sizes.most_common(1)[0][0] == body, f"the errata are set at {dict(sizes)}, the body at {body}"
+
+
+def _line_boxes(pdf):
+    """Per page, its lines as lists of words (xMin, yMin, xMax, yMax, text) (pdftotext -bbox-layout)."""
+    out = _run(_tool("pdftotext"), "-bbox-layout", str(pdf), "-")
+    word = r'<word xMin="([\d.]+)" yMin="([\d.]+)" xMax="([\d.]+)" yMax="([\d.]+)">(.*?)</word>'
+    return [
+        [
+            [(float(a), float(b), float(c), float(d), html.unescape(t)) for a, b, c, d, t in re.findall(word, line)]
+            for line in re.findall(r"<line [^>]*>(.*?)</line>", page, flags=re.S)
+        ]
+        for page in re.findall(r"<page [^>]*>(.*?)</page>", out, flags=re.S)
+    ]
+
+
+def test_a_line_of_the_paper_holds_65_to_75_characters():
+    """The measure of paper.pdf's body text: a full line of a paragraph (as wide as the text block)
+    without a formula (whose glyphs pdftotext counts its own way) holds 65 to 75 characters,
+    spaces included, as the median; at 10 pt on the book's 130 mm it held about 80."""
+    pages = _line_boxes(PAPER)
+    heights = collections.Counter(round(w[3] - w[1], 1) for page in pages for line in page for w in line)
+    body = heights.most_common(1)[0][0]
+    plain = [line for page in pages[1:] for line in page if line and all(abs(w[3] - w[1] - body) < 0.3 for w in line)]
+    width = max(line[-1][2] - line[0][0] for line in plain)
+    assert abs(width / TEXT_WIDTH[PAPER.name] - 1) < 0.01, f"paper.pdf's lines are {width / MM:.1f} mm wide"
+    full = [len(" ".join(w[4] for w in line)) for line in plain if line[-1][2] - line[0][0] > 0.97 * width]
+    assert len(full) >= 30, f"only {len(full)} full lines of text in paper.pdf"
+    median = float(np.median(full))
+    assert 65 <= median <= 75, f"paper.pdf's full lines hold {median:.0f} characters (median of {len(full)})"
+
+
+def _alnum(text):
+    return re.sub(r"[^A-Za-z0-9]", "", text)
+
+
+def _in_order(words, text):
+    """Whether the ASCII words of ``words`` are in ``text`` (squashed to letters and digits), in
+    order: pdftotext gives a Greek letter's subscript (the d of omega_d) elsewhere, or not at all."""
+    at = 0
+    for word in re.findall(r"[A-Za-z0-9]{2,}", words):
+        at = text.find(word, at)
+        if at < 0:
+            return False
+        at += len(word)
+    return True
+
+
+def _paper_claims_table():
+    """The claims table as paper.pdf prints it: the text from its caption to the legend of the verdicts."""
+    text = " ".join(" ".join(_pages(PAPER)).split())
+    caption = re.search(r"Table \d+ Every numeric statement of the paper[,:]", text)
+    assert caption, "paper.pdf has no claims table"
+    return text[caption.start() : text.index("The verdicts, with the number", caption.end())]
+
+
+def _claims_rows():
+    """The claims table of the single page: per row, the text of each cell's lines (main, detail)."""
+    page = (BUILD / "singlehtml" / "book.html").read_text()
+    at = page.index("Every numeric statement of the paper", page.index("pdf-doc-notebooks-claims"))
+    table = page[at : page.index("</table>", at)]
+
+    def text(fragment):
+        return " ".join(html.unescape(re.sub(r"<[^>]+>", " ", fragment)).split())
+
+    rows = []
+    for row in re.findall(r"<tr>(.*?)</tr>", table.split("<tbody>", 1)[1], flags=re.S):
+        cells = []
+        for cell in re.findall(r'<span class="value">(.*?)</span></td>', row, flags=re.S):
+            main, _, detail = re.sub(r"<summary>.*?</summary>", "", cell).partition("<small")
+            cells.append((text(main), text("<small" + detail) if detail else ""))
+        rows.append(cells)
+    return rows
+
+
+def test_the_paper_s_claims_table_gives_the_reason_of_every_verdict():
+    """Its column is 'Verdict and reason': every row prints its reason (x'(0) = -1.1667 m/s cannot
+    be judged without "one constant cannot meet both initial conditions")."""
+    rows = _claims_rows()
+    assert len(rows) >= 10 and all(len(cells) == 4 for cells in rows), rows[:2]
+    table = _alnum(_paper_claims_table())
+    assert _alnum("Verdict and reason") in table
+    missing = [cells[1] for cells in rows if not cells[1][1] or not _in_order(cells[1][1], table)]
+    assert missing == [], f"paper.pdf's claims table prints these verdicts without their reasons: {missing}"

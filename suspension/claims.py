@@ -144,6 +144,9 @@ class Claim:  # numpydoc ignore=EX01
     detail : str
         What the row shows below this book's values besides the differences and tolerances
         (a confidence interval, an illustration), already written.
+    names : tuple of str
+        What each value of ``reproduced`` is, as the row names it (``"c/2m"``, ``"omega_d"``):
+        for a row whose values are of two kinds, each in the unit of its kind (empty: unnamed).
 
     Raises
     ------
@@ -167,12 +170,15 @@ class Claim:  # numpydoc ignore=EX01
     erratum: int | None = None
     form: str = "text"
     detail: str = ""
+    names: tuple = ()
 
     def __post_init__(self):
         if self.form not in FORMS:
             raise ValueError(f"claim {self.key!r}: form {self.form!r} is not one of {FORMS}")
         if self.keys and len(self.keys) != len(self.reproduced):
             raise ValueError(f"claim {self.key!r}: {len(self.keys)} keys for {len(self.reproduced)} values")
+        if self.names and len(self.names) != len(self.reproduced):
+            raise ValueError(f"claim {self.key!r}: {len(self.names)} names for {len(self.reproduced)} values")
         for name in self.keys if self.values else ():
             if quantities.get(name).scale != 1:
                 raise ValueError(f"claim {self.key!r}: a checked value's quantity {name!r} is scaled")
@@ -193,14 +199,16 @@ class Claim:  # numpydoc ignore=EX01
         return tuple(r - p for r, p in zip(self.reproduced, self.paper, strict=True))
 
 
-def _rounding(key, where, statement, printed, values, reproduced, unit, note, keys, form="values", erratum=None):
+def _rounding(
+    key, where, statement, printed, values, reproduced, unit, note, keys, form="values", erratum=None, names=()
+):
     """A statement whose numbers are checked against their printed precision."""
     reproduced = tuple(float(r) for r in reproduced)
     ok = all(abs(r - float(v)) <= printed_tolerance(v) for r, v in zip(reproduced, values, strict=True))
     verdict = "reproduced" if ok else "differs"
     return Claim(
         key, where, statement, printed, tuple(values), reproduced, unit, verdict, note,
-        keys=tuple(keys), erratum=erratum, form=form,
+        keys=tuple(keys), erratum=erratum, form=form, names=tuple(names),
     )  # fmt: skip
 
 
@@ -405,9 +413,11 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
             (upper.real, upper.imag),
             "1/s",
             "3.51 printed as 3.5; the constants left undetermined",
-            ("root_paper", "root_paper"),
+            # the exponent's rate in 1/s, the damped frequency in rad/s, as at 640 kg and in Table 1
+            ("root_paper", "wd_paper"),
             form="text",
             erratum=9,
+            names=("-c/2m", "omega_d"),
         )
     )
     out.append(_regime("regime_50", 50.0, "under damping", "underdamped", c, k))
@@ -442,6 +452,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
             ("decay_640_paper", "wd_640_paper"),
             form="text",
             erratum=10,
+            names=("c/2m", "omega_d"),
         )
     )
     if ride is not None:
@@ -567,7 +578,7 @@ def claims_table(items):
     pandas.DataFrame
         Indexed by the claims' keys; columns ``claim``, ``where``, ``paper``, ``values``,
         ``reproduced``, ``difference``, ``tolerance``, ``unit``, ``verdict``, ``note``,
-        ``quantity``, ``keys``, ``erratum``, ``form`` and ``detail``.
+        ``quantity``, ``keys``, ``erratum``, ``form``, ``detail`` and ``names``.
 
     Raises
     ------
@@ -606,6 +617,7 @@ def claims_table(items):
                 "erratum": item.erratum,
                 "form": item.form,
                 "detail": item.detail,
+                "names": item.names,
             }
         )
     return pd.DataFrame(rows, index=pd.Index([item.key for item in items], name="key"))
@@ -666,6 +678,12 @@ def _found(row, digits=5):
     """This book's values of a row, as the table shows them."""
     units = _units(row)
     found = _numbers(row["reproduced"], row["keys"], units, digits)
+    if len(row["names"]) and found != "–":  # values of two kinds, each named, in its kind's unit
+        keys = tuple(row["keys"]) or (None,) * len(row["reproduced"])
+        found = ", ".join(
+            f"{name} = {_numbers([x], [key], [unit], digits)}"
+            for name, x, key, unit in zip(row["names"], row["reproduced"], keys, units, strict=True)
+        )
     if row["form"] == "pair" and len(row["reproduced"]) == 2 and found != "–":
         keys = tuple(row["keys"]) or (None, None)
         real, imaginary = (_numbers([x], [key], [""], digits) for x, key in zip(row["reproduced"], keys, strict=True))

@@ -316,6 +316,7 @@ _ENTRIES = [
     _q("zeta_640_paper", "damping ratio at 640 kg, the paper's k and c", "", 5, "free_response", r"\zeta"),
     _q("root_fit", "part of a characteristic root, fitted k and c", "1/s", 3, "free_response", r"\lambda"),
     _q("root_paper", "part of a characteristic root, the paper's k and c", "1/s", 4, "free_response", r"\lambda"),
+    _q("wd_paper", "damped frequency at a mass of the claims, the paper's k and c", "rad/s", 4, "claims", r"\omega_d"),
     _q("decay_fig5", "decay rate c/2m of the Figure 5 mass, fitted k and c", "1/s", 3, "free_response", "c/2m"),
     _q("wd_fig5", "damped frequency of the Figure 5 mass, fitted k and c", "rad/s", 3, "free_response", r"\omega_d"),
     _q("fd_fig5", "damped frequency of the Figure 5 mass in Hz, fitted k and c", "Hz", 3, "free_response", "f_d"),

@@ -323,3 +323,18 @@ def test_a_fitted_row_shows_its_interval_as_the_fit_s_chapter_writes_it():
     lo, hi = fit.slope_ci
     assert row.detail == f"95 % CI {lo:.1f} to {hi:.1f}\xa0N/m"
     assert "reconstruction" not in row.note
+
+
+def test_a_row_of_two_kinds_of_quantity_names_each_in_its_unit(table):
+    """The solutions at 50 and 640 kg check a rate of decay and the damped frequency: the rate in
+    1/s, omega_d in rad/s in both rows (as the notation's table has it), each value named; the
+    50 kg row once gave omega_d in 1/s beside the 640 kg row's rad/s."""
+    rows = claims_mod.reading(table)
+    for key, mass in (("x_50", 50), ("x_640", 640)):
+        found = rows.loc[key, "This book"][0]
+        assert f"omega_d = {abs(roots(mass)[0].imag):.4f}\xa0rad/s" in found, found
+        assert re.search(r"c/2m = \S+\xa01/s, omega_d", found), found
+    for key, cell in rows["This book"].items():  # a cell of several units names each value
+        units = set(re.findall(r"\xa0(1/s|rad/s)\b", cell[0] if isinstance(cell, tuple) else cell))
+        if len(units) > 1:
+            assert len(table.loc[key, "names"]) == 2, key

@@ -1101,3 +1101,15 @@ def test_the_paper_s_claims_table_gives_the_reason_of_every_verdict():
     assert _alnum("Verdict and reason") in table
     missing = [cells[1] for cells in rows if not cells[1][1] or not _in_order(cells[1][1], table)]
     assert missing == [], f"paper.pdf's claims table prints these verdicts without their reasons: {missing}"
+
+
+def test_the_paper_s_claims_table_gives_each_kind_of_quantity_in_one_unit():
+    """A root in 1/s, a damped frequency in rad/s (as the notation's table has them), each value of
+    a solution's row named: the 50 kg row once gave omega_d in 1/s and the 640 kg row in rad/s."""
+    table = _paper_claims_table().replace("\u2212", "-")
+    for mass in (50, 640):  # omega_d of the paper's k and c, here from numpy
+        wd = np.sqrt(4 * mass * PAPER_K - PAPER_C**2) / (2 * mass)
+        shown = re.findall(rf"{wd:.4f}(i?) ?(1/s|rad/s)", table)
+        assert ("", "rad/s") in shown, f"omega_d at {mass} kg, {wd:.4f}, not in rad/s in Table 5: {shown}"
+        assert ("", "1/s") not in shown, f"omega_d at {mass} kg, {wd:.4f}, given in 1/s in Table 5: {shown}"
+    assert "3.5071i 1/s" in table  # the imaginary part of a root stays a root's, in 1/s

@@ -1113,3 +1113,19 @@ def test_the_paper_s_claims_table_gives_each_kind_of_quantity_in_one_unit():
         assert ("", "rad/s") in shown, f"omega_d at {mass} kg, {wd:.4f}, not in rad/s in Table 5: {shown}"
         assert ("", "1/s") not in shown, f"omega_d at {mass} kg, {wd:.4f}, given in 1/s in Table 5: {shown}"
     assert "3.5071i 1/s" in table  # the imaginary part of a root stays a root's, in 1/s
+
+
+def test_erratum_2_labels_the_paper_s_root_beside_the_correct_ones():
+    """The growing root of the force balance as written (m x'' + c x' - k x = 0, at 50 kg) is
+    labelled as such, beside the decaying roots of eq. (7): it once followed the corrected equation
+    and read as its root."""
+    grow = max(np.roots([50.0, PAPER_C, -PAPER_K]).real)
+    decay = np.roots([50.0, PAPER_C, PAPER_K])
+    for pdf in (PDF, PAPER):
+        text = " ".join(" ".join(_pages(pdf)).split()).replace("\u2212", "-")
+        start = text.index("2. Signs of the force balance")
+        erratum = text[start : text.index("3. The damped frequency", start)]
+        at = erratum.find(f"{grow:.4f}")
+        assert at >= 0, f"{pdf.name}: erratum 2 does not give the growing root {grow:.4f}"
+        assert "as written" in erratum[max(0, at - 30) : at], f"{pdf.name}: {erratum[max(0, at - 80) : at + 20]!r}"
+        assert f"{abs(decay[0].imag):.4f}" in erratum[at:], f"{pdf.name}: no root of eq. (7) beside it"

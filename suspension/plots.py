@@ -33,6 +33,7 @@ import matplotlib as mpl
 import numpy as np
 from matplotlib import font_manager, ticker
 from matplotlib.figure import Figure
+from matplotlib.legend_handler import HandlerTuple
 from matplotlib.text import Text
 
 from . import model, quantities
@@ -585,11 +586,12 @@ def damper_figure(damper_test, fits, source="data/damper_test.csv", paper_c=None
     ...     }
     ... )
     >>> fig = damper_figure(test, damping_coefficients(test), source="bench")
-    >>> (legend,) = fig.legends  # above the panels
-    >>> len(fig.axes), fig.axes[0].get_legend(), [text.get_text() for text in legend.get_texts()][::2]
+    >>> (legend,) = fig.legends  # above the panels, one entry a stroke
+    >>> len(fig.axes), fig.axes[0].get_legend(), [text.get_text().split(":")[0] for text in legend.get_texts()]
     (2, None, ['rebound (bench)', 'compression (bench)'])
     """
-    fig, main, resid = _two_panels(height=5.6)  # 1.4 in of it for the legend above
+    fig, main, resid = _two_panels(height=4.8)  # 0.6 in of it for the legend above
+    handles, labels = [], []
     for stroke, fit in fits.items():
         rows = damper_test[damper_test["stroke"] == stroke]
         v, f = rows["velocity_m_per_s"].to_numpy(), rows["force_N"].to_numpy()
@@ -597,32 +599,30 @@ def damper_figure(damper_test, fits, source="data/damper_test.csv", paper_c=None
         span = np.array([0.0, v[np.argmax(np.abs(v))] * 1.03])
         v, f, residuals = v[::step], f[::step], np.asarray(fit.residuals)[::step]
         marks = dict(linestyle="none", color=ROLE_COLOURS["data"], markersize=4, **STROKE_MARKERS[stroke])
-        main.plot(v, f, label=f"{stroke} ({legend_name(source)}){note}", zorder=3, **marks)
+        (points,) = main.plot(v, f, label=f"{stroke} ({legend_name(source)})", zorder=3, **marks)
         key = "c_fit" if stroke == "rebound" else "c_comp_fit"
-        ci = quantities.interval(key, *fit.slope_ci)
-        main.plot(
-            span,
-            fit.slope * span + fit.intercept,
-            "-",
-            color=ROLE_COLOURS["fit"],
-            label=f"{stroke}: c = {quantities.text(key, fit.slope)}\n(95 % CI {ci})",  # narrow, for a phone
-        )
+        c = f"c = {quantities.text(key, fit.slope)}"
+        line_label = f"{stroke}: {c}"
+        (line,) = main.plot(span, fit.slope * span + fit.intercept, "-", color=ROLE_COLOURS["fit"], label=line_label)
+        # one entry a stroke, its points on its line, one line of text (the intervals are in the
+        # table below the figure): narrow enough for a phone
+        handles.append((points, line))
+        label = f"{stroke} ({legend_name(source)}): {c}"
+        labels.append(label + (f"\n{note.strip()}" if note else ""))
         resid.plot(v, residuals, **marks)
         if stroke == "rebound" and paper_c is not None:
-            main.plot(
-                span,
-                paper_c * span,
-                "--",
-                color=ROLE_COLOURS["paper"],
-                label=f"the paper's printed c = {quantities.text('paper_c', paper_c)}",
-            )
+            printed = f"the paper's printed c = {quantities.text('paper_c', paper_c)}"
+            (paper,) = main.plot(span, paper_c * span, "--", color=ROLE_COLOURS["paper"], label=printed)
+            handles.append(paper)
+            labels.append(printed)
             resid.plot(span, (paper_c - fit.slope) * span - fit.intercept, "--", color=ROLE_COLOURS["paper"])
     main.axhline(0, color=ROLE_COLOURS["reference"], lw=0.8)
     main.axvline(0, color=ROLE_COLOURS["reference"], lw=0.8)
     main.set_ylabel("damper force F (N)")
-    # above the panels, one entry a line: inside, its five entries covered the rebound points near
-    # zero speed, and a user's bench file may fill any corner of the panel
-    fig.legend(*main.get_legend_handles_labels(), loc="outside upper left", ncols=1)
+    # above the panels: inside, its entries covered the rebound points near zero speed, and a
+    # user's bench file may fill any corner of the panel; three entries of one line each, the
+    # points of each stroke drawn on its line, keep it to an eighth of the figure's height
+    fig.legend(handles, labels, loc="outside upper left", ncols=1, handler_map={tuple: HandlerTuple(ndivide=1)})
     resid.axhline(0, color=ROLE_COLOURS["fit"], lw=1)
     resid.set_xlabel("piston velocity v (m/s)")
     resid.set_ylabel("residual (N)")

@@ -283,8 +283,10 @@ def test_figure_3_names_the_file_literally_and_renders_c_through_the_quantities(
     (legend,) = fig.legends  # above the panels
     labels = [t.get_text() for t in legend.get_texts()]
     escaped = r"a \$b\$ file.csv"  # the file's name without its folders (the page gives the path), $ escaped
-    assert f"rebound ({escaped})" in labels and f"compression ({escaped})" in labels
-    assert "rebound: c = 697.8\xa0N\xa0s/m\n(95 % CI 692.3 to 703.3\xa0N\xa0s/m)" in labels
-    assert "compression: c = 336.2\xa0N\xa0s/m\n(95 % CI 329.2 to 343.2\xa0N\xa0s/m)" in labels
-    assert "the paper's printed c = 700\xa0N\xa0s/m" in labels
+    # one entry a stroke (its points drawn on its line), and the paper's line
+    assert labels == [
+        f"rebound ({escaped}): c = 697.8\xa0N\xa0s/m",
+        "the paper's printed c = 700\xa0N\xa0s/m",
+        f"compression ({escaped}): c = 336.2\xa0N\xa0s/m",
+    ]
     fig.canvas.draw()  # mathtext would fail on an unescaped "$b$ file" only when drawn

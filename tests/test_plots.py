@@ -663,3 +663,23 @@ def test_the_bench_figures_legends_cover_no_data_point():
                 points = ax.transData.transform(np.column_stack(line.get_data()))
                 covered = [tuple(p) for p in points for box in boxes if box.contains(*p)]
                 assert covered == [], f"{name}: points of {line.get_label()!r} under a legend: {covered[:3]}"
+
+
+def test_figure_3_s_legend_is_compact_and_whole():
+    """Figure 3's legend, above its panels, takes at most a sixth of the figure's height (its eight
+    lines of text once took a quarter, a third of the printed figure with its caption): one entry a
+    stroke, its points drawn on its line, and the paper's line; and it lies within the figure."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from suspension.data import load_damper_test
+    from suspension.fit import damping_coefficients
+
+    damper = load_damper_test(DATA / "damper_test.csv")
+    fig = plots.damper_figure(damper, damping_coefficients(damper), source="data/damper_test.csv", paper_c=700.0)
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    fig.draw(renderer)
+    (legend,) = fig.legends
+    box, whole = legend.get_window_extent(renderer), fig.bbox
+    assert box.height <= whole.height / 6, f"the legend takes {box.height / whole.height:.0%} of the figure's height"
+    assert whole.x0 <= box.x0 and box.x1 <= whole.x1 and box.y1 <= whole.y1, (box, whole)
+    assert len(legend.get_texts()) == 3 and all(t.get_fontsize() >= plots.SMALLEST_FONT for t in legend.get_texts())

@@ -1129,3 +1129,26 @@ def test_erratum_2_labels_the_paper_s_root_beside_the_correct_ones():
         assert at >= 0, f"{pdf.name}: erratum 2 does not give the growing root {grow:.4f}"
         assert "as written" in erratum[max(0, at - 30) : at], f"{pdf.name}: {erratum[max(0, at - 80) : at + 20]!r}"
         assert f"{abs(decay[0].imag):.4f}" in erratum[at:], f"{pdf.name}: no root of eq. (7) beside it"
+
+
+def test_the_paper_s_conclusion_derives_or_prints_each_number_it_gives():
+    """paper.pdf's conclusion cites only what the paper prints (not the book's sensitivity study)
+    and each of its numbers is printed earlier in the paper or derived in it: the load on one
+    shock from the scenario's masses and shares, computed here again."""
+    from suspension import inputs
+
+    text = " ".join(" ".join(_pages(PAPER)).split())
+    head = re.search(r"\b\d+ Conclusion ", text)
+    conclusion, rest = text[head.end() : text.rindex("References")], text[: head.start()]
+    assert "sensitivity" not in conclusion, "paper.pdf's conclusion cites the book's sensitivity study"
+    scenario = inputs.current()
+    per_shock = (
+        (scenario.machine_mass + scenario.rider_mass) * scenario.rear_share - scenario.unsprung_mass
+    ) / scenario.rear_shocks
+    derived = [f"{v:g}" for v in (scenario.machine_mass, scenario.rider_mass, scenario.rear_share)]
+    derived += [f"{scenario.unsprung_mass:g}", f"{scenario.rear_shocks:g}", f"{per_shock:.1f}"]
+    number = r"(?<![\w.])\d+(?:\.\d+)?"
+    given = re.findall(number, conclusion)
+    assert set(derived) <= set(given), f"the conclusion does not derive the load per shock from {derived}"
+    elsewhere = set(re.findall(number, rest)) | set(derived)
+    assert [n for n in given if n not in elsewhere] == [], f"numbers the paper neither prints nor derives: {given}"

@@ -1020,6 +1020,17 @@ def test_the_paper_sets_its_errata_at_the_body_s_size():
     assert sizes.most_common(1)[0][0] == body, f"the errata are set at {dict(sizes)}, the body at {body}"
 
 
+def test_the_paper_names_no_module_of_the_package():
+    """An article speaks of its methods: a module of the package (suspension.fit) is the book's code."""
+    named = [r.text for runs in _runs(PAPER) for r in runs if r.face.startswith("LMMono") and "suspension" in r.text]
+    assert named == [], f"paper.pdf names the package's modules: {named}"
+    text = " ".join(" ".join(_pages(PAPER)).split())
+    assert not re.search(r"\bsuspension\.[a-z_]", text), re.search(r".{60}\bsuspension\.[a-z_].{20}", text)
+    assert "the book's code" in text.replace("\u2019", "'"), "paper.pdf does not point to the book for its code"
+    # the book still names them, as code
+    assert [r for runs in _runs(PDF) for r in runs if r.face.startswith("LMMono") and r.text == "suspension.fit"]
+
+
 def _line_boxes(pdf):
     """Per page, its lines as lists of words (xMin, yMin, xMax, yMax, text) (pdftotext -bbox-layout)."""
     out = _run(_tool("pdftotext"), "-bbox-layout", str(pdf), "-")

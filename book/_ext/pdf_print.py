@@ -245,7 +245,8 @@ BOOK = """
 }
 """
 
-# The page as the paper-length version: html.paper (pdf_book.css), then, on what it prints: a
+# The page as the paper-length version: html.paper (pdf_book.css), then, on what it prints: the
+# package's module names said as the book's code; a
 # figure that the text refers to from a chapter that the paper leaves out printed beside the
 # paragraph that first refers to it (the model's drawing, which book.pdf prints after it); then
 # (NUMBER) the tables and figures numbered as printed; then (PAPER_LINKS) the links to what only
@@ -258,6 +259,16 @@ PAPER = """
   for (const h of document.querySelectorAll('.pdf-doc-notebooks-errata > section > h3')) {
     if (/[.?!:]$/.test(h.textContent.replace(/#$/, '').trim())) h.classList.add('pdf-punctuated');
   }
+  // a module of the package (`suspension.fit`) is the book's code, not an article's word: the
+  // paper points to the book instead ("the residuals (the book's code)")
+  const modules = [];
+  for (const code of document.querySelectorAll('.pdf-in-paper code')) {
+    const name = code.textContent.trim();
+    if (shown(code) && /^suspension(\\.[A-Za-z_][\\w.]*)?$/.test(name)) {
+      code.replaceWith("the book's code");
+      modules.push(name);
+    }
+  }
   const moved = [];
   for (const ref of document.querySelectorAll('a.reference > span.std-numref')) {
     const target = document.getElementById(ref.parentElement.getAttribute('href').split('#').pop());
@@ -268,7 +279,7 @@ PAPER = """
       moved.push(target.id);
     }
   }
-  return { moved };
+  return { moved, modules };
 }
 """
 

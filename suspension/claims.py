@@ -417,7 +417,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
             ("root_paper", "wd_paper"),
             form="text",
             erratum=9,
-            names=("-c/2m", "omega_d"),
+            names=("\u2212c/2m", "omega_d"),
         )
     )
     out.append(_regime("regime_50", 50.0, "under damping", "underdamped", c, k))

@@ -35,6 +35,10 @@ the loaders of :mod:`suspension.data`), the parameter otherwise:
   t^2 / (t^2 + n - 2), t the interval's Student quantile), so that the data do
   not determine the spring rate or damping coefficient whose interval the book
   would print;
+* in the same two, an R^2 below :data:`MIN_R_SQUARED` (0.5) however many rows
+  there are: the forces scatter about the line more than they vary along it,
+  and a rate whose interval excludes 0 only by the number of rows is not one to
+  test the paper's against;
 * in the same two, a spring rate outside :data:`suspension.data.SPRING_RATE_LIMITS`
   (1 to 1e9 N/m) or a damping coefficient outside
   :data:`suspension.data.DAMPING_LIMITS` (0.01 to 1e8 N s/m): a factor of 1000
@@ -57,6 +61,7 @@ _MIN_POINTS = 3
 __all__ = [
     "ALPHA",
     "MIN_RELATIVE_SPREAD",
+    "MIN_R_SQUARED",
     "Curvature",
     "LineFit",
     "curvature",
@@ -72,6 +77,14 @@ ALPHA = 0.05
 #: 2^-26, about 1.5e-8, where the x values differ in fewer than half the digits of a double and the rounding of the
 #: numbers as written would set the slope as much as the data do.
 MIN_RELATIVE_SPREAD = 2.0**-26
+
+
+#: The smallest R^2 of a spring rate's or a damping coefficient's line: below 0.5 the residual variance of the forces is
+#: larger than the variance the line explains, so the forces follow their scatter more than the displacements (or
+#: velocities). A bench test of a spring or a damper explains nearly all of it (the committed files: 0.999 and more);
+#: 5000 rows scattered by 2 kN about a line of 3065 N/m over 0.1 m give R^2 = 0.0014 and an interval of 642 to
+#: 4496 N/m, which excludes 0 by the number of rows alone: this refuses them.
+MIN_R_SQUARED = 0.5
 
 
 @dataclass(frozen=True)
@@ -297,7 +310,7 @@ def line_fit(x, y, level=0.95):
 
 
 def _determined(line, frame, what, unit, x_name):
-    """Raise if the slope's interval holds 0 (an R^2 near 0) or lies below it: ``what`` is not a positive rate.
+    """Raise if the slope's interval holds 0 (an R^2 near 0) or lies below it, or R^2 < MIN_R_SQUARED.
 
     Constant forces give a slope of exactly 0 with no error, which the interval holds too.
     """
@@ -313,6 +326,13 @@ def _determined(line, frame, what, unit, x_name):
             f"{where}: {what} is undetermined: R² = {line.r_squared:.3g} from {line.n} rows, and the slope's "
             f"{100 * line.level:g} % interval [{lo:.3g}, {hi:.3g}] {unit} holds 0: the forces do not follow the "
             f"{x_name}; check the file's columns"
+        )
+    if line.r_squared < MIN_R_SQUARED:
+        raise DataError(
+            f"{where}: the forces scatter more than they follow the {x_name}: the line of {what} explains "
+            f"{100 * line.r_squared:.2g} % of their variance (R² = {line.r_squared:.3g} from {line.n} rows, under "
+            f"{MIN_R_SQUARED:g}), so its {100 * line.level:g} % interval [{lo:.4g}, {hi:.4g}] {unit} is no test of a "
+            "printed value; check the file's columns and the bench's noise"
         )
 
 
@@ -393,7 +413,8 @@ def spring_rate(spring_test, level=0.95):
         If the forces or the displacements are all one value, the fit is
         near-singular or overflows (see :func:`line_fit`), the
         slope's confidence interval holds 0 (an R^2 near 0: the forces do not
-        determine a spring rate), or the rate is outside
+        determine a spring rate), R^2 is under :data:`MIN_R_SQUARED`, or the
+        rate is outside
         :data:`suspension.data.SPRING_RATE_LIMITS`; the message names the file.
 
     Examples
@@ -436,7 +457,8 @@ def damping_coefficients(damper_test, level=0.95):
     suspension.data.DataError
         If a stroke's forces or velocities are all one value, its fit is
         near-singular or overflows (see :func:`line_fit`),
-        its slope's confidence interval holds 0 (an R^2 near 0), or its
+        its slope's confidence interval holds 0 (an R^2 near 0), its R^2 is
+        under :data:`MIN_R_SQUARED`, or its
         coefficient is outside :data:`suspension.data.DAMPING_LIMITS`; the
         message names the file and the stroke.
 

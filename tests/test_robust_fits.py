@@ -220,17 +220,53 @@ def test_a_small_slope_is_refused_only_if_its_interval_holds_0(tmp_path):
         fit.spring_rate(spring)
 
 
-def test_the_interval_decides_not_a_fixed_r_squared(tmp_path):
-    """The same R^2 with more rows tells the slope from 0: t^2 / (t^2 + n - 2) falls as n grows."""
-    noise = np.tile([0.4, -0.4, -0.4, 0.4], 50)
-    x = np.repeat(np.linspace(0.0, 0.05, 4), 1)
+def test_the_interval_decides_above_the_smallest_r_squared(tmp_path):
+    """The same R^2 (0.78, above fit.MIN_R_SQUARED) with more rows tells the slope from 0: t^2 / (t^2 + n - 2) falls
+    as n grows. The noise is orthogonal to the line, so the slope is 6 N/m exactly and R^2 = 0.0125 / 0.0161."""
+    noise = np.tile([0.06, -0.06, -0.06, 0.06], 50)
+    x = np.linspace(0.0, 0.05, 4)
     few = fit.line_fit(x, 0.3 * x / 0.05 + noise[:4])
-    assert few.slope_ci[0] < 0 < few.slope_ci[1]
+    assert few.r_squared == pytest.approx(0.0125 / 0.0161, abs=1e-3) and few.slope_ci[0] < 0 < few.slope_ci[1]
+    with pytest.raises(DataError, match=r"the spring rate k is undetermined: R² = 0\.776 from 4 rows"):
+        fit.spring_rate(load_spring_test(_spring(tmp_path, x, 100 + 0.3 * x / 0.05 + noise[:4])))
     many_x = np.tile(x, 50)
-    many = fit.line_fit(many_x, 0.3 * many_x / 0.05 + noise)
-    assert many.slope_ci[0] > 0
     path = _spring(tmp_path, many_x, 100 + 0.3 * many_x / 0.05 + noise)
-    assert fit.spring_rate(load_spring_test(path)).n == 200
+    many = fit.spring_rate(load_spring_test(path))
+    assert many.n == 200 and many.r_squared == pytest.approx(few.r_squared) and many.slope_ci[0] > 0
+
+
+def test_forces_that_scatter_more_than_they_follow_the_displacements_are_refused(tmp_path):
+    """A reviewer's 5000 rows, scattered by 2 kN about 10 kN + 3065 N/m x: R^2 = 0.0014, yet an interval of 642 to
+    4496 N/m that excludes 0 (by the number of rows) and holds the paper's k. The pages said the paper's k "lies
+    inside the interval"; R^2 below fit.MIN_R_SQUARED is refused, naming the file and R^2."""
+    rng = np.random.default_rng(7)
+    x = np.linspace(0.0, 0.1, 5000)
+    path = _spring(tmp_path, x, 10_000 + 3065 * x + rng.normal(0, 2000, x.size))
+    line = fit.line_fit(x, load_spring_test(path)["force_N"])
+    assert line.slope_ci[0] > 0 and line.r_squared < 0.01  # determined by the interval, explained by nothing
+    with pytest.raises(DataError) as err:
+        fit.spring_rate(load_spring_test(path))
+    message = str(err.value)
+    assert message.startswith(f"{path}: the forces scatter more than they follow the displacements: the line of the ")
+    assert f"R² = {line.r_squared:.3g} from 5000 rows, under 0.5" in message
+
+
+def test_a_stroke_explained_at_r_squared_just_under_the_limit_is_refused_and_just_above_kept(tmp_path):
+    """A damper's rebound line with noise orthogonal to it, scaled to R^2 = 0.49 and 0.51 (the limit 0.5)."""
+    v = np.tile(np.linspace(0.1, 0.4, 4), 25)
+    shape = np.tile([1.0, -1.0, -1.0, 1.0], 25)  # orthogonal to a line in v
+    signal = 700 * v
+    compression = "".join(f"compression,{-s:.3f},{-500 * s:.6f}\n" for s in np.linspace(0.1, 0.4, 8))
+    for r2, refused in ((0.49, True), (0.51, False)):
+        scale = np.sqrt(np.var(signal) * (1 - r2) / r2)  # residual variance / explained = (1 - R^2) / R^2
+        rows = "".join(f"rebound,{a:.3f},{float(f)!r}\n" for a, f in zip(v, signal + scale * shape, strict=True))
+        path = _write(tmp_path, "stroke,velocity_m_per_s,force_N\n" + rows + compression)
+        if refused:
+            explains = r"velocities on the rebound stroke: the line of the rebound damping coefficient explains 49 %"
+            with pytest.raises(DataError, match=explains):
+                fit.damping_coefficients(load_damper_test(path))
+        else:
+            assert fit.damping_coefficients(load_damper_test(path))["rebound"].r_squared == pytest.approx(r2)
 
 
 def test_a_stroke_whose_forces_do_not_follow_the_velocities_names_the_stroke(tmp_path):

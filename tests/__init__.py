@@ -27,4 +27,6 @@ def lift_fig5_mass_check(monkeypatch):
     from suspension import model
     from suspension.chapters import bench
 
-    monkeypatch.setattr(bench, "fig5_mass", lambda zeta, k, c: float(model.mass_for_damping_ratio(zeta, c, k)))
+    monkeypatch.setattr(
+        bench, "fig5_mass", lambda zeta, k, c, files=None: float(model.mass_for_damping_ratio(zeta, c, k))
+    )

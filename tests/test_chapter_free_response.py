@@ -403,9 +403,12 @@ def test_a_damping_ratio_whose_figure_5_mass_is_outside_the_masses_range_is_refu
     with pytest.raises(inputs.InputError) as caught:
         module.results(inputs.current({"SUSPENSION_ZETA": "0.01"}))
     message = str(caught.value)
-    mass = quantities.text("m_fig5", c * c / (4 * k * 0.01**2)).replace("\xa0", " ")  # a terminal's message
+    mass = round(c * c / (4 * k * 0.01**2))  # 397030 kg, its whole part
     low = math.ceil(c / (2 * math.sqrt(1000 * k)) * 1000) / 1000  # the mass at 1000 kg, rounded up: 0.2
-    assert message.startswith(f"SUSPENSION_ZETA=0.01 gives Figure 5 a mass c²/(4kζ²) = {mass} with the fitted")
+    assert message.startswith(
+        f"The damping ratio ζ = 0.01 (SUSPENSION_ZETA) gives Figure 5 a mass c²/(4kζ²) of {mass} kg with the fitted"
+    )
+    assert f"(from {str(inputs.ROOT / 'data' / 'spring_test.csv')!r} and " in message  # the files fitted
     assert message.endswith(
         f"outside {inputs.MASS} ({inputs.MASS.why}): with these k and c, set SUSPENSION_ZETA in [{low:g}, 0.99]"
     )

@@ -28,8 +28,18 @@ def test_the_committed_inputs_pass():
         # in SUSPENSION_ZETA's range, but its Figure 5 mass with the fitted k and c is not (1270 m of sag)
         (
             {"SUSPENSION_ZETA": "0.01"},
-            "SUSPENSION_ZETA=0.01 gives Figure 5 a mass c²/(4kζ²) = 397030.0 kg with the fitted k = 3065.8 N/m and "
-            "c = 697.8 N s/m, outside [1, 1000] kg",
+            "The damping ratio ζ = 0.01 (SUSPENSION_ZETA) gives Figure 5 a mass c²/(4kζ²) of 397030 kg with the "
+            f"fitted k = 3065.8 N/m and c = 697.8 N s/m (from {str(ROOT / 'data' / 'spring_test.csv')!r} and "
+            f"{str(ROOT / 'data' / 'damper_test.csv')!r}), outside [1, 1000] kg",
+        ),
+        # a stiff spring (k = 2e6 N/m): the mass, 0.974 kg, is not rounded to the limit, and the files are named
+        (
+            {"SUSPENSION_SPRING_CSV": "{stiff}"},
+            "of 0.974 kg with the fitted k = 2000000.0 N/m and c = 697.8 N s/m (from '/tmp/",  # the path, cut
+        ),
+        (
+            {"SUSPENSION_SPRING_CSV": "{stiff}", "SUSPENSION_DAMPER_CSV": "{sticky}"},
+            "(their critical mass, c²/4k, is 5e-05 kg): check the bench files",
         ),
         ({"SUSPENSION_ZETA": "0.199"}, "with these k and c, set SUSPENSION_ZETA in [0.2, 0.99]"),
         # a mistyped setting was ignored, and the book built with the configured value
@@ -65,11 +75,24 @@ def test_a_bad_setting_or_file_is_named(tmp_path, environ, message):
         + "".join(f"rebound,{0.1 * i},{70.0 * i}\n" for i in range(1, 7))
         + "".join(f"compression,{-0.1 * i},0\n" for i in range(1, 7))
     )
+    stiff = tmp_path / "stiff.csv"  # k = 2e6 N/m: ζ = 0.25 gives Figure 5 c²/(4kζ²) = 0.974 kg with c = 697.8 N s/m
+    stiff.write_text("force_N,displacement_m\n" + "".join(f"{2e6 * x:g},{x:g}\n" for x in (0, 0.01, 0.02, 0.03, 0.04)))
+    sticky = tmp_path / "sticky.csv"  # c = 20 N s/m: with k = 2e6 N/m, c²/4k = 5e-5 kg, under 1 kg at ζ = 0.01
+    sticky.write_text(
+        "stroke,velocity_m_per_s,force_N\n"
+        + "".join(
+            f"{stroke},{sign * v:g},{sign * 20 * v:g}\n"
+            for v in (0.1, 0.2, 0.3, 0.4)
+            for stroke, sign in (("rebound", 1), ("compression", -1))
+        )
+    )
     mm = tmp_path / "spring_mm.csv"  # the committed test, with SUSPENSION_SHOCK_LENGTH below its 98 mm
     mm.write_text((ROOT / "data" / "spring_test.csv").read_text())
     if "{mm}" in environ.values():
         environ = {**environ, "SUSPENSION_SHOCK_LENGTH": "0.05", "SUSPENSION_X0": "0.05"}
-    environ = {key: value.format(bad=bad, flat=flat, mm=mm, tmp=tmp_path) for key, value in environ.items()}
+    names = {"bad": bad, "flat": flat, "mm": mm, "tmp": tmp_path, "stiff": stiff, "sticky": sticky}
+    environ = {key: value.format(**names) for key, value in environ.items()}
+    message = message.format(**names)
     before = os.environ.get("SOURCE_DATE_EPOCH")
     found = precheck.problem(environ)
     assert found is not None and message in found

@@ -69,7 +69,7 @@ def problem(environ=None):
 
     try:
         fitted = bench(inp)
-        fig5_mass(inp.zeta, fitted.k, fitted.c)  # the mass of Figure 5 that SUSPENSION_ZETA gives with the fits
+        fig5_mass(inp.zeta, fitted.k, fitted.c, files=(inp.spring_csv, inp.damper_csv))  # Figure 5 with the fits
     except (inputs.InputError, DataError) as err:
         return str(err)
     tested = fitted.tested_deflection

@@ -577,7 +577,7 @@ def results(inp):  # numpydoc ignore=EX01
     f_r, f_c = friction_forces(intercept_r, intercept_c)
     x0, v0 = float(inp.x0), float(inp.v0)
     m_fig4 = float(max(inp.masses))
-    m_fig5 = _bench.fig5_mass(float(inp.zeta), k, c_r)
+    m_fig5 = _bench.fig5_mass(float(inp.zeta), k, c_r, files=(inp.spring_csv, inp.damper_csv))
     m_shock = float(inp.mass_per_shock)
     masses = {"fig4": m_fig4, "fig5": m_fig5, "shock": m_shock}
     labels = {

@@ -196,7 +196,23 @@ def zeta_range(k, c):
     return (low, high) if low <= high else None
 
 
-def fig5_mass(zeta, k, c):
+def _beside(value, limit):
+    """``value`` to 3 significant digits (its whole part at least), or to as many more as tell it from ``limit``.
+
+    >>> _beside(0.974, 1.0), _beside(397061.8, 1000.0), _beside(1000.004, 1000.0), _beside(1.2e-7, 1.0)
+    ('0.974', '397062', '1000.004', '1.2e-07')
+    """
+    for digits in range(3, 18):
+        if 1e-3 <= abs(value) < 1e7:
+            text = f"{value:.{max(0, digits - 1 - math.floor(math.log10(abs(value))))}f}"
+        else:
+            text = f"{value:.{digits}g}"
+        if float(text) != limit:
+            return text
+    return repr(value)
+
+
+def fig5_mass(zeta, k, c, files=None):
     """The mass of Figure 5, c²/(4kζ²), refused when it lies outside the masses' range.
 
     ``SUSPENSION_ZETA`` is checked against its own range when it is read; the mass it implies
@@ -209,6 +225,8 @@ def fig5_mass(zeta, k, c):
         The damping ratio of Figure 5 (``SUSPENSION_ZETA``).
     k, c : float
         The fitted spring rate (N/m) and rebound damping coefficient (N s/m).
+    files : tuple of path-like, optional
+        The spring and damper files that ``k`` and ``c`` were fitted to, named in the message.
 
     Returns
     -------
@@ -218,8 +236,10 @@ def fig5_mass(zeta, k, c):
     Raises
     ------
     suspension.inputs.InputError
-        If the mass is outside :data:`suspension.inputs.MASS`, naming ``SUSPENSION_ZETA``, the mass and
-        the damping ratios allowed with these k and c.
+        If the mass is outside :data:`suspension.inputs.MASS`, naming ζ and ``SUSPENSION_ZETA``, the
+        mass (with the digits that tell it from the limit), the fitted k and c and their files, and
+        the damping ratios allowed with these k and c, or, if there are none, that the files give no
+        Figure 5.
 
     Examples
     --------
@@ -227,12 +247,13 @@ def fig5_mass(zeta, k, c):
     635.3
     >>> import textwrap
     >>> try:
-    ...     fig5_mass(0.01, 3065.8, 697.8)
+    ...     fig5_mass(0.01, 3065.8, 697.8, files=("spring.csv", "damper.csv"))
     ... except inputs.InputError as err:
     ...     print(textwrap.fill(str(err), 100))
-    SUSPENSION_ZETA=0.01 gives Figure 5 a mass c²/(4kζ²) = 397061.8 kg with the fitted k = 3065.8 N/m
-    and c = 697.8 N s/m, outside [1, 1000] kg (from 1 kg to more than a heavy motorcycle with two riders
-    weighs): with these k and c, set SUSPENSION_ZETA in [0.2, 0.99]
+    The damping ratio ζ = 0.01 (SUSPENSION_ZETA) gives Figure 5 a mass c²/(4kζ²) of 397062 kg with the
+    fitted k = 3065.8 N/m and c = 697.8 N s/m (from 'spring.csv' and 'damper.csv'), outside [1, 1000] kg
+    (from 1 kg to more than a heavy motorcycle with two riders weighs): with these k and c, set
+    SUSPENSION_ZETA in [0.2, 0.99]
     """
     m = float(model.mass_for_damping_ratio(zeta, c, k))
     mass = inputs.MASS
@@ -242,14 +263,16 @@ def fig5_mass(zeta, k, c):
     if allowed is None:
         fix = (
             f"no damping ratio in {inputs.RANGES['zeta']} gives such a mass with these k and c (their critical "
-            f"mass, c²/4k, is {quantities.text('m_critical', float(model.critical_mass(c, k)))})"
+            f"mass, c²/4k, is {_beside(float(model.critical_mass(c, k)), mass.low)} kg): check the bench files"
         )
     else:
         fix = f"with these k and c, set SUSPENSION_ZETA in [{allowed[0]:g}, {allowed[1]:g}]"
+    fitted = f"the fitted k = {quantities.text('k_fit', k)} and c = {quantities.text('c_fit', c)}"
+    if files is not None:
+        fitted += " (from " + " and ".join(inputs._shown_path(path) for path in files) + ")"
     raise inputs.InputError(
-        f"SUSPENSION_ZETA={zeta!r} gives Figure 5 a mass c²/(4kζ²) = {quantities.text('m_fig5', m)} with the "
-        f"fitted k = {quantities.text('k_fit', k)} and c = {quantities.text('c_fit', c)}, outside {mass} "
-        f"({mass.why}): {fix}"
+        f"The damping ratio ζ = {zeta:g} (SUSPENSION_ZETA) gives Figure 5 a mass c²/(4kζ²) of "
+        f"{_beside(m, mass.low if m < mass.low else mass.high)} kg with {fitted}, outside {mass} ({mass.why}): {fix}"
     )
 
 

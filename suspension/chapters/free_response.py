@@ -420,7 +420,7 @@ def results(inp):  # numpydoc ignore=EX01
     b = _bench.bench(inp)
     k, c, x0, v0, zeta = b.k, b.c, float(inp.x0), float(inp.v0), float(inp.zeta)
     masses = tuple(float(m) for m in inp.masses)
-    m_fig5 = _bench.fig5_mass(zeta, k, c)
+    m_fig5 = _bench.fig5_mass(zeta, k, c, files=(inp.spring_csv, inp.damper_csv))
     m640 = paper.FIG5_MASS
     wd = float(model.damped_frequency(m_fig5, c, k))
     decay = c / (2 * m_fig5)

@@ -159,7 +159,7 @@ def masses(inp, k, c):
         f"fig4_{m:g}".replace(".", "p"): (f"{quantities.text('m_fig4', m)} ({_bench.mass_origin(m)})", float(m))
         for m in inp.masses
     }
-    m_fig5 = _bench.fig5_mass(float(inp.zeta), k, c)
+    m_fig5 = _bench.fig5_mass(float(inp.zeta), k, c, files=(inp.spring_csv, inp.damper_csv))
     rows["shock"] = (quantities.text("mass_per_shock", inp.mass_per_shock) + " (per shock)", inp.mass_per_shock)
     rows["fig5"] = (quantities.text("m_fig5", m_fig5) + " (Figure 5)", m_fig5)
     return sorted(((key, label, m) for key, (label, m) in rows.items()), key=lambda row: row[2])

@@ -1021,7 +1021,7 @@ def results(inp):  # numpydoc ignore=EX01
     best, worst = _best_worst(roads)
     ride_road = roads[len(roads) // 2]
     band = comfort.road_band(inp.speed)
-    m_fig5 = _bench.fig5_mass(float(inp.zeta), k, c)
+    m_fig5 = _bench.fig5_mass(float(inp.zeta), k, c, files=(inp.spring_csv, inp.damper_csv))
     masses = _masses(inp, m_fig5)
     shock = masses[0]
 

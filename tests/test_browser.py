@@ -17,7 +17,9 @@ not a ``file://`` URL blocked and recorded, and checked for:
   alt text says what it shows (not a file name, not its caption's first sentence); in the dark
   theme a figure is shown inverted, not as a white box;
 - tables: every table has a number and a caption;
-- code: every code cell is folded, and one "show all code" switch per page opens and folds them all.
+- code: every code cell is folded, and one "show all code" switch per page opens and folds them all;
+- names: a name the user supplies is isolated from the text around it (a right-to-left mark in it
+  reorders only the name).
 
 Screenshots of every page at 400 px and 1280 px, in the light and the dark theme, are saved under
 ``_build/screenshots/`` for a person to look at.
@@ -520,6 +522,13 @@ def test_on_the_desktop(browser, shots, page_path):
                     .filter(box => box.scrollWidth > box.clientWidth + 1)
                     .map(box => [box.closest('.numbered-table')?.id, box.scrollWidth, box.clientWidth])"""
             )
+        ]
+        wrong += [
+            f"a supplied name not isolated from the text around it (unicode-bidi: {bidi})"
+            for bidi in page.evaluate(
+                "() => [...document.querySelectorAll('.pasted-name')].map(el => getComputedStyle(el).unicodeBidi)"
+            )
+            if bidi != "isolate"
         ]
         wrong += in_the_dark(page, shots / shot_name(page_path, DESKTOP, "dark"))
         blocks = page.evaluate(CUT_OFF)  # opens the folded cells: after the screenshots

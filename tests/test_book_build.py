@@ -228,6 +228,47 @@ def test_the_input_logs_of_killed_builds_are_removed_and_those_of_running_ones_k
     assert running.is_dir() and other.is_dir() and not killed.exists() and not older.exists()
 
 
+def test_a_log_folder_lives_while_its_lock_is_held_whatever_its_process_number():
+    """A reviewer: a build in another process namespace sharing the temporary folder has a number not seen here,
+    and its running build's folder was removed. The lock (flock) is seen across namespaces, and a free lock marks a
+    killed build even when its number now belongs to another running process."""
+    import os
+    import tempfile
+
+    book_build = load_extension("book_build")
+    with tempfile.TemporaryDirectory() as top:
+        top = pathlib.Path(top)
+        elsewhere = top / f"suspension-inputs-{_dead_pid()}-abc"  # a running build whose number is not seen here
+        reused = top / f"suspension-inputs-{os.getpid()}-def"  # a killed build's number, now a running process's
+        for folder in (elsewhere, reused):
+            folder.mkdir()
+            (folder / book_build.ALIVE).write_text("")
+        held = book_build._hold(elsewhere / book_build.ALIVE)  # as that build holds it
+        try:
+            assert book_build.remove_stale_logs(top) == [reused]
+            assert elsewhere.is_dir()
+        finally:
+            held.close()
+        assert book_build.remove_stale_logs(top) == [elsewhere]  # its build has ended: the lock is free
+
+
+def test_a_build_holds_the_lock_of_its_log_folder_until_it_ends(tmp_path, monkeypatch):
+    """The build's own folder: locked from its start (a second process cannot take the lock), freed at its end."""
+    import fcntl
+    import types
+
+    book_build = load_extension("book_build")
+    monkeypatch.setattr(book_build.tempfile, "tempdir", str(tmp_path))
+    app = types.SimpleNamespace(srcdir=str(ROOT), env=types.SimpleNamespace())
+    book_build._check(app)
+    folder = pathlib.Path(app.suspension_logs)
+    assert folder.parent == tmp_path and book_build._running(folder)
+    with open(folder / book_build.ALIVE) as other, pytest.raises(BlockingIOError):
+        fcntl.flock(other, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    book_build._remove_logs(app, None)
+    assert not folder.exists() and app.suspension_alive.closed
+
+
 def _dead_pid():
     """The number of a process that has just ended."""
     import subprocess

@@ -46,6 +46,7 @@
    and any other script registered twice is kept once.
 """
 
+import fcntl
 import json
 import os
 import pathlib
@@ -114,6 +115,7 @@ def _check(app):
         raise ConfigError(f"input of the book: {err}") from None
     remove_stale_logs()
     app.suspension_logs = tempfile.mkdtemp(prefix=f"{LOG_PREFIX}{os.getpid()}-")
+    app.suspension_alive = _hold(pathlib.Path(app.suspension_logs) / ALIVE)
     app.suspension_executed = {}  # docname: (notebook, record) of an execution the build shows
     app.suspension_ahead = {}  # docname: the same, executed in parallel before the reading
     for attribute in ("suspension_inputs", "suspension_glue"):
@@ -123,13 +125,53 @@ def _check(app):
 
 #: The temporary folders of the input logs are named for the process of the build that made them.
 LOG_PREFIX = "suspension-inputs-"
+#: The file in such a folder that its build holds locked (flock) while it runs: the kernel lets the lock go
+#: when the process ends, however it ends, and it is seen from any process that shares the folder.
+ALIVE = ".alive"
+
+
+def _hold(path):
+    """Open ``path`` and lock it (flock, exclusive): the open file, which holds the lock while it stays open."""
+    held = open(path, "w")  # noqa: SIM115 (it stays open for the whole build)
+    fcntl.flock(held, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    return held
+
+
+def _running(folder):
+    """Whether the build that made ``folder`` still runs: its lock is held, or, in a folder without one (an older
+    build's, or one made a moment ago), its process number is that of a running process."""
+    try:
+        with open(folder / ALIVE) as alive:
+            fcntl.flock(alive, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except FileNotFoundError:
+        pass
+    except BlockingIOError:
+        return True  # another process holds it: a build in another process namespace, say
+    else:
+        return False  # nobody holds it: the build ended (a number seen running is another process's)
+    pid = folder.name.removeprefix(LOG_PREFIX).split("-", 1)[0]
+    if not pid.isdigit():
+        return False
+    try:
+        os.kill(int(pid), 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True  # another user's running process
+    return True
 
 
 def remove_stale_logs(folder=None):
-    """Remove the input-log folders of builds that were killed (their process is gone).
+    """Remove the input-log folders of builds that were killed (their lock is free, or their process gone).
 
-    A folder is named ``suspension-inputs-<pid>-<random>``; one whose process no longer runs, or
-    whose name carries no process number (an older build's), is removed.
+    A folder is named ``suspension-inputs-<pid>-<random>`` and holds the file :data:`ALIVE`, which its
+    build keeps locked. A folder whose lock nobody holds is removed; one without the file (an older
+    build's) is removed if its process no longer runs or its name carries no process number.
+
+    Parameters
+    ----------
+    folder : path-like, optional
+        Where to look; the temporary folder by default.
 
     Returns
     -------
@@ -138,17 +180,9 @@ def remove_stale_logs(folder=None):
     """
     removed = []
     for path in pathlib.Path(folder or tempfile.gettempdir()).glob(f"{LOG_PREFIX}*"):
-        pid = path.name.removeprefix(LOG_PREFIX).split("-", 1)[0]
-        if pid.isdigit():
-            try:
-                os.kill(int(pid), 0)
-                continue  # a build that is still running
-            except ProcessLookupError:
-                pass
-            except PermissionError:
-                continue  # another user's running process
-        shutil.rmtree(path, ignore_errors=True)
-        removed.append(path)
+        if path.is_dir() and not _running(path):
+            shutil.rmtree(path, ignore_errors=True)
+            removed.append(path)
     return removed
 
 
@@ -338,6 +372,8 @@ def _outdated(app, env, added, changed, removed):
 
 def _remove_logs(app, exception):
     shutil.rmtree(getattr(app, "suspension_logs", ""), ignore_errors=True)
+    if hasattr(app, "suspension_alive"):
+        app.suspension_alive.close()
 
 
 def write_error(exception):

@@ -132,7 +132,7 @@ ALIVE = ".alive"
 
 def _hold(path):
     """Open ``path`` and lock it (flock, exclusive): the open file, which holds the lock while it stays open."""
-    held = open(path, "w")  # noqa: SIM115 (it stays open for the whole build)
+    held = open(path, "w")
     fcntl.flock(held, fcntl.LOCK_EX | fcntl.LOCK_NB)
     return held
 

@@ -3,7 +3,9 @@
 - A section number is the paper's: the book has chapters, not numbered sections, so "Sec. 3" in a
   legend or a table reads as the book's unless it says "paper".
 - A polynomial is printed the highest power first, as the paper and the textbooks write it
-  (m λ² + c λ + k = 0), not in sympy's order (c λ + k + λ² m).
+  (m λ² + c λ + k = 0), not in sympy's order (c λ + k + λ² m); so is every displayed result
+  (ω_d = √(4km − c²)/(2m), not √(−c² + 4km)/2m; c_c = 2√(km), not 2√k√m; the quarter car's
+  transfer functions in falling powers of s), and each equals the result derived here on its own.
 - λ₁ and λ₂ are numbered as the paper numbers them (eq. 8 and its roots at 30 kg): λ₁ takes the +
   sign, the slow root when both are real and the one with the positive imaginary part when they
   are complex, in the package, the derivation, the errata, the claims and the glued tables.
@@ -99,6 +101,143 @@ def test_the_equations_of_motion_and_the_characteristic_equation_read_the_highes
     assert r"$\displaystyle m \lambda^{2} + c \lambda + k = 0$" in derivation
     ode = r"m \frac{d^{2}}{d t^{2}} x{\left(t \right)} + c \frac{d}{d t} x{\left(t \right)} + k x{\left(t \right)} = 0"
     assert rf"$\displaystyle {ode}$" in _latex_outputs("errata")
+
+
+# --- sympy's results as a textbook writes them -------------------------------------------------
+
+#: How sympy orders what it prints, which no displayed result of the book may show: a root whose
+#: radicand starts with a minus (√(−c² + 4km)), a product of roots (2√k√m), a quotient of roots.
+_ROOT = r"\\sqrt\{(?:[^{}]|\{[^{}]*\})*\}"  # a square root, subscripts in its radicand
+SYMPY_ORDER = re.compile(rf"\\sqrt\{{- |{_ROOT} \\sqrt\{{|\\frac\{{{_ROOT}\}}\{{\\sqrt\{{")
+
+_Q = {name: sp.Symbol(name, positive=True) for name in "m c k zeta Omega m_s m_u k_s c_s k_t".split()}
+_Q |= {name: sp.Symbol(name) for name in "s X_s X_u Y F_s P M D H".split()}
+
+
+def written(form):
+    """A formula as the book must print it, from Python's notation, its order kept (evaluate=False)."""
+    return sp.parse_expr(form, local_dict=_Q, evaluate=False)
+
+
+def _quarter_car():
+    """The quarter car's transfer functions, solved here from Newton's laws in the Laplace domain."""
+    q = _Q
+    s, X_s, X_u, Y, F_s = q["s"], q["X_s"], q["X_u"], q["Y"], q["F_s"]
+    laws = [
+        sp.Eq(q["m_s"] * s**2 * X_s, -F_s),
+        sp.Eq(q["m_u"] * s**2 * X_u, F_s - q["k_t"] * (X_u - Y)),
+        sp.Eq(F_s, (q["c_s"] * s + q["k_s"]) * (X_s - X_u)),
+    ]
+    (solved,) = sp.solve(laws, [X_s, X_u, F_s], dict=True)
+    return laws, sp.together(solved[X_s] / Y), sp.together(solved[X_u] / Y)
+
+
+def _independent():
+    """Each displayed result (notebook, left-hand side, how it must read) and its value, derived here."""
+    q = _Q
+    m, c, k, s = q["m"], q["c"], q["k"], q["s"]
+    laws, H_s, H_u = _quarter_car()
+    short = {q["P"]: q["c_s"] * s + q["k_s"], q["M"]: q["m_s"] + q["m_u"]}
+    D = sp.denom(H_s)
+    one_mass = sp.solve(sp.Eq(q["m_s"] * s**2 * q["X_s"], (q["c_s"] * s + q["k_s"]) * (q["Y"] - q["X_s"])), q["X_s"])
+    return [
+        # underdamped roots -c/2m +- i omega_d, their product k/m = (c/2m)^2 + omega_d^2
+        ("derivation", r"\omega_{d}", "sqrt(4*k*m - c**2)/(2*m)", sp.sqrt(k / m - (c / (2 * m)) ** 2)),
+        ("errata", r"\omega_{d}", "sqrt(4*k*m - c**2)/(2*m)", sp.sqrt(k / m - (c / (2 * m)) ** 2)),
+        ("derivation", "c_{c}", "2*sqrt(k*m)", sp.sqrt(4 * k * m)),  # c^2 = 4km
+        ("derivation", r"\zeta", "c/(2*sqrt(k*m))", c / sp.sqrt(4 * k * m)),
+        # the least of (k - m W^2)^2 + (c W)^2 over W^2
+        ("errata", r"\Omega", "sqrt(4*k*m - 2*c**2)/(2*m)", sp.sqrt(k / m - c**2 / (2 * m**2))),
+        *(("quarter_car", law.lhs, form, law.rhs) for law, form in zip(laws, _LAPLACE_RIGHT, strict=True)),
+        ("quarter_car", "H_{s}", ("k_t*P/D", {q["D"]: D}, short), H_s),
+        ("quarter_car", "H_{u}", ("k_t*(m_s*s**2 + P)/D", {q["D"]: D}, short), H_u),
+        ("quarter_car", "D", ("m_s*m_u*s**4 + M*P*s**2 + k_t*(m_s*s**2 + P)", {}, short), D),
+        ("quarter_car", "H", "(c_s*s + k_s)/(m_s*s**2 + c_s*s + k_s)", one_mass[0] / q["Y"]),
+        # the wheel between a still body and a still road, undamped: m_u w^2 = k_s + k_t
+        ("quarter_car", r"\omega_{hop}", "sqrt((k_s + k_t)/m_u)", sp.sqrt((q["k_s"] + q["k_t"]) / q["m_u"])),
+        (
+            "quarter_car",
+            r"\lim_{m_{s} \to \infty}\left(\frac{D}{m_{s}}\right)",
+            "s**2*(m_u*s**2 + k_s + k_t)",
+            sp.limit(D.subs(q["c_s"], 0) / q["m_s"], q["m_s"], sp.oo),
+        ),
+    ]
+
+
+#: The right-hand sides of the quarter car's laws in the Laplace domain, as they must read.
+_LAPLACE_RIGHT = ["-F_s", "F_s - k_t*(X_u - Y)", "(c_s*s + k_s)*(X_s - X_u)"]
+_LAPLACE_LEFT = {"m_s*s**2*X_s", "m_u*s**2*X_u", "F_s"}
+
+
+def _cases():
+    for notebook, lhs, form, value in _independent():
+        if not isinstance(lhs, str):  # a law of the quarter car: its left side as it must read too
+            (lhs_form,) = [f for f in _LAPLACE_LEFT if sp.simplify(written(f) - lhs) == 0]
+            value, lhs = sp.Eq(lhs, value), written(lhs_form)
+        yield pytest.param(notebook, lhs, form, value, id=f"{notebook}: {lhs_form if value.is_Relational else lhs}")
+
+
+@pytest.mark.parametrize(("notebook", "lhs", "form", "value"), list(_cases()))
+def test_a_displayed_result_reads_as_a_textbook_writes_it_and_equals_the_result_derived_here(
+    notebook, lhs, form, value
+):
+    """Issue 23: sympy's own order was left in ω_d = √(−c² + 4km)/2m, Ω, c_c = 2√k√m, the quarter car."""
+    form, subs, short = (form, {}, {}) if isinstance(form, str) else form
+    shown = written(form)
+    expanded = shown.subs(subs).subs(short) if subs or short else shown
+    if isinstance(value, sp.Equality):  # a law: both sides
+        lhs_text = sp.latex(lhs, order="none")
+        assert sp.simplify((lhs - expanded) - (value.lhs - value.rhs)) == 0
+    else:
+        lhs_text = lhs
+        assert sp.simplify(expanded - value) == 0
+    printed = f"$\\displaystyle {lhs_text} = {sp.latex(shown, order='none')}$"
+    assert printed in _latex_outputs(notebook), printed
+
+
+#: The notebooks that display sympy's results.
+SYMBOLIC = [p.stem for p in NOTEBOOKS if '"text/latex"' in p.read_text()]
+
+
+@pytest.mark.parametrize("name", SYMBOLIC)
+def test_no_displayed_result_keeps_sympys_order_of_roots(name):
+    assert {"derivation", "errata", "quarter_car"} <= set(SYMBOLIC)
+    found = [text for text in _latex_outputs(name) if SYMPY_ORDER.search(text)]
+    assert found == []
+
+
+def test_the_sympy_order_pattern_finds_what_sympy_prints():
+    c_c = sp.solve(sp.discriminant(_Q["m"] * lam**2 + _Q["c"] * lam + _Q["k"], lam), _Q["c"])[-1]
+    omega_d = sp.sqrt(4 * _Q["k"] * _Q["m"] - _Q["c"] ** 2) / (2 * _Q["m"])
+    hop = sp.sqrt(_Q["k_s"] + _Q["k_t"]) / sp.sqrt(_Q["m_u"])
+    assert all(SYMPY_ORDER.search(sp.latex(e)) for e in (c_c, omega_d, hop))  # as sympy prints them
+    assert not any(SYMPY_ORDER.search(sp.latex(errata.textbook(e, _Q["m"]), order="none")) for e in (c_c, omega_d, hop))
+
+
+@pytest.mark.parametrize(
+    ("expr", "gens", "kw", "printed"),
+    [
+        (sp.sqrt(-(c**2) + 4 * k * m) / (2 * m), (m,), {}, r"\frac{\sqrt{4 k m - c^{2}}}{2 m}"),
+        (2 * sp.sqrt(k) * sp.sqrt(m), (), {}, r"2 \sqrt{k m}"),
+        (c / (2 * sp.sqrt(k) * sp.sqrt(m)), (), {}, r"\frac{c}{2 \sqrt{k m}}"),
+        (sp.sqrt(k + c) / sp.sqrt(m), (), {}, r"\sqrt{\frac{c + k}{m}}"),
+        (k + c * lam + m * lam**2, (lam,), {}, r"m \lambda^{2} + c \lambda + k"),
+        (_Q["X_s"] * m * lam**2, (lam,), {"unknowns": [_Q["X_s"]]}, r"m \lambda^{2} X_{s}"),
+        (
+            (_Q["X_s"] - _Q["Y"]) * (c * lam + k),
+            (lam,),
+            {"unknowns": [_Q["X_s"]]},
+            r"\left(c \lambda + k\right) \left(X_{s} - Y\right)",
+        ),
+        (_Q["P"] * k / _Q["D"], (lam,), {"shorthands": {_Q["P"]: c * lam + k}}, r"\frac{k P}{D}"),
+        (_Q["M"] * _Q["P"] * lam**2, (lam,), {"shorthands": {_Q["P"]: c * lam + k}}, r"M P \lambda^{2}"),
+    ],
+)
+def test_textbook_order_equals_the_expression_and_prints_as_a_textbook(expr, gens, kw, printed):
+    ordered = errata.textbook(expr, *gens, **kw)
+    assert sp.simplify(ordered - expr) == 0
+    assert sp.latex(ordered, order="none") == printed
+    assert errata.shown(sp.Eq(sp.Symbol("y"), expr), *gens, **kw).latex == "y = " + printed
 
 
 # --- lambda_1 and lambda_2 --------------------------------------------------------------------

@@ -32,7 +32,8 @@ claims
     The claims table on the inputs in force: the verdicts, their tally, the home page's summary.
 errata
     The numbers the errata quote, the bench-file illustrations of errata 13 and 15, and the
-    sympy helpers of the checks.
+    sympy helpers of the checks, which also write the derivation's and the quarter car's results
+    in a textbook's order.
 explorer
     The explorer's starting values, the damping ratios and overshoots it quotes, its page's HTML.
 environment

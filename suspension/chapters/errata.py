@@ -38,7 +38,9 @@ __all__ = [
     "results",
     "roots",
     "sign_phrase",
+    "shown",
     "solution_lines",
+    "textbook",
 ]
 
 #: The symbols and the paper's parameters of the chapter's checks, exact.
@@ -312,6 +314,134 @@ def equation(lhs, *gens, printer=sp.latex):
     'm \\lambda^{2} + c \\lambda + k = 0'
     """
     return Maths(printer(sp.Eq(highest_first(lhs, *gens), 0), order="none"))
+
+
+#: The exponent of a square root, and of one over a square root.
+_HALF = sp.Rational(1, 2)
+
+
+def _degree(expr, gens, shorthands):
+    """The total degree of ``expr`` in ``gens``, its shorthands written out; 0 if it is no polynomial in them."""
+    if not gens:
+        return 0
+    written = sp.sympify(expr).subs(shorthands) if shorthands else expr
+    try:
+        return sp.Poly(written, *gens).total_degree()
+    except sp.PolynomialError:
+        return 0
+
+
+def textbook(expr, *gens, shorthands=None, unknowns=()):
+    r"""``expr`` for display in a textbook's order: it equals ``expr``, and prints so with ``order="none"``.
+
+    sympy prints :math:`\sqrt{4km - c^2}/(2m)` as ``√(-c² + 4km)/(2m)``, :math:`2\sqrt{km}` as
+    ``2√k√m`` and :math:`m_s s^2 X_s` as ``X_s m_s s²``. This rewrites every part of ``expr``,
+    unevaluated: a sum the highest power of ``gens`` first (terms of one power in sympy's order);
+    a product its number first, then the factors free of ``gens``, the powers of ``gens`` (the
+    lowest first), the sums that hold ``gens``, and last the factors that hold ``unknowns``;
+    square roots of one product joined under one root (:math:`\sqrt{k}\sqrt{m}` as
+    :math:`\sqrt{km}`, :math:`\sqrt{a}/\sqrt{b}` as :math:`\sqrt{a/b}`). An equation is rewritten
+    side by side.
+
+    Parameters
+    ----------
+    expr : sympy.Expr or sympy.Eq
+        The expression, as sympy computed it.
+    *gens : sympy.Symbol
+        The variables whose powers order the sums: ``m`` in :math:`4km - c^2`, ``s`` in a
+        transfer function.
+    shorthands : dict, optional
+        Symbols that stand for expressions in ``gens`` (``P`` for :math:`c_s s + k_s`): they are
+        ordered by the degree of what they stand for.
+    unknowns : tuple of sympy.Symbol, optional
+        The unknowns of an equation, written after their coefficients (:math:`m_s s^2 X_s`).
+
+    Returns
+    -------
+    sympy.Expr or sympy.Eq
+        An unevaluated expression equal to ``expr``.
+
+    Examples
+    --------
+    >>> c, k, m = sp.symbols("c k m", positive=True)
+    >>> sp.latex(textbook(sp.sqrt(4 * k * m - c**2) / (2 * m), m), order="none")
+    '\\frac{\\sqrt{4 k m - c^{2}}}{2 m}'
+    >>> sp.latex(textbook(2 * sp.sqrt(k * m)), order="none")
+    '2 \\sqrt{k m}'
+    """
+    shorthands = shorthands or {}
+    unknowns = tuple(unknowns)
+
+    def place(factor):
+        if factor.is_Number:
+            return (0, 0)
+        if unknowns and factor.has(*unknowns):
+            return (4, 0)
+        degree = _degree(factor, gens, shorthands)
+        if not degree:
+            return (1, 0)
+        return (3, 0) if isinstance(factor, sp.Add) else (2, degree)
+
+    def rewrite(e):
+        if isinstance(e, sp.Equality):
+            return sp.Eq(rewrite(e.lhs), rewrite(e.rhs), evaluate=False)
+        if e.is_Atom or not e.args:
+            return e
+        if isinstance(e, sp.Add):
+            terms = sorted((rewrite(a) for a in e.args), key=lambda a: -_degree(a, gens, shorthands))
+            return sp.Add(*terms, evaluate=False)
+        if isinstance(e, sp.Mul):
+            roots = [f for f in e.args if f.is_Pow and f.exp in (_HALF, -_HALF)]
+            factors = [rewrite(f) for f in e.args if len(roots) < 2 or f not in roots]
+            if len(roots) > 1:  # one root of the product: above the line, or below it, or a quotient
+                up = [rewrite(f.base) for f in roots if f.exp > 0]
+                down = [rewrite(f.base) for f in roots if f.exp < 0]
+                if up and down:
+                    inside = sp.Mul(*up, sp.Pow(sp.Mul(*down, evaluate=False), -1, evaluate=False), evaluate=False)
+                    factors.append(sp.Pow(inside, _HALF, evaluate=False))
+                else:
+                    root = sp.Pow(sp.Mul(*(up or down), evaluate=False), _HALF, evaluate=False)
+                    factors.append(root if up else sp.Pow(root, -1, evaluate=False))
+            return sp.Mul(*sorted(factors, key=place), evaluate=False)
+        if isinstance(e, sp.Pow):
+            return sp.Pow(rewrite(e.base), e.exp, evaluate=False)
+        args = [rewrite(a) for a in e.args]
+        try:
+            return e.func(*args, evaluate=False)
+        except TypeError:  # a class without the keyword (sympy.Limit)
+            return e.func(*args)
+
+    return rewrite(sp.sympify(expr))
+
+
+def shown(expr, *gens, printer=sp.latex, shorthands=None, unknowns=()):
+    r"""Display ``expr`` in a textbook's order (:func:`textbook`), typeset.
+
+    Parameters
+    ----------
+    expr : sympy.Expr or sympy.Eq
+        The expression, as sympy computed it.
+    *gens : sympy.Symbol
+        The variables whose powers order its sums.
+    printer : callable, optional
+        The LaTeX printer: :func:`sympy.latex`, or ``sympy.physics.vector.vlatex`` for dots.
+    shorthands : dict, optional
+        Symbols that stand for expressions in ``gens``.
+    unknowns : tuple of sympy.Symbol, optional
+        The unknowns of an equation, written after their coefficients.
+
+    Returns
+    -------
+    Maths
+        The expression, printed with ``order="none"``.
+
+    Examples
+    --------
+    >>> s, c, k, m = sp.symbols("s c k m", positive=True)
+    >>> shown(sp.Eq(sp.Symbol("H"), (c * s + k) / (m * s**2 + c * s + k)), s).latex
+    'H = \\frac{c s + k}{m s^{2} + c s + k}'
+    """
+    return Maths(printer(textbook(expr, *gens, shorthands=shorthands, unknowns=unknowns), order="none"))
 
 
 def _term_order(term):

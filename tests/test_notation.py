@@ -111,7 +111,8 @@ _ROOT = r"\\sqrt\{(?:[^{}]|\{[^{}]*\})*\}"  # a square root, subscripts in its r
 SYMPY_ORDER = re.compile(rf"\\sqrt\{{- |{_ROOT} \\sqrt\{{|\\frac\{{{_ROOT}\}}\{{\\sqrt\{{")
 
 _Q = {name: sp.Symbol(name, positive=True) for name in "m c k zeta Omega m_s m_u k_s c_s k_t".split()}
-_Q |= {name: sp.Symbol(name) for name in "s X_s X_u Y F_s P M D H".split()}
+_Q |= {name: sp.Symbol(name) for name in "s X_s X_u Y P M D H".split()}
+_Q["F_sus"] = sp.Symbol(r"F_\mathrm{sus}")  # the suspension force's transform
 
 
 def written(form):
@@ -122,13 +123,13 @@ def written(form):
 def _quarter_car():
     """The quarter car's transfer functions, solved here from Newton's laws in the Laplace domain."""
     q = _Q
-    s, X_s, X_u, Y, F_s = q["s"], q["X_s"], q["X_u"], q["Y"], q["F_s"]
+    s, X_s, X_u, Y, F_sus = q["s"], q["X_s"], q["X_u"], q["Y"], q["F_sus"]
     laws = [
-        sp.Eq(q["m_s"] * s**2 * X_s, -F_s),
-        sp.Eq(q["m_u"] * s**2 * X_u, F_s - q["k_t"] * (X_u - Y)),
-        sp.Eq(F_s, (q["c_s"] * s + q["k_s"]) * (X_s - X_u)),
+        sp.Eq(q["m_s"] * s**2 * X_s, -F_sus),
+        sp.Eq(q["m_u"] * s**2 * X_u, F_sus - q["k_t"] * (X_u - Y)),
+        sp.Eq(F_sus, (q["c_s"] * s + q["k_s"]) * (X_s - X_u)),
     ]
-    (solved,) = sp.solve(laws, [X_s, X_u, F_s], dict=True)
+    (solved,) = sp.solve(laws, [X_s, X_u, F_sus], dict=True)
     return laws, sp.together(solved[X_s] / Y), sp.together(solved[X_u] / Y)
 
 
@@ -165,8 +166,8 @@ def _independent():
 
 
 #: The right-hand sides of the quarter car's laws in the Laplace domain, as they must read.
-_LAPLACE_RIGHT = ["-F_s", "F_s - k_t*(X_u - Y)", "(c_s*s + k_s)*(X_s - X_u)"]
-_LAPLACE_LEFT = {"m_s*s**2*X_s", "m_u*s**2*X_u", "F_s"}
+_LAPLACE_RIGHT = ["-F_sus", "F_sus - k_t*(X_u - Y)", "(c_s*s + k_s)*(X_s - X_u)"]
+_LAPLACE_LEFT = {"m_s*s**2*X_s", "m_u*s**2*X_u", "F_sus"}
 
 
 def _cases():
@@ -231,6 +232,12 @@ def test_the_sympy_order_pattern_finds_what_sympy_prints():
         ),
         (_Q["P"] * k / _Q["D"], (lam,), {"shorthands": {_Q["P"]: c * lam + k}}, r"\frac{k P}{D}"),
         (_Q["M"] * _Q["P"] * lam**2, (lam,), {"shorthands": {_Q["P"]: c * lam + k}}, r"M P \lambda^{2}"),
+        (  # as the paper writes a solution: the exponential first, the cosine before the sine
+            sp.exp(-_Q["s"] * lam) * (m * sp.sin(lam) + k * sp.cos(lam)),
+            (lam,),
+            {},
+            r"e^{- s \lambda} \left(k \cos{\left(\lambda \right)} + m \sin{\left(\lambda \right)}\right)",
+        ),
     ],
 )
 def test_textbook_order_equals_the_expression_and_prints_as_a_textbook(expr, gens, kw, printed):
@@ -238,6 +245,113 @@ def test_textbook_order_equals_the_expression_and_prints_as_a_textbook(expr, gen
     assert sp.simplify(ordered - expr) == 0
     assert sp.latex(ordered, order="none") == printed
     assert errata.shown(sp.Eq(sp.Symbol("y"), expr), *gens, **kw).latex == "y = " + printed
+
+
+# --- one symbol, one quantity -------------------------------------------------------------------
+
+#: The symbols that two quantities of the book could claim, each with the one it stands for and
+#: the pages that use that quantity: no other page writes it. The paper's own F_s and omega are
+#: quoted as the paper's, in its equations (the introduction) and in the errata. A subscript o
+#: is none of them: beside x_0 it reads as a zero.
+ONE_MEANING = {
+    "s": ("the Laplace variable", {"quarter_car"}),
+    "r": ("the frequency ratio omega/omega_n", {"forced_response"}),
+    "T": ("the transmissibility |X/Y|", {"forced_response"}),
+    r"\delta": ("the logarithmic decrement", {"plausibility"}),
+    "y": ("the road's height", {"forced_response", "quarter_car", "ride_comfort"}),
+    "H": ("the one-mass transfer function X/Y", {"quarter_car"}),
+    "n": ("a road's spatial frequency", {"ride_comfort"}),
+    "x_u": ("the wheel's displacement", {"quarter_car"}),
+    "F_s": ("the paper's spring force, quoted", {"introduction", "errata"}),
+    r"\omega": (
+        "the road's angular frequency; the paper's omega, quoted",
+        {"forced_response", "introduction", "errata"},
+    ),
+}
+
+_GREEK = "alpha|beta|gamma|delta|epsilon|zeta|eta|theta|kappa|lambda|mu|nu|xi|pi|rho|sigma|tau|phi|chi|psi|omega"
+_GREEK += "|Gamma|Delta|Theta|Lambda|Xi|Pi|Sigma|Phi|Psi|Omega"
+_SUB = r"_(?:\{(?:[^{}]|\{[^{}]*\})*\}|\\(?:mathrm|text)\{[^{}]*\}|\\[A-Za-z]+|[A-Za-z0-9])"
+#: In LaTeX: a word set upright with its subscript, or a command (both skipped), or a Greek or
+#: a Latin letter with its subscript.
+_TOKEN = re.compile(
+    rf"\\(?:mathrm|text|operatorname|begin|end)\{{[^{{}}]*\}}(?:{_SUB})?"
+    rf"|\\(?P<greek>{_GREEK})(?![A-Za-z])(?P<gsub>{_SUB})?"
+    rf"|\\[A-Za-z]+|(?P<letter>[A-Za-z])(?P<sub>{_SUB})?"
+)
+#: The mathematics of Markdown: $$...$$, $...$ (over one line break at most) and math directives.
+_MATHS = re.compile(r"\$\$(.+?)\$\$|\$((?:[^$\n]|\n(?!\n))+?)\$|```\{math\}\n(?::[^\n]*\n)*(.*?)```", re.S)
+
+
+def symbols(maths):
+    r"""The symbols of a LaTeX formula, each letter with its subscript (x_\mathrm{u} and x_u alike)."""
+    for match in _TOKEN.finditer(maths):
+        name = "\\" + match["greek"] if match["greek"] else match["letter"]
+        if name:
+            sub = match["gsub"] if match["greek"] else match["sub"]
+            sub = (
+                re.sub(r"\\(?:mathrm|text)\{([^{}]*)\}", r"\1", sub[1:]).replace("{", "").replace("}", "")
+                if sub
+                else ""
+            )
+            yield name + ("_" + sub if sub else "")
+
+
+def _pages():
+    """Each page's mathematics: its Markdown's formulas and, for a notebook, its typeset results."""
+    pages = {}
+    for path in NOTEBOOKS:
+        cells = json.loads(path.read_text())["cells"]
+        markdown = "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "markdown")
+        pages[path.stem] = [m for g in _MATHS.findall(markdown) for m in g if m] + _latex_outputs(path.stem)
+    for path in sorted((ROOT / "book").glob("*.md")):
+        pages[path.stem] = [m for g in _MATHS.findall(path.read_text()) for m in g if m]
+    return pages
+
+
+def test_symbols_are_read_letter_by_letter_with_their_subscripts():
+    found = list(
+        symbols(r"x_\mathrm{o} = e^{- a t} \left(x_{0} \cosh{\left(s t \right)} + B_\mathrm{o}\right), kx, \omega_n")
+    )
+    assert found == ["x_o", "e", "a", "t", "x_0", "s", "t", "B_o", "k", "x", r"\omega_n"]
+    assert list(symbols(r"\begin{aligned} \mathrm{MSDV}_z = a_{w,f}\,T^{1/2}")) == ["a_w,f", "T"]
+    found = _MATHS.findall("rebound, $\\dot x >\n0$, and $$T = 1$$ and\n```{math}\n:label: x\ny = 2\n```")
+    assert [m for g in found for m in g if m] == ["\\dot x >\n0", "T = 1", "y = 2\n"]
+
+
+def test_one_symbol_stands_for_one_quantity_through_the_book():
+    """Issue 23: x_0 beside x_o and B_o; s both the derivation's root offset and the Laplace variable.
+
+    Also found: r the frequency ratio and the motion ratio, T the transmissibility, an exposure and
+    a half period, delta the decrement and a static deflection, y the road and a spring's length,
+    H a transfer function and an acceleration gain, n a count and a spatial frequency, x_u the
+    underdamped solution and the wheel, F_s the paper's spring force and the quarter car's force.
+    """
+    pages = _pages()
+    assert {"derivation", "quarter_car", "introduction", "ride_comfort"} <= set(pages)
+    found = []
+    for page, formulas in pages.items():
+        used = {symbol for formula in formulas for symbol in symbols(formula)}
+        for symbol in sorted(used):
+            meaning, where = ONE_MEANING.get(symbol, (None, None))
+            if where is not None and page not in where:
+                found.append(f"{page}: {symbol}, which is {meaning} ({', '.join(sorted(where))})")
+            if re.fullmatch(r".+_o", symbol):
+                found.append(f"{page}: {symbol}, whose subscript o reads as a zero")
+    assert found == []
+    for symbol, (_, where) in ONE_MEANING.items():  # each quantity is written where it is said to be
+        assert any(symbol in {s for f in pages[page] for s in symbols(f)} for page in where), symbol
+
+
+def test_the_key_quantities_symbols_are_those_of_their_chapters():
+    """The key-numbers page lists each quantity's symbol: the motion ratio was r, the exposure T."""
+    found = [
+        (q.key, symbol)
+        for q in quantities.QUANTITIES.values()
+        for symbol in symbols(q.symbol)
+        if symbol in ONE_MEANING and q.chapter not in ONE_MEANING[symbol][1]
+    ]
+    assert found == []
 
 
 # --- lambda_1 and lambda_2 --------------------------------------------------------------------

@@ -336,9 +336,11 @@ def textbook(expr, *gens, shorthands=None, unknowns=()):
 
     sympy prints :math:`\sqrt{4km - c^2}/(2m)` as ``√(-c² + 4km)/(2m)``, :math:`2\sqrt{km}` as
     ``2√k√m`` and :math:`m_s s^2 X_s` as ``X_s m_s s²``. This rewrites every part of ``expr``,
-    unevaluated: a sum the highest power of ``gens`` first (terms of one power in sympy's order);
-    a product its number first, then the factors free of ``gens``, the powers of ``gens`` (the
-    lowest first), the sums that hold ``gens``, and last the factors that hold ``unknowns``;
+    unevaluated: a sum the highest power of ``gens`` first, a cosine before a sine (terms of one
+    power otherwise in sympy's order); a product its number first, then its exponential (as the
+    paper writes :math:`e^{-ct/2m}(A_1 \cos \omega t + A_2 \sin \omega t)`), the factors free of
+    ``gens``, the powers of ``gens`` (the lowest first), the sums that hold ``gens``, and last the
+    factors that hold ``unknowns``;
     square roots of one product joined under one root (:math:`\sqrt{k}\sqrt{m}` as
     :math:`\sqrt{km}`, :math:`\sqrt{a}/\sqrt{b}` as :math:`\sqrt{a/b}`). An equation is rewritten
     side by side.
@@ -375,12 +377,18 @@ def textbook(expr, *gens, shorthands=None, unknowns=()):
     def place(factor):
         if factor.is_Number:
             return (0, 0)
+        if isinstance(factor, sp.exp):
+            return (1, 0)
         if unknowns and factor.has(*unknowns):
-            return (4, 0)
+            return (5, 0)
         degree = _degree(factor, gens, shorthands)
         if not degree:
-            return (1, 0)
-        return (3, 0) if isinstance(factor, sp.Add) else (2, degree)
+            return (2, 0)
+        return (4, 0) if isinstance(factor, sp.Add) else (3, degree)
+
+    def rank(term):  # in a sum: the highest power first, a cosine before a sine
+        sine = term.has(sp.sin, sp.sinh) and not term.has(sp.cos, sp.cosh)
+        return (-_degree(term, gens, shorthands), sine)
 
     def rewrite(e):
         if isinstance(e, sp.Equality):
@@ -388,7 +396,7 @@ def textbook(expr, *gens, shorthands=None, unknowns=()):
         if e.is_Atom or not e.args:
             return e
         if isinstance(e, sp.Add):
-            terms = sorted((rewrite(a) for a in e.args), key=lambda a: -_degree(a, gens, shorthands))
+            terms = sorted((rewrite(a) for a in e.args), key=rank)
             return sp.Add(*terms, evaluate=False)
         if isinstance(e, sp.Mul):
             roots = [f for f in e.args if f.is_Pow and f.exp in (_HALF, -_HALF)]

@@ -4,8 +4,8 @@ The rear suspension rides over ISO 8608 roads at the scenario's speed. Its body 
 weighted by ISO 2631-1's W_k, gives a_w, read against the likely reactions of Annex C; weighted by
 W_f, it gives the motion sickness dose of Annex D. The quarter car (:mod:`suspension.quarter_car`)
 carries the verdicts; the paper's one-mass model is computed beside it. The shock's k and c act at
-the wheel through the motion ratio r (shock travel over wheel travel): :math:`r^2 k` and
-:math:`r^2 c`. Whether one spring can carry a mass at all is judged from its static sag
+the wheel through the motion ratio q (shock travel over wheel travel): :math:`q^2 k` and
+:math:`q^2 c`. Whether one spring can carry a mass at all is judged from its static sag
 (:func:`suspension.measures.feasibility`), and the paper's claim of comfort by
 :func:`comfort_claim`.
 
@@ -624,7 +624,7 @@ class RideComfort:  # numpydoc ignore=EX01
             ("sprung mass per rear shock", quantities.text("mass_per_shock", self.mass_per_shock), "body"),
             ("unsprung mass per shock", quantities.text("m_unsprung", self.m_unsprung), "wheel"),
             ("tyre stiffness per shock", quantities.text("k_tyre", self.k_tyre), "wheel"),
-            ("motion ratio r", quantities.text("motion_ratio", self.motion_ratio), "wheel rates r²k, r²c"),
+            ("motion ratio q", quantities.text("motion_ratio", self.motion_ratio), "wheel rates q²k, q²c"),
             ("length of a shock", quantities.text("shock_length", self.shock_length), "largest sag"),
             ("speed", quantities.text("speed_kmh", self.speed_kmh), "road frequencies f = nV"),
             ("road classes", ", ".join(self.roads), "one G_d(n₀) each"),

@@ -479,6 +479,7 @@ _ENTRIES = [
     _q("n_claims", "statements of the paper checked in the claims table", "", 0, "claims"),
     _q("tally", "statements of the claims table with a given verdict", "", 0, "claims"),
     # --- errata ---
+    _q("constant_paper", "a constant of the paper's exact solutions, fixed by x(0) and its velocity", "m", 5, "errata"),
     # --- explorer ---
     _q("time_shown", "time the explorer shows at first, fitting the slowest decay of its curves", "s", 0, "explorer"),
     # --- key_numbers ---

@@ -131,7 +131,23 @@ def test_the_ivp_solution_meets_the_equation_and_the_initial_conditions(mass):
     assert sp.simplify(x.subs(t, 0) - sp.Rational(1, 10)) == 0 and sp.simplify(x.diff(t).subs(t, 0)) == 0
 
 
-def test_numeric_rounds_every_number_of_an_expression():
+def test_numeric_writes_each_number_as_its_quantity_one_precision_each():
+    """Issue 23: e^{-7.0t} beside 3.5071 and 2.119 (5 digits, its zero dropped) in one erratum."""
     t = errata.t
-    shown = errata.numeric(sp.Rational(1, 3) * sp.exp(-sp.Rational(35, 4) * t) * sp.sin(sp.sqrt(2) * t), 3)
-    assert str(shown) == "0.333*exp(-8.75*t)*sin(1.41*t)"
+    shown = errata.numeric(sp.Rational(1, 3) * sp.exp(-sp.Rational(35, 4) * t) * sp.sin(sp.sqrt(2) * t))
+    assert sp.latex(shown, full_prec=True) == r"0.33333 e^{- 8.75 t} \sin{\left(1.4142 t \right)}"
+    # an exact number as it is, any other to its quantity's decimals, trailing zeros kept
+    rates = [sp.latex(errata.written(v, "root_paper"), full_prec=True) for v in (-7, sp.Rational(1, 10), 2.118998)]
+    assert rates == ["-7", "0.1", "2.1190"]
+    x50 = errata.numeric(errata.ivp_solution(50))
+    assert x50.atoms(sp.exp) == {sp.exp(-7 * t)}  # e^{-7 t}, not e^{-7.0 t}
+    assert {sp.latex(f, full_prec=True) for f in x50.atoms(sp.Float)} == {"0.1", "3.5071", "0.19959"}
+
+
+@pytest.mark.parametrize("mass", [30, 50, 640])
+def test_numeric_keeps_the_value_of_the_solution(mass):
+    """The numbers as written (read back from their text: a Float of one digit is 0.0996 in binary)."""
+    exact = errata.ivp_solution(mass)
+    shown = sp.sympify(str(errata.numeric(exact)), locals={"t": errata.t})
+    for time in (0.0, 0.3, 1.7):
+        assert float(shown.subs(errata.t, time)) == pytest.approx(float(exact.subs(errata.t, time)), abs=3e-5)

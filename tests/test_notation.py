@@ -247,6 +247,26 @@ def test_textbook_order_equals_the_expression_and_prints_as_a_textbook(expr, gen
     assert errata.shown(sp.Eq(sp.Symbol("y"), expr), *gens, **kw).latex == "y = " + printed
 
 
+def test_the_errata_write_each_solutions_numbers_to_one_precision_each():
+    """Issue 23: e^{-7.0t}, and 2.119 beside 3.5071 (five digits, a zero dropped) in the solutions.
+
+    A rate or a frequency is written as the roots are (root_paper, to 0.0001 1/s), a constant as
+    the constants (to 0.01 mm), an exact number as it is; each is the paper's root at that mass.
+    """
+    stored = "\n".join(_latex_outputs("errata"))
+    exponents = re.findall(r"e\^\{- ([\d.]+) t\}", stored)
+    assert exponents and not [e for e in exponents if e.endswith(".0")], exponents
+    for mass in (30, 50, 640):
+        for root in errata.roots(mass):
+            for part in (abs(float(sp.re(root))), abs(float(sp.im(root)))):
+                if part:
+                    assert f"{errata.written(part, 'root_paper')} t" in stored.replace(r" t \right)", " t"), (
+                        mass,
+                        part,
+                    )
+    assert re.search(r"e\^\{- 7 t\}", stored) and r"\cos{\left(2.1190 t \right)}" in stored
+
+
 # --- one symbol, one quantity -------------------------------------------------------------------
 
 #: The symbols that two quantities of the book could claim, each with the one it stands for and

@@ -41,6 +41,7 @@ __all__ = [
     "shown",
     "solution_lines",
     "textbook",
+    "written",
 ]
 
 #: The symbols and the paper's parameters of the chapter's checks, exact.
@@ -209,31 +210,86 @@ def ivp_solution(mass):
     return sp.dsolve(eq, x(t), ics={x(0): X0, x(t).diff(t).subs(t, 0): V0}).rhs
 
 
-def numeric(expr, digits=5):
-    """Every number of an exact expression, exponents and frequencies included, to ``digits`` digits.
+def written(value, key):
+    """A number as the book writes the quantity ``key``, as a sympy number that prints so.
+
+    A number that ``key``'s decimals hold exactly is written as it is (7, not 7.0000; 0.1, not
+    0.10000); any other is rounded to them, its trailing zeros kept when printed with
+    ``full_prec=True`` (2.1190, not 2.119).
+
+    Parameters
+    ----------
+    value : sympy.Expr or float
+        A real number.
+    key : str
+        The key of :mod:`suspension.quantities` that sets the decimals.
+
+    Returns
+    -------
+    sympy.Integer or sympy.Float
+        The number.
+
+    Examples
+    --------
+    >>> [sp.latex(written(v, "root_paper"), full_prec=True) for v in (-7, sp.Rational(35, 4), 2.118998)]
+    ['-7', '8.75', '2.1190']
+    """
+    decimals = quantities.get(key).decimals
+    number = float(value)
+    if number == round(number) and abs(number) < 1e15:
+        return sp.Integer(round(number))
+    if abs(number - round(number, decimals)) <= 1e-12 * max(1.0, abs(number)):  # exact to the decimals
+        text = repr(round(number, decimals))
+    else:
+        text = f"{number:.{decimals}f}"
+    digits = len(text.lstrip("-").replace(".", "").lstrip("0"))
+    return sp.Float(text, max(digits, 1))
+
+
+def numeric(expr, rates="root_paper", others="constant_paper"):
+    """Every number of an exact expression as the book writes it: a rate or frequency as a root is.
+
+    The numbers of an exponent or of a cosine's or a sine's argument are written as ``rates``
+    (the roots' parts, to 0.0001 1/s), the others as ``others`` (the solutions' constants, to
+    0.01 mm), each by :func:`written`. Print the result with ``full_prec=True``.
 
     Parameters
     ----------
     expr : sympy.Expr
-        The expression.
-    digits : int, optional
-        Significant digits.
+        The expression, exact.
+    rates, others : str, optional
+        The keys of :mod:`suspension.quantities` that write the two kinds of number.
 
     Returns
     -------
     sympy.Expr
-        ``expr`` with floating-point numbers.
+        ``expr`` with its numbers written.
 
     Examples
     --------
-    >>> numeric(sp.exp(-sp.Rational(35, 4) * t) * sp.cos(t / 4) / 10)
-    0.1*exp(-8.75*t)*cos(0.25*t)
+    >>> numeric(sp.exp(-7 * t) * (sp.cos(sp.sqrt(12.3) * t) / 10 + sp.sin(t) / 3))
+    (0.33333*sin(t) + 0.1*cos(3.5071*t))*exp(-7*t)
     """
 
-    def funcs(e):
-        return isinstance(e, sp.exp | sp.sin | sp.cos)
+    def number(value, rate):  # a real or a complex number, its parts written apart
+        key = rates if rate else others
+        real, imag = (sp.N(part, 30) for part in sp.sympify(value).as_real_imag())
+        return (written(real, key) if real else 0) + (written(imag, key) * sp.I if imag else 0)
 
-    return expr.replace(funcs, lambda e: e.func(sp.N(sp.expand(e.args[0]), digits))).evalf(digits)
+    def rewrite(e, rate):
+        if e.is_number:
+            return number(e, rate)
+        if isinstance(e, sp.exp | sp.sin | sp.cos):  # -5.8405 t, not -35/3 t + sqrt(...) t / 6
+            argument = sp.expand(e.args[0])
+            return e.func(rewrite(sp.collect(argument, sorted(argument.free_symbols, key=str)), True))
+        if isinstance(e, sp.Add | sp.Mul):  # its numbers as one: 0.15012, not 1/30 and 4.5 + sqrt(...)
+            constant = e.func(*(a for a in e.args if a.is_number))
+            return e.func(number(constant, rate), *(rewrite(a, rate) for a in e.args if not a.is_number))
+        if not e.args:
+            return e
+        return e.func(*(rewrite(a, rate) for a in e.args))
+
+    return rewrite(sp.sympify(expr), False)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -449,7 +505,8 @@ def shown(expr, *gens, printer=sp.latex, shorthands=None, unknowns=()):
     >>> shown(sp.Eq(sp.Symbol("H"), (c * s + k) / (m * s**2 + c * s + k)), s).latex
     'H = \\frac{c s + k}{m s^{2} + c s + k}'
     """
-    return Maths(printer(textbook(expr, *gens, shorthands=shorthands, unknowns=unknowns), order="none"))
+    ordered = textbook(expr, *gens, shorthands=shorthands, unknowns=unknowns)
+    return Maths(printer(ordered, order="none", full_prec=True))  # a written number keeps its zeros
 
 
 def _term_order(term):
@@ -494,13 +551,13 @@ def solution_lines(lhs, rhs):
         (total,) = sums
         factor = sp.Mul(*(f for f in sp.Mul.make_args(rhs) if f is not total))
     terms = sorted(sp.Add.make_args(total), key=_term_order)
-    written = [sp.latex(term) for term in terms]
+    printed = [sp.latex(term, full_prec=True) for term in terms]  # 2.1190 keeps its zero (written)
     # "{}" before the sign: a binary operator, spaced as in the line above, not a unary sign
-    rest = [f"{{}} - {w[1:].lstrip()}" if w.startswith("-") else f"{{}} + {w}" for w in written[1:]]
+    rest = [f"{{}} - {w[1:].lstrip()}" if w.startswith("-") else f"{{}} + {w}" for w in printed[1:]]
     if factor == 1:
-        head, tail, indent = written[0], "", "&\\quad "
+        head, tail, indent = printed[0], "", "&\\quad "
     else:
-        head, tail, indent = f"{sp.latex(factor)} \\bigl({written[0]}", "\\bigr)", "&\\qquad "
+        head, tail, indent = f"{sp.latex(factor, full_prec=True)} \\bigl({printed[0]}", "\\bigr)", "&\\qquad "
     lines = [f"{sp.latex(lhs)} &= {head}"] + [indent + r for r in rest]
     lines[-1] += tail
     return Maths("\\begin{aligned}\n" + " \\\\\n".join(lines) + "\n\\end{aligned}")

@@ -108,8 +108,10 @@ class Quantity:  # numpydoc ignore=EX01
         """
         if isinstance(value, bool) or not isinstance(value, numbers.Real):
             raise TypeError(f"{self.key}: a key quantity is a real number, got {value!r}")
-        if self.floor is not None and 0 < abs(float(value)) < self.floor:
-            return "<" + NBSP + dataclasses.replace(self, floor=None).number(self.floor)
+        if self.floor is not None and 0 < abs(float(value)) < self.floor:  # the floor as it is: < 0.001
+            return (
+                "<" + NBSP + dataclasses.replace(self, floor=None, decimals=None, significant=None).number(self.floor)
+            )
         shown = float(value) * self.scale
         if not math.isfinite(shown):
             return {math.inf: "∞", -math.inf: MINUS + "∞"}.get(shown, "not a number")
@@ -311,6 +313,14 @@ _ENTRIES = [
     _q("paper_m_fig5", "mass of Figure 5 printed by the paper", "kg", 0, "", "m"),
     _q("zeta_fit", "damping ratio at a mass of the table, fitted k and c", "", 3, "free_response", r"\zeta"),
     _q("zeta_paper", "damping ratio at a mass of the table, the paper's k and c", "", 5, "free_response", r"\zeta"),
+    _q(
+        "zeta_table",
+        "damping ratio in a column of masses, fitted k and c and the paper's at 640 kg",
+        "",
+        3,
+        "plausibility",
+        r"\zeta",
+    ),
     _q("zeta_30_paper", "damping ratio at 30 kg, the paper's k and c", "", 5, "free_response", r"\zeta"),
     _q("zeta_50_paper", "damping ratio at 50 kg, the paper's k and c", "", 5, "free_response", r"\zeta"),
     _q("zeta_640_paper", "damping ratio at 640 kg, the paper's k and c", "", 5, "free_response", r"\zeta"),
@@ -364,8 +374,8 @@ _ENTRIES = [
         scale=100,
         floor=1e-5,
     ),
-    _q("settling", "2 % settling time of the free response (family)", "s", 0, "plausibility", significant=3),
-    _q("settling_estimate_fig5", "envelope estimate of settling, Figure 5 mass", "s", 0, "plausibility", significant=3),
+    _q("settling", "2 % settling time of the free response (family)", "s", 2, "plausibility"),
+    _q("settling_estimate_fig5", "envelope estimate of settling, Figure 5 mass", "s", 2, "plausibility"),
     # --- forced_response ---
     _q("resonance", "base-excitation resonance, the peak of T (family)", "Hz", 3, "forced_response", "f_p"),
     _q("t_peak", "peak transmissibility at the base-excitation resonance (family)", "", 3, "forced_response", "T_p"),
@@ -439,10 +449,8 @@ _ENTRIES = [
     _q("n_ride_cases", "cases (mass and road) of the comfort table", "", 0, "ride_comfort"),
     _q("n_changed", "cases of the sensitivity study whose Annex C reactions change", "", 0, "ride_comfort"),
     _q("n_variant_cases", "cases (mass, road and change) of the sensitivity study", "", 0, "ride_comfort"),
-    _q("awf", "W_f-weighted r.m.s. body acceleration", "m/s²", significant=2, chapter="ride_comfort", symbol="a_{w,f}"),
-    _q(
-        "msdv", "motion sickness dose value", "m/s¹·⁵", significant=3, chapter="ride_comfort", symbol=r"\mathrm{MSDV}_z"
-    ),
+    _q("awf", "W_f-weighted r.m.s. body acceleration", "m/s²", 4, chapter="ride_comfort", symbol="a_{w,f}"),
+    _q("msdv", "motion sickness dose value", "m/s¹·⁵", 2, chapter="ride_comfort", symbol=r"\mathrm{MSDV}_z"),
     _q("vomit", "percentage of adults who may vomit (ISO 2631-1 Annex D)", "%", significant=2, chapter="ride_comfort"),
     _q("ride_duration", "duration of the simulated ride", "s", 0, "ride_comfort"),
     _q("ride_window", "time shown of the simulated ride", "s", 0, "ride_comfort"),

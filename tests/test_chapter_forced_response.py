@@ -90,8 +90,9 @@ def test_the_committed_bench_every_mass_against_the_frequency_response():
 def test_the_table_cells_are_short_and_say_none_without_a_force_peak():
     table = _results().table.set_index("mass")
     assert table.loc["30\xa0kg (Figure 4)", "force resonance (Hz)"] == "none"
-    assert table.loc["635.2\xa0kg (Figure 5)"].tolist() == ["0.25", "0.332", "2.283", "0.327", "0.494", "35.0"]
-    assert table.loc["640\xa0kg (paper's k and c)", "ζ"] == "0.24990"
+    assert table.loc["635.2\xa0kg (Figure 5)"].tolist() == ["0.250", "0.332", "2.283", "0.327", "0.494", "35.0"]
+    assert table.loc["640\xa0kg (paper's k and c)", "ζ"] == "0.250"  # one precision in the column (issue 23)
+    assert {len(z.split(".")[1]) for z in table["ζ"]} == {3}
     assert "gain at 5 Hz ((m/s²)/m)" in table.columns
     assert max(len(str(v).split()) for v in table.reset_index().to_numpy().ravel()) <= 6
 

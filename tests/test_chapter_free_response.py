@@ -208,8 +208,10 @@ def test_the_table_against_numpy_roots(committed):
     # the fitted critical mass is lighter than the paper's: overdamped with the paper's values
     assert rows.loc["39.7", "ζ, paper's"] == ("1.00332", "overdamped")
     assert rows.loc["39.7", ["ζ, fitted", "λ, fitted (1/s)"]].tolist() == [("1.000", "critical"), ("−8.787", "double")]
-    # the damping ratio of Figure 5, as the prose writes it, with either pair that gives it
-    assert rows.loc["639.48", "ζ, paper's"][0] == "0.25" and rows.loc["635.2", "ζ, fitted"][0] == "0.25"
+    # the damping ratio of Figure 5 to its column's digits (issue 23: 0.25 among 3-decimal values)
+    assert rows.loc["639.48", "ζ, paper's"][0] == "0.25000" and rows.loc["635.2", "ζ, fitted"][0] == "0.250"
+    assert {len(z.split(".")[1]) for z, _ in rows["ζ, fitted"]} == {3}
+    assert {len(z.split(".")[1]) for z, _ in rows["ζ, paper's"]} == {5}
     k, c = _fits()
     for m, key in ((30.0, "30"), (40.0, "40"), (50.0, "50"), (640.0, "640")):
         assert rows.loc[key, "λ, fitted (1/s)"] == _root_cell(m, c, k, "root_fit")
@@ -219,14 +221,24 @@ def test_the_table_against_numpy_roots(committed):
 
 def test_the_table_of_figure_5(committed):
     table = committed.table_fig5
-    assert table.to_dict("list") == {
-        "k and c": ["fitted", "paper's"],
-        "m (kg)": ["635.2", "640"],
-        "c/2m (1/s)": [quantities.number("decay_fig5", committed.decay_fig5), "0.5469"],
-        "ω_d (rad/s)": [quantities.number("wd_fig5", committed.wd_fig5), "2.1190"],
-        "f_d = ω_d/2π (Hz)": [quantities.number("fd_fig5", committed.fd_fig5), "0.337"],
-        "f_n = √(k/m)/2π (Hz)": [quantities.number("fn_fig5", committed.fn_fig5), "0.348"],
-        "sag mg/k (mm)": ["2032", "2048"],
+    # a row a quantity, a column a pair of k and c: no column holds 0.549 above 0.5469 (issue 23)
+    shown = table.set_index("quantity")
+    assert shown.to_dict("index") == {
+        "m (kg)": {"fitted k and c": "635.2", "paper's k and c": "640"},
+        "c/2m (1/s)": {
+            "fitted k and c": quantities.number("decay_fig5", committed.decay_fig5),
+            "paper's k and c": "0.5469",
+        },
+        "ω_d (rad/s)": {"fitted k and c": quantities.number("wd_fig5", committed.wd_fig5), "paper's k and c": "2.1190"},
+        "f_d = ω_d/2π (Hz)": {
+            "fitted k and c": quantities.number("fd_fig5", committed.fd_fig5),
+            "paper's k and c": "0.337",
+        },
+        "f_n = √(k/m)/2π (Hz)": {
+            "fitted k and c": quantities.number("fn_fig5", committed.fn_fig5),
+            "paper's k and c": "0.348",
+        },
+        "sag mg/k (mm)": {"fitted k and c": "2032", "paper's k and c": "2048"},
     }
     assert committed.fd_fig5 == pytest.approx(committed.wd_fig5 / (2 * np.pi), rel=1e-15)
 

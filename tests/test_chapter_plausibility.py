@@ -9,6 +9,7 @@ solution of tests/reference.py, never with the package's loaders, fits or measur
 import csv
 import math
 import pathlib
+import re
 
 import numpy as np
 import pytest
@@ -101,15 +102,21 @@ def test_the_tables_show_every_mass_as_the_book_writes_it():
     r = _results()
     sag = r.sag_table.set_index("mass")
     assert sag.loc["43.5\xa0kg (per shock)"].tolist() == ["139.1", "138.9 to 139.4", "extrapolated", "holds"]
-    assert sag.loc["635.2\xa0kg (Figure 5)"].tolist() == ["2032", "1999 to 2065", "impossible", "holds"]
-    assert sag.loc["640\xa0kg (paper's k and c)"].tolist() == ["2048", "–", "impossible", "–"]
+    # one precision a column (issue 23): the sags to 0.1 mm, heavy or light, the damping ratios to 0.001
+    assert sag.loc["635.2\xa0kg (Figure 5)"].tolist() == ["2032.0", "1999.3 to 2064.7", "impossible", "holds"]
+    assert sag.loc["640\xa0kg (paper's k and c)"].tolist() == ["2047.7", "–", "impossible", "–"]
     decay = r.decay_table.set_index("mass")
-    assert decay.loc["30\xa0kg (Figure 4)"].tolist() == ["1.150", "–", "–", "–", "0.735"]
+    assert decay.loc["30\xa0kg (Figure 4)"].tolist() == ["1.150", "–", "–", "–", "0.74"]
+    assert decay.loc["40\xa0kg (critical, paper's Sec. 3)", "overshoot (%)"] == "<\xa00.001"
     assert (
-        decay.loc["635.2\xa0kg (Figure 5)", "ζ"] == "0.25"
+        decay.loc["635.2\xa0kg (Figure 5)", "ζ"] == "0.250"
         and decay.loc["635.2\xa0kg (Figure 5)", "overshoot (%)"] == "44.4"
     )
-    assert decay.loc["640\xa0kg (paper's k and c)", "ζ"] == "0.24990"
+    assert decay.loc["640\xa0kg (paper's k and c)", "ζ"] == "0.250"
+    for column in ("sag m g/k (mm)", "95 % interval (mm)"):  # every number of a column to 0.1 mm
+        numbers = re.findall(r"\d+(?:\.\d+)?", " ".join(sag[column]))
+        assert numbers and all(re.fullmatch(r"\d+\.\d", n) for n in numbers), (column, numbers)
+    assert {len(z.split(".")[1]) for z in decay["ζ"]} == {3}
     cells = [str(v) for frame in (r.sag_table, r.decay_table) for v in frame.to_numpy().ravel()]
     assert max(len(cell.split()) for cell in cells) <= 6  # no cell is a sentence
 

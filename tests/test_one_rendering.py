@@ -71,6 +71,22 @@ def _printed_by_the_paper():
 
 PRINTED = _printed_by_the_paper()
 
+#: The quantities that are a column of a table of masses, written to one precision (issue 23: a
+#: damping ratio of 0.25 among 3-decimal ones): a value of another quantity of their symbol (the
+#: input zeta = 0.25 in a column of damping ratios) or of their family (sag_fig5 among the sags)
+#: stands in them to the column's digits, as the column writes it.
+COLUMNS = ("zeta_fit", "zeta_paper", "zeta_table", "sag")
+
+
+def _as_its_columns_write_it(name, value):
+    q = quantities.get(name)
+    columns = [quantities.QUANTITIES[key] for key in COLUMNS]
+    return {
+        column.number(value)
+        for column in columns
+        if (q.symbol and (column.symbol, column.unit) == (q.symbol, q.unit)) or name.startswith(column.key + "_")
+    }
+
 
 def other_renderings(name, value):
     """The renderings of ``value`` that the book does not use: (text, needs its unit, unit).
@@ -85,12 +101,13 @@ def other_renderings(name, value):
     shown = value * q.scale
     found = set()
     count = q.decimals == 0 and float(shown).is_integer()
+    in_columns = _as_its_columns_write_it(name, value)
     for decimals in range(0, 1 if count else 7):
         text = f"{shown:.{decimals}f}".replace("-", MINUS)
         digits = _significant(text)
         whole = decimals > 0 and float(text.replace(MINUS, "-")).is_integer()  # 1.000 stands for exactly 1
         enough = digits >= (3 if q.unit else 4)  # a number without a unit needs more digits to be this one
-        if text != chosen and enough and not whole and text.lstrip(MINUS) not in PRINTED:
+        if text != chosen and enough and not whole and text.lstrip(MINUS) not in PRINTED and text not in in_columns:
             found.add((text, digits < 4, q.unit))
     if q.unit == "mm":  # the same length in metres
         for decimals in range(2, 5):
@@ -160,6 +177,12 @@ def test_other_renderings_are_those_a_reader_would_take_for_the_same_quantity():
     assert _pattern("697.77", False, "N s/m").search("c = 697.77 N s/m")
     assert not _pattern("697.77", False, "N s/m").search("c = 1697.771")
     assert not _pattern("2.03", True, "m").search("2.03 mm") and _pattern("2.03", True, "m").search("2.03 m,")
+    # the input zeta = 0.25 in the paper's column of damping ratios, but not to another precision
+    zeta = {text for text, _, _ in other_renderings("zeta_fig5", 0.25)}
+    assert "0.25000" not in zeta and "0.2500" in zeta
+    sag = {text for text, _, _ in other_renderings("sag_640_paper", 2.047748)}
+    assert "2047.7" not in sag and "2047.75" in sag
+    assert "3066" in {text for text, _, _ in other_renderings("k_fit", 3065.8)}  # no column of spring rates
 
 
 @pytest.mark.skipif(not (HTML / "index.html").exists(), reason="build the book first: make book")

@@ -172,8 +172,8 @@ class ForcedResponse:  # numpydoc ignore=EX01
     @property
     def table(self):  # numpydoc ignore=RT01,EX01
         """Each mass: zeta, resonance, peak, force resonance, isolation frequency and gain."""
-        other = {"fig5": ("zeta_fig5", self.zeta_fig5), "640_paper": ("zeta_640_paper", self.zeta_640_paper)}
-        zeta = [quantities.number(*other.get(key, (f"zeta_fit_{key}", self.zeta_fit.get(key)))) for key, _ in self.rows]
+        zetas = {**self.zeta_fit, "fig5": self.zeta_fig5, "640_paper": self.zeta_640_paper}
+        zeta = [quantities.number("zeta_table", zetas[key]) for key, _ in self.rows]  # one precision
         force = [
             quantities.number(f"force_resonance_{key}", self.force_resonance[key])
             if key in self.force_resonance

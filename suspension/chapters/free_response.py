@@ -31,6 +31,7 @@ __all__ = [
     "FreeResponse",
     "across",
     "circles",
+    "masses_phrase",
     "regime",
     "results",
     "roots_text",
@@ -61,6 +62,8 @@ class FreeResponse:  # numpydoc ignore=EX01
         What the files are (:func:`suspension.chapters.bench.status`).
     masses : tuple of float
         The masses of Figure 4 (kg), an input (:func:`suspension.inputs.current`).
+    masses_named : str
+        The same, as a phrase (:func:`masses_phrase`).
     x0, v0 : float
         The initial displacement (m) and velocity (m/s), inputs.
     zeta_fig5 : float
@@ -117,6 +120,7 @@ class FreeResponse:  # numpydoc ignore=EX01
     bench_files: _bench.Name
     bench_status: str
     masses: tuple
+    masses_named: str
     x0: float
     v0: float
     zeta_fig5: float
@@ -181,12 +185,6 @@ class FreeResponse:  # numpydoc ignore=EX01
             rows[m] = (key0, names if name in names else [*names, name])
         return [(m, key, "; ".join(names)) for m, (key, names) in sorted(rows.items())]
 
-    def _zeta_text(self, zeta, suffix):
-        # the damping ratio of Figure 5 (the input, or the paper's 0.25) reads as the input does
-        if np.any(np.isclose(zeta, (self.zeta_fig5, paper.FIG5_ZETA), rtol=1e-12, atol=0.0)):
-            return quantities.number("zeta_fig5", zeta)
-        return quantities.number("zeta" + suffix, zeta)
-
     @property
     def table(self):  # numpydoc ignore=RT01,EX01
         """The cases: each mass, and with each pair of k and c its damping ratio over its regime, and its roots."""
@@ -196,29 +194,36 @@ class FreeResponse:  # numpydoc ignore=EX01
             for which, k, c, suffix in self._pairs():
                 l1, l2 = model.characteristic_roots(m, c, k)
                 state = regime(m, c, k)
-                row[f"ζ, {which}"] = (self._zeta_text(float(model.damping_ratio(m, c, k)), suffix), state)
+                zeta = quantities.number("zeta" + suffix, float(model.damping_ratio(m, c, k)))  # one precision
+                row[f"ζ, {which}"] = (zeta, state)
                 row[f"λ, {which} (1/s)"] = roots_text(complex(l1), complex(l2), "root" + suffix, state, c / (2 * m))
             rows.append(row)
         return pd.DataFrame(rows)
 
     @property
     def table_fig5(self):  # numpydoc ignore=RT01,EX01
-        """The two masses of Figure 5: decay rate, damped and undamped natural frequencies, static sag."""
-        columns = {
-            "decay": "c/2m (1/s)",
-            "wd": "ω_d (rad/s)",
-            "fd": "f_d = ω_d/2π (Hz)",
-            "fn": "f_n = √(k/m)/2π (Hz)",
-            "sag": "sag mg/k (mm)",
+        """The two masses of Figure 5, a column each: decay rate, damped and natural frequencies, static sag.
+
+        A row is one quantity, with its unit, and a column one pair of k and c: the fitted values
+        are written to the digits of the fits and the paper's as its own roots are, and no column
+        holds one quantity to two precisions (as a row per pair did: 0.549 above 0.5469).
+        """
+        rows = {
+            "m (kg)": ("m_fig5", "paper_m_fig5"),
+            "c/2m (1/s)": ("decay_fig5", "decay_640_paper"),
+            "ω_d (rad/s)": ("wd_fig5", "wd_640_paper"),
+            "f_d = ω_d/2π (Hz)": ("fd_fig5", "fd_640_paper"),
+            "f_n = √(k/m)/2π (Hz)": ("fn_fig5", "fn_640_paper"),
+            "sag mg/k (mm)": ("sag_fig5", "sag_640_paper"),
         }
-        out = []
-        for which, mass, suffix in (("fitted", "m_fig5", "_fig5"), ("paper's", "paper_m_fig5", "_640_paper")):
-            row = {"k and c": which, "m (kg)": quantities.number(mass, getattr(self, mass))}
-            row.update(
-                {head: quantities.number(key + suffix, getattr(self, key + suffix)) for key, head in columns.items()}
-            )
-            out.append(row)
-        return pd.DataFrame(out)
+        fitted, printed = zip(*rows.values(), strict=True)
+        return pd.DataFrame(
+            {
+                "quantity": list(rows),
+                "fitted k and c": [quantities.number(key, getattr(self, key)) for key in fitted],
+                "paper's k and c": [quantities.number(key, getattr(self, key)) for key in printed],
+            }
+        )
 
     @property
     def fig4(self):  # numpydoc ignore=RT01,EX01
@@ -226,7 +231,7 @@ class FreeResponse:  # numpydoc ignore=EX01
         start = dict(x0=self.x0, v0=self.v0)
         curves = []
         for m in self.masses:
-            zeta = self._zeta_text(float(model.damping_ratio(m, self.c_fit, self.k_fit)), "_fit")
+            zeta = quantities.number("zeta_fit", float(model.damping_ratio(m, self.c_fit, self.k_fit)))
             label = f"{quantities.text('m_fig4', m)}, ζ = {zeta}"
             curves.append(dict(m=m, c=self.c_fit, k=self.k_fit, mass=m, label=label, **start))
             curves.append(dict(m=m, c=paper.C, k=paper.K, mass=m, printed=True, **start))
@@ -321,6 +326,29 @@ def roots_text(l1, l2, key, state, decay):
         return quantities.number(key, l1.real), f"± {quantities.number(key, abs(l1.imag))}i"
     slow, fast = sorted((l1.real, l2.real), reverse=True)
     return quantities.number(key, slow), f"and {quantities.number(key, fast)}"
+
+
+def masses_phrase(masses):
+    """Write masses as a phrase, each as an input is written: ``"30 and 50 kg"``.
+
+    Parameters
+    ----------
+    masses : sequence of float
+        The masses (kg), at least one.
+
+    Returns
+    -------
+    str
+        The phrase, its unit once, after the last mass.
+
+    Examples
+    --------
+    >>> masses_phrase([30.0]), masses_phrase([30.0, 50.0]), masses_phrase([30.0, 42.5, 50.0])
+    ('30\xa0kg', '30 and 50\xa0kg', '30, 42.5 and 50\xa0kg')
+    """
+    shown = [quantities.number("m_fig4", m) for m in masses]
+    listed = shown[0] if len(shown) == 1 else ", ".join(shown[:-1]) + " and " + shown[-1]
+    return quantities.with_unit(listed, quantities.get("m_fig4").unit)
 
 
 def circles(gap, scale, key, lines):
@@ -448,6 +476,7 @@ def results(inp):  # numpydoc ignore=EX01
         bench_files=b.files,
         bench_status=b.status,
         masses=masses,
+        masses_named=masses_phrase(masses),
         x0=x0,
         v0=v0,
         zeta_fig5=zeta,

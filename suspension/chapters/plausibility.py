@@ -263,13 +263,13 @@ class Plausibility:  # numpydoc ignore=EX01
     marks: tuple
 
     def _column(self, family):
+        # a column has one precision, its family's: sag_fig5 alone is written to the mm in the text
         values = getattr(self, family)
-        return [quantities.number(f"{family}_{key}", values[key]) if key in values else "–" for key, _, _ in self.rows]
+        return [quantities.number(family, values[key]) if key in values else "–" for key, _, _ in self.rows]
 
     def _zeta_column(self):
-        other = {"fig5": ("zeta_fig5", self.zeta_fig5), "640_paper": ("zeta_640_paper", self.zeta_640_paper)}
-        named = [other.get(key, (f"zeta_fit_{key}", self.zeta_fit.get(key))) for key, _, _ in self.rows]
-        return [quantities.number(name, value) for name, value in named]
+        zetas = {**self.zeta_fit, "fig5": self.zeta_fig5, "640_paper": self.zeta_640_paper}
+        return [quantities.number("zeta_table", zetas[key]) for key, _, _ in self.rows]
 
     @property
     def sag_table(self):  # numpydoc ignore=RT01,EX01
@@ -279,7 +279,7 @@ class Plausibility:  # numpydoc ignore=EX01
                 "mass": [label for _, label, _ in self.rows],
                 "sag m g/k (mm)": self._column("sag"),
                 "95 % interval (mm)": [
-                    quantities.interval(f"sag_{key}", *self.sag_ci[key]).removesuffix(quantities.NBSP + "mm")
+                    quantities.interval("sag", *self.sag_ci[key]).removesuffix(quantities.NBSP + "mm")
                     if key in self.sag_ci
                     else "–"
                     for key, _, _ in self.rows

@@ -132,3 +132,43 @@ def test_no_line_of_code_is_wider_than_the_books_code_column(path):
     """80 characters fit the code column at 1280 px (notebooks/ruff.toml); a longer line is cut off."""
     wide = [line for cell in _cells(path, "code") for line in _source(cell).splitlines() if len(line) > 80]
     assert wide == []
+
+
+#: A figure directive of MyST: its options (":name: ...") and then its caption, to the closing fence.
+FIGURE = re.compile(r"^(`{3,})\{(?:glue:)?figure\}[^\n]*\n((?::[^\n]*\n)*)(.*?)^\1\s*$", re.M | re.S)
+#: Where a sentence ends: a stop before a capital, not the stop of an abbreviation ("Fig. 4", "Sec. 3").
+SENTENCE_END = re.compile(r"(?<!\bFig)(?<!\bSec)(?<!\be\.g)(?<!\bi\.e)[.!?](?=\s+[A-Z(])")
+
+
+def _figure_blocks(text):
+    """Each figure of a page's Markdown: its name and its caption on one line."""
+    for match in FIGURE.finditer(text):
+        name = re.search(r":name: *(\S+)", match[2])
+        yield name[1] if name else "?", " ".join(match[3].split())
+
+
+def _captions():
+    sources = [(p.stem, "\n".join(_source(c) for c in _cells(p, "markdown"))) for p in NOTEBOOKS]
+    sources += [(p.stem, p.read_text()) for p in sorted((ROOT / "book").glob("*.md"))]
+    return [(page, name, caption) for page, text in sources for name, caption in _figure_blocks(text)]
+
+
+def test_the_caption_pattern_counts_sentences_and_reads_a_figure():
+    block = "```{glue:figure} fig-x\n:name: fig-x\n:alt: A line.\n\nFig. 2 and Sec. 3 first. Second one.\n```\n"
+    ((name, caption),) = _figure_blocks(block)
+    assert (name, caption) == ("fig-x", "Fig. 2 and Sec. 3 first. Second one.")
+    assert len(SENTENCE_END.findall(caption)) + 1 == 2
+
+
+@pytest.mark.parametrize(("page", "name", "caption"), _captions(), ids=[f"{p}:{n}" for p, n, _ in _captions()])
+def test_a_caption_is_at_most_two_sentences_and_says_what_is_drawn(page, name, caption):
+    """Issue 23: captions of at most two sentences; Figs. 4 and 5 said "(an input)" and "the fitted
+    mass of the damping ratio of Figure 5", naming a figure by the figure itself."""
+    assert caption, f"{page}: {name} has no caption"
+    assert len(SENTENCE_END.findall(caption)) + 1 <= 2, caption
+    assert "(an input)" not in caption and not re.search(r"\bof Figure \d", caption), caption
+
+
+def test_every_figure_is_captioned_here():
+    names = {name for _, name, _ in _captions()}
+    assert {"fig-response", "fig-zeta", "fig-schematic"} <= names and len(names) >= 9, names

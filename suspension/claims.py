@@ -133,7 +133,7 @@ class Claim:  # numpydoc ignore=EX01
         printed precision: its tolerance is not shown.
     quantity : str
         What ``reproduced`` holds when it is not the printed values themselves (a row
-        without ``values``), for the reader: ``"zeta"``, ``"x'(0)"``.
+        without ``values``), for the reader: ``"zeta"``, ``"ẋ(0)"``.
     keys : tuple of str
         The key of :mod:`suspension.quantities` that writes each value of ``reproduced``, in
         its unit (empty: five significant digits, in ``unit``).
@@ -381,8 +381,8 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
             (_paper_30kg_mismatch(c, k),),
             "m/s",
             _x30_verdict(c, k),
-            "one constant cannot meet both initial conditions; x'(0) for A = 0.05 m",
-            quantity="x'(0)",
+            "one constant cannot meet both initial conditions; ẋ(0) for A = 0.05 m",
+            quantity="ẋ(0)",
             keys=("x30_velocity_paper",),
             erratum=8,
         )

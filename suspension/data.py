@@ -25,7 +25,9 @@ the empty columns that Excel writes after the last named one
 (``force_N,displacement_m,,`` over rows ``0,0,,``: their cells must be empty)
 are accepted; extra columns are kept (as text) but not checked. Anything else
 raises :class:`DataError`, naming the file and, where there is one, the row
-and column of the bad value: a blank row
+and column of the bad value (the file is named as :mod:`suspension.inputs`
+names a path: quoted, with its control characters escaped, and cut in its
+middle past 60 characters): a blank row
 inside the data, a row whose cell count is not the header's, a cell that is
 not a finite number (``nan``, ``inf``, or a number such as ``1e400`` that
 overflows), or a decimal comma. A decimal comma shows as a quoted cell
@@ -216,6 +218,13 @@ def _shown(text):
     return f"{text[:SHOWN]!r}... ({len(text)} characters)"
 
 
+def _file(path):
+    """The bench file ``path`` for a message, as :mod:`suspension.inputs` shows a path: quoted, its control
+    characters escaped (a newline or an escape sequence in a name cannot forge or colour a line of the build's
+    output), and a long path cut in its middle."""
+    return inputs._shown_path(path)
+
+
 def _bare(text):
     """``text`` for a message, unquoted, cut as :func:`_shown` cuts it."""
     text = str(text)
@@ -255,7 +264,7 @@ class DataError(inputs.UnusableInput):  # numpydoc ignore=EX01,PR01
 
 def _count_message(path, row, n, header):
     hint = " (a decimal comma splits a number into two cells: write '.' for decimals)" if n > len(header) else ""
-    return f"{path}, row {row}: {n} cells, but the header has {len(header)}{hint}"
+    return f"{_file(path)}, row {row}: {n} cells, but the header has {len(header)}{hint}"
 
 
 def _stripped(cells, body):
@@ -284,7 +293,7 @@ def _cells_by_scan(path, header, body):
     for i in np.flatnonzero(maybe_blank[: last + 1]):
         line = buf[starts[i] : stops[i]].tobytes().decode("utf-8")
         if not any(cell.strip() for cell in line.split(",")):
-            raise DataError(f"{path}, row {i + 2}: blank row inside the data")
+            raise DataError(f"{_file(path)}, row {i + 2}: blank row inside the data")
     if len(wrong):
         raise DataError(_count_message(path, int(wrong[0]) + 2, int(counts[wrong[0]]), header))
     cells = pd.read_csv(
@@ -329,7 +338,7 @@ def _cells_by_quoted_scan(path, header, body):
     cells = _stripped(cells, body)
     blank = np.flatnonzero((cells == "").all(axis=1))
     if len(blank):
-        raise DataError(f"{path}, row {blank[0] + 2}: blank row inside the data")
+        raise DataError(f"{_file(path)}, row {blank[0] + 2}: blank row inside the data")
     return cells
 
 
@@ -340,11 +349,11 @@ def _cells_by_csv(path, header, body):
     for number, cells in enumerate(reader, start=2):
         if reader.line_num != number - 1:  # the record took more than its line
             raise DataError(
-                f"{path}, row {number}: a quoted cell runs past the end of its row (a line break inside quotes, "
+                f"{_file(path)}, row {number}: a quoted cell runs past the end of its row (a line break inside quotes, "
                 "or a '\"' left open)"
             )
         if not any(cell.strip() for cell in cells):
-            raise DataError(f"{path}, row {number}: blank row inside the data")
+            raise DataError(f"{_file(path)}, row {number}: blank row inside the data")
         if len(cells) != len(header):
             raise DataError(_count_message(path, number, len(cells), header))
         rows.append([cell.strip() for cell in cells])
@@ -372,8 +381,9 @@ def _reason(err):
 def _too_large(path, size, at_least=""):
     """The message of a file over MAX_FILE_BYTES."""
     return (
-        f"{path}: the file is {at_least}{size} bytes ({size / 2**30:.3g} GiB), over the limit of {MAX_FILE_BYTES} "
-        f"bytes ({MAX_FILE_BYTES / 2**30:g} GiB) that the loaders read; a bench test needs far fewer rows"
+        f"{_file(path)}: the file is {at_least}{size} bytes ({size / 2**30:.3g} GiB), over the limit of "
+        f"{MAX_FILE_BYTES} bytes ({MAX_FILE_BYTES / 2**30:g} GiB) that the loaders read; a bench test needs far "
+        "fewer rows"
     )
 
 
@@ -389,21 +399,21 @@ def _read_bytes(path):
     try:
         fd = os.open(path, flags)
     except FileNotFoundError:
-        raise DataError(f"{path}: file not found") from None
+        raise DataError(f"{_file(path)}: file not found") from None
     except NotADirectoryError:
-        raise DataError(f"{path}: file not found (a folder of its path is a file)") from None
+        raise DataError(f"{_file(path)}: file not found (a folder of its path is a file)") from None
     except IsADirectoryError:  # where a directory cannot be opened (Windows)
-        raise DataError(f"{path}: not a regular file (a directory), not a CSV file") from None
+        raise DataError(f"{_file(path)}: not a regular file (a directory), not a CSV file") from None
     except PermissionError as err:
-        raise DataError(f"{path}: cannot be read: {_reason(err)} (check the file's permissions)") from None
+        raise DataError(f"{_file(path)}: cannot be read: {_reason(err)} (check the file's permissions)") from None
     except OSError as err:
-        raise DataError(f"{path}: cannot be opened: {_reason(err)}") from None
+        raise DataError(f"{_file(path)}: cannot be opened: {_reason(err)}") from None
     except ValueError as err:  # a NUL character in the name
-        raise DataError(f"{path!r}: not a file name: {err}") from None
+        raise DataError(f"{_file(path)}: not a file name: {err}") from None
     try:
         status = os.fstat(fd)
         if not stat.S_ISREG(status.st_mode):
-            raise DataError(f"{path}: not a regular file ({_kind(status.st_mode)}), not a CSV file")
+            raise DataError(f"{_file(path)}: not a regular file ({_kind(status.st_mode)}), not a CSV file")
         if status.st_size > MAX_FILE_BYTES:
             raise DataError(_too_large(path, status.st_size))
         with open(fd, "rb", closefd=False) as file:
@@ -412,7 +422,7 @@ def _read_bytes(path):
             raise DataError(_too_large(path, len(raw), "at least "))
         return raw
     except OSError as err:
-        raise DataError(f"{path}: cannot be read: {_reason(err)}") from None
+        raise DataError(f"{_file(path)}: cannot be read: {_reason(err)}") from None
     finally:
         os.close(fd)
 
@@ -456,7 +466,7 @@ def _not_utf8(path, raw, offset):
     row = _line_of(raw, offset)
     line_start = max(raw.rfind(b"\n", 0, offset), raw.rfind(b"\r", 0, offset)) + 1
     before = raw[line_start:offset]
-    where = f"{path}, row {row}"
+    where = f"{_file(path)}, row {row}"
     if b'"' not in before:  # without quotes, the commas before the byte count the cells before it
         position = before.count(b",")
         header = raw[: min(i for i in (raw.find(b"\n"), raw.find(b"\r"), len(raw)) if i >= 0)]
@@ -489,9 +499,9 @@ def _drop_unnamed_columns(path, header, cells):
         i = int(filled[0])
         j = int(np.argmax((extra.iloc[i] != "").to_numpy()))
         raise DataError(
-            f"{path}, row {i + 2}, column {named + j + 1}: {_shown(extra.iat[i, j])} lies in a column without a name "
-            f"(the header names {named} columns, then {len(header) - named} empty ones); name the column in row 1 "
-            "or delete the cell"
+            f"{_file(path)}, row {i + 2}, column {named + j + 1}: {_shown(extra.iat[i, j])} lies in a column without "
+            f"a name (the header names {named} columns, then {len(header) - named} empty ones); name the column in "
+            "row 1 or delete the cell"
         )
     return header[:named], cells.iloc[:, :named]
 
@@ -505,26 +515,26 @@ def _read_cells(path, raw):
     text = raw.decode("utf-8-sig")  # checked by _check_utf8
     text = text.rstrip()  # trailing blank lines
     if not text:
-        raise DataError(f"{path}: file is empty")
+        raise DataError(f"{_file(path)}: file is empty")
     if "\r" in text:
         text = text.replace("\r\n", "\n").replace("\r", "\n")
     first, _, body = text.partition("\n")
     if ";" in first and "," not in first:
         raise DataError(
-            f"{path}, row 1: the header {_shown(first)} is separated by ';'; the files are comma-separated, "
+            f"{_file(path)}, row 1: the header {_shown(first)} is separated by ';'; the files are comma-separated, "
             "with '.' as the decimal separator"
         )
     if "\t" in first and "," not in first:
         raise DataError(
-            f"{path}, row 1: the header {_shown(first)} is separated by tabs; the files are comma-separated, "
+            f"{_file(path)}, row 1: the header {_shown(first)} is separated by tabs; the files are comma-separated, "
             "with '.' as the decimal separator"
         )
     parsed = list(csv.reader([first, ""]))  # a quote left open in the header swallows the next line
     if len(parsed) == 1:
-        raise DataError(f"{path}, row 1: the header {_shown(first)} opens a '\"' that it does not close")
+        raise DataError(f"{_file(path)}, row 1: the header {_shown(first)} opens a '\"' that it does not close")
     header = [name.strip() for name in parsed[0]]
     if not body:
-        raise DataError(f"{path}: has a header but no data rows")
+        raise DataError(f"{_file(path)}: has a header but no data rows")
     if '"' not in body:
         cells = _cells_by_scan(path, header, body)
     else:
@@ -796,7 +806,7 @@ def _find_columns(path, header, quantities, text=()):
     """
     duplicated = sorted({name for name in header if header.count(name) > 1})
     if duplicated:
-        raise DataError(f"{path}, row 1: column {_shown(duplicated[0])} appears more than once")
+        raise DataError(f"{_file(path)}, row 1: column {_shown(duplicated[0])} appears more than once")
     found = {}
     for position, name in enumerate(header):
         quantity, _, unit = name.partition("_")
@@ -812,12 +822,12 @@ def _find_columns(path, header, quantities, text=()):
                 what += f" (units are case-sensitive: {same[0]!r}?)"
             accepted = ", ".join(units) + (" ('/' may be written for '_per_')" if quantity == "velocity" else "")
             raise DataError(
-                f"{path}, row 1, column {_bare(name)}: {what}; the accepted units are {accepted}, as in {si!r}"
+                f"{_file(path)}, row 1, column {_bare(name)}: {what}; the accepted units are {accepted}, as in {si!r}"
             )
         if quantity in found:
             raise DataError(
-                f"{path}, row 1: columns {_shown(found[quantity].name)} and {_shown(name)} both hold the {quantity}; "
-                "keep one"
+                f"{_file(path)}, row 1: columns {_shown(found[quantity].name)} and {_shown(name)} both hold the "
+                f"{quantity}; keep one"
             )
         found[quantity] = _Column(position, name, unit, units[unit], si)
     found_names = ", ".join(_shown(h) for h in header[:SHOWN])
@@ -827,7 +837,7 @@ def _find_columns(path, header, quantities, text=()):
         if name not in header:
             close = difflib.get_close_matches(name, header, n=1, cutoff=0.6)
             hint = f"; is {_shown(close[0])} meant to be {name!r}?" if close else ""
-            raise DataError(f"{path}, row 1: missing column {name!r} (found {found_names}){hint}")
+            raise DataError(f"{_file(path)}, row 1: missing column {name!r} (found {found_names}){hint}")
     for quantity in quantities:
         if quantity not in found:
             # The hint compares each other header with every accepted name of the quantity, in all its units:
@@ -839,7 +849,7 @@ def _find_columns(path, header, quantities, text=()):
             pairs = [(difflib.SequenceMatcher(None, name, a).ratio(), name, a) for name in others for a in accepted]
             ratio, name, meant = max(pairs, default=(0, "", ""))
             hint = f"; is {_shown(name)} meant to be {meant!r}?" if ratio >= 0.6 else ""
-            raise DataError(f"{path}, row 1: missing column {si!r} (found {found_names}){hint}")
+            raise DataError(f"{_file(path)}, row 1: missing column {si!r} (found {found_names}){hint}")
     return found
 
 
@@ -848,7 +858,7 @@ def _find_columns(path, header, quantities, text=()):
 
 def _number(path, row, column, cell):
     """The number in one cell, or a DataError saying what is wrong with it."""
-    where = f"{path}, row {row}, column {column}"
+    where = f"{_file(path)}, row {row}, column {column}"
     if _NUMBER.fullmatch(cell):
         value = float(cell)
         if not np.isfinite(value):
@@ -917,8 +927,8 @@ def _check_split_numbers(path, header, cells, columns, checked):
         i, column, after = min(found, key=lambda item: (item[0], item[1].position))
         number, decimals = cells.iat[i, column.position], cells.iat[i, column.position + 1]
         where = (
-            f"{path}, row {cells.index[i]}, column {column.name}: {_shown(number)} followed by {_shown(decimals)} in "
-            "column"
+            f"{_file(path)}, row {cells.index[i]}, column {column.name}: {_shown(number)} followed by "
+            f"{_shown(decimals)} in column"
         )
         if _THOUSANDS.fullmatch(f"{number},{decimals}"):
             raise DataError(
@@ -995,7 +1005,7 @@ def _checked_columns(path, header, cells, quantities, text):
         if not np.all(np.isfinite(values)):
             i = int(np.argmax(~np.isfinite(values)))
             raise DataError(
-                f"{path}, row {cells.index[i]}, column {column.name}: {_shown(cells.iat[i, position])} "
+                f"{_file(path)}, row {cells.index[i]}, column {column.name}: {_shown(cells.iat[i, position])} "
                 f"{_unit_text(column.unit)} overflows when converted to {_unit_text(column.si.partition('_')[2])}"
             )
     return columns, written, texts
@@ -1006,7 +1016,7 @@ _FITS = "a line fit with a standard error and its test for curvature (a quadrati
 
 def _too_few(path, n, what=""):
     if n < MIN_ROWS:
-        raise DataError(f"{path}: {n} data rows{what}; {_FITS} at least {MIN_ROWS}")
+        raise DataError(f"{_file(path)}: {n} data rows{what}; {_FITS} at least {MIN_ROWS}")
 
 
 def _too_few_distinct(path, column, written, what=""):
@@ -1018,14 +1028,14 @@ def _too_few_distinct(path, column, written, what=""):
     other = written != first
     if not other.any():
         raise DataError(
-            f"{path}, column {column.name}{what}: x is constant ({float(first)!r} {_unit_text(column.unit)} in every "
-            f"row); {_FITS} at least {_MIN_DISTINCT} distinct values"
+            f"{_file(path)}, column {column.name}{what}: x is constant ({float(first)!r} {_unit_text(column.unit)} "
+            f"in every row); {_FITS} at least {_MIN_DISTINCT} distinct values"
         )
     second = written[int(np.argmax(other))]
     if not (other & (written != second)).any():
         low, high = sorted((float(first), float(second)))
         raise DataError(
-            f"{path}, column {column.name}{what}: only 2 distinct values ({low!r} and {high!r} "
+            f"{_file(path)}, column {column.name}{what}: only 2 distinct values ({low!r} and {high!r} "
             f"{_unit_text(column.unit)}); {_FITS} at least {_MIN_DISTINCT} distinct values"
         )
 
@@ -1075,7 +1085,7 @@ def _check_magnitudes(path, frame, column, written, limits, beyond, hint, on=Non
         value = values[i]
         bound = f"over {high:g} {si_unit}" if value > 0 else f"below {-high:g} {si_unit}"
         raise DataError(
-            f"{path}, row {frame.index[i]}, column {column.name}: {_value_text(column, written[i], value)} is "
+            f"{_file(path)}, row {frame.index[i]}, column {column.name}: {_value_text(column, written[i], value)} is "
             f"{bound}, {beyond}: {hint}"
         )
     if low is not None and largest < low:
@@ -1084,7 +1094,7 @@ def _check_magnitudes(path, frame, column, written, limits, beyond, hint, on=Non
             magnitude = np.where(on, magnitude, -1.0)
         i = int(np.argmax(magnitude))
         raise DataError(
-            f"{path}, row {frame.index[i]}, column {column.name}: the largest {what}, "
+            f"{_file(path)}, row {frame.index[i]}, column {column.name}: the largest {what}, "
             f"{_value_text(column, written[i], values[i])}, is under {low:g} {si_unit}: {hint}"
         )
 
@@ -1134,7 +1144,7 @@ def load_spring_test(path):
         if len(negative):
             i = negative[0]
             raise DataError(
-                f"{path}, row {frame.index[i]}, column {column.name}: {float(written[column.si][i])!r} "
+                f"{_file(path)}, row {frame.index[i]}, column {column.name}: {float(written[column.si][i])!r} "
                 f"{_unit_text(column.unit)} is negative; the spring is loaded from 0 and its deflection counted "
                 "from the unloaded length"
             )
@@ -1236,7 +1246,7 @@ def load_damper_test(path):
             close = difflib.get_close_matches(label.lower(), STROKES, n=1, cutoff=0.5)
             hint = f"; did you mean {close[0]!r}?" if close else ""
             raise DataError(
-                f"{path}, row {row}, column stroke: {_shown(label)} is not a stroke (use 'rebound' or "
+                f"{_file(path)}, row {row}, column stroke: {_shown(label)} is not a stroke (use 'rebound' or "
                 f"'compression'){hint}"
             )
         for quantity in ("velocity", "force"):
@@ -1245,13 +1255,13 @@ def load_damper_test(path):
             if not allowed(frame[column.si].iat[i]):
                 value = float(written[column.si][i])
                 raise DataError(
-                    f"{path}, row {row}, column {column.name}: {value!r} {_unit_text(column.unit)} on a {label} row; "
-                    f"{rule}"
+                    f"{_file(path)}, row {row}, column {column.name}: {value!r} {_unit_text(column.unit)} on a "
+                    f"{label} row; {rule}"
                 )
     n_rebound, n_compression = int(on["rebound"].sum()), int(on["compression"].sum())
     if n_rebound == 0:
         raise DataError(
-            f"{path}: no rebound rows; the paper's damping coefficient c is the slope of the rebound stroke"
+            f"{_file(path)}: no rebound rows; the paper's damping coefficient c is the slope of the rebound stroke"
         )
     _too_few(path, n_rebound, " on the rebound stroke")
     if n_compression:
@@ -1307,7 +1317,8 @@ def _name_in_file(frame, si):
 
 
 def _source(frame, what):
-    return frame.attrs.get("path", what) if frame is not None else what
+    """How a warning names the file of ``frame`` (as the loaders' messages do), or ``what`` without one."""
+    return _file(frame.attrs["path"]) if frame is not None and "path" in frame.attrs else what
 
 
 def _either(hints, fallback):

@@ -17,6 +17,7 @@ from frictionless import validate
 from suspension import data as suspension_data
 from suspension import inputs
 from suspension.data import UNITS, DataError, load_damper_test, load_spring_test, plausibility
+from suspension.inputs import _shown_path as shown  # how a message names a file
 
 DATA = pathlib.Path(__file__).resolve().parents[1] / "data"
 SPRING = DATA / "spring_test.csv"
@@ -238,7 +239,8 @@ def test_spring_loader_rejects_bad_input(tmp_path, text, message):
     path = _write(tmp_path, text)
     with pytest.raises(DataError) as err:
         load_spring_test(path)
-    assert str(err.value).startswith(f"{tmp_path}/{message}")
+    assert message.startswith("bench.csv")
+    assert str(err.value).startswith(shown(tmp_path / "bench.csv") + message.removeprefix("bench.csv"))
 
 
 DAMPER_BAD = [
@@ -320,19 +322,21 @@ def test_damper_loader_rejects_bad_input(tmp_path, text, message):
     path = _write(tmp_path, text)
     with pytest.raises(DataError) as err:
         load_damper_test(path)
-    assert str(err.value).startswith(f"{path}, {message}" if message.startswith("row") else f"{path}: {message}")
+    assert str(err.value).startswith(
+        f"{shown(path)}, {message}" if message.startswith("row") else f"{shown(path)}: {message}"
+    )
 
 
 @pytest.mark.parametrize("loader", [load_spring_test, load_damper_test])
 def test_missing_file(tmp_path, loader):
-    with pytest.raises(DataError, match=r"nothere\.csv: file not found"):
+    with pytest.raises(DataError, match=re.escape(f"{shown(tmp_path / 'nothere.csv')}: file not found")):
         loader(tmp_path / "nothere.csv")
 
 
 @pytest.mark.parametrize("loader", [load_spring_test, load_damper_test])
 def test_directory(tmp_path, loader):
     with pytest.raises(
-        DataError, match=f"^{re.escape(str(tmp_path))}: not a regular file \\(a directory\\), not a CSV"
+        DataError, match=f"^{re.escape(shown(tmp_path))}: not a regular file \\(a directory\\), not a CSV"
     ):
         loader(tmp_path)
 
@@ -354,7 +358,7 @@ def test_cell_count_message(tmp_path, text, message):
     path = _write(tmp_path, text)
     with pytest.raises(DataError) as err:
         load_spring_test(path)
-    assert str(err.value) == f"{path}, {message}"
+    assert str(err.value) == f"{shown(path)}, {message}"
 
 
 def test_not_utf8(tmp_path):
@@ -413,7 +417,7 @@ def test_first_bad_cell_of_a_long_file_is_named(tmp_path):
     path = _write(tmp_path, "force_N,displacement_m\n" + "\n".join(rows) + "\n")
     with pytest.raises(DataError) as err:
         load_spring_test(path)
-    assert str(err.value) == f"{path}, row 50002, column displacement_m: 'abc' is not a number"
+    assert str(err.value) == f"{shown(path)}, row 50002, column displacement_m: 'abc' is not a number"
     rows[50_000] = "100,0.0327"
     path = _write(tmp_path, "force_N,displacement_m\n" + "\n".join(rows) + "\n")
     with pytest.raises(DataError, match="row 80002, column displacement_m: '1e400' overflows"):
@@ -578,7 +582,7 @@ def test_millimetres_under_a_metre_header_are_refused_naming_the_slip(tmp_path):
     with pytest.raises(DataError) as err:
         load_spring_test(path)
     assert str(err.value) == (
-        f"{path}, row 3, column displacement_m: 32.7 m is over 1 m, more than any bench deflects a vehicle's "
+        f"{shown(path)}, row 3, column displacement_m: 32.7 m is over 1 m, more than any bench deflects a vehicle's "
         "suspension spring: are the deflections in mm under the header 'displacement_m'? Use 'displacement_mm'"
     )
 
@@ -590,13 +594,13 @@ def test_plausibility_flags_millimetres_under_a_metre_header():
     spring.index = pd.RangeIndex(2, 6, name="row")
     k = np.polyfit(spring.displacement_m, spring.force_N, 1)[0]
     rate, deflection = plausibility(spring=spring, k=k)
-    assert rate.startswith("mm.csv: k = 3.07 N/m is below 1000 N/m")
+    assert rate.startswith("'mm.csv': k = 3.07 N/m is below 1000 N/m")
     # Both readings, deflections in mm first: 97.9 m is no deflection, so the metres are the likely mistake.
     assert rate.endswith(
         ": are the deflections in mm under the header 'displacement_m'? Use 'displacement_mm'; "
         "or are the loads in kN under the header 'force_N'? Use 'force_kN'"
     )
-    assert deflection.startswith("mm.csv, row 5, column displacement_m: a deflection of 97.9 m is over 0.5 m")
+    assert deflection.startswith("'mm.csv', row 5, column displacement_m: a deflection of 97.9 m is over 0.5 m")
     assert deflection.endswith("Use 'displacement_mm'")
 
 
@@ -605,7 +609,8 @@ def test_metres_under_a_millimetre_header_are_refused_naming_the_slip(tmp_path):
     with pytest.raises(DataError) as err:
         load_spring_test(path)
     assert str(err.value) == (
-        f"{path}, row 5, column displacement_mm: the largest deflection, 0.0979 mm (9.79e-05 m), is under 0.001 m: "
+        f"{shown(path)}"
+        ", row 5, column displacement_mm: the largest deflection, 0.0979 mm (9.79e-05 m), is under 0.001 m: "
         "a spring test deflects a suspension spring by millimetres at least: are the deflections in m under the "
         "header 'displacement_mm'? Use 'displacement_m'"
     )
@@ -616,7 +621,7 @@ def test_plausibility_flags_metres_under_a_millimetre_header():
     spring.attrs.update(path="m.csv", conversions=[("displacement_mm", "displacement_m", 1e-3)])
     k = np.polyfit(spring.displacement_m, spring.force_N, 1)[0]
     (rate,) = plausibility(spring=spring, k=k)
-    assert rate.startswith("m.csv: k = 3.07e+06 N/m is above 1e+06 N/m")
+    assert rate.startswith("'m.csv': k = 3.07e+06 N/m is above 1e+06 N/m")
     assert rate.endswith("are the deflections in m under the header 'displacement_mm'? Use 'displacement_m'")
 
 
@@ -628,7 +633,8 @@ def test_millimetres_per_second_under_a_metre_header_are_refused_naming_the_slip
     with pytest.raises(DataError) as err:
         load_damper_test(path)
     assert str(err.value) == (
-        f"{path}, row 2, column velocity_m_per_s: -200.0 m/s is below -20 m/s, faster than any damper dyno drives a "
+        f"{shown(path)}"
+        ", row 2, column velocity_m_per_s: -200.0 m/s is below -20 m/s, faster than any damper dyno drives a "
         f"piston: {IN_MM_PER_S}"
     )
 
@@ -639,10 +645,10 @@ def test_plausibility_flags_millimetres_per_second_under_a_metre_header(tmp_path
     damper["velocity_m_per_s"] *= 1000
     path = damper.attrs["path"]
     compression, speed = plausibility(damper=damper)
-    assert speed.startswith(f"{path}, row 5, column velocity_m_per_s: a piston speed of 800 m/s is over 10 m/s")
+    assert speed.startswith(f"{shown(path)}, row 5, column velocity_m_per_s: a piston speed of 800 m/s is over 10 m/s")
     assert speed.endswith("Use 'velocity_mm_per_s'")
     # the compression coefficient, fitted by plausibility itself, is 1000 times too small as well
-    assert compression.startswith(f"{path}: the compression coefficient c = 0.342 N s/m is below 10 N s/m")
+    assert compression.startswith(f"{shown(path)}: the compression coefficient c = 0.342 N s/m is below 10 N s/m")
     assert compression.endswith(f"{IN_MM_PER_S}; or {IN_KN}")
 
 
@@ -650,7 +656,7 @@ def test_a_damper_file_of_strokes_alone_names_the_missing_column_without_a_hint(
     path = _write(tmp_path, "stroke\nrebound\nrebound\n")
     with pytest.raises(DataError) as err:
         load_damper_test(path)
-    assert str(err.value) == f"{path}, row 1: missing column 'velocity_m_per_s' (found 'stroke')"
+    assert str(err.value) == f"{shown(path)}, row 1: missing column 'velocity_m_per_s' (found 'stroke')"
 
 
 def _spring_frame(force, displacement):
@@ -786,7 +792,7 @@ def test_min_rows_is_what_the_curvature_test_needs():
 )
 def test_spring_file_needs_three_distinct_displacements(tmp_path, text, message):
     path, error = _rejects(tmp_path, load_spring_test, text)
-    assert error == f"{path}, {message}"
+    assert error == f"{shown(path)}, {message}"
 
 
 def test_three_distinct_displacements_in_four_rows_load(tmp_path):
@@ -816,7 +822,8 @@ def test_damper_stroke_needs_three_distinct_velocities(tmp_path, stroke, message
     other = "".join(line for line in strokes if not line.startswith(stroke))
     path, error = _rejects(tmp_path, load_damper_test, DAMPER_OK.split("\n", 1)[0] + "\n" + other + TWO_SPEEDS[stroke])
     assert error == (
-        f"{path}, {message}; a line fit with a standard error and its test for curvature (a quadratic term) need at "
+        f"{shown(path)}"
+        f", {message}; a line fit with a standard error and its test for curvature (a quadratic term) need at "
         "least 3 distinct values"
     )
 
@@ -825,7 +832,7 @@ def test_damper_stroke_with_constant_velocity(tmp_path):
     text = "stroke,velocity_mm/s,force_N\n" + "rebound,200,150\n" * 3 + "rebound,200,155\n"
     path, error = _rejects(tmp_path, load_damper_test, text)
     assert error.startswith(
-        f"{path}, column velocity_mm/s on the rebound stroke: x is constant (200.0 mm/s in every row); "
+        f"{shown(path)}, column velocity_mm/s on the rebound stroke: x is constant (200.0 mm/s in every row); "
     )
 
 
@@ -838,7 +845,7 @@ def test_a_comma_before_three_digits_is_named_both_ways(tmp_path, cell, dot, pla
     text = f'force_N,displacement_m\n0,0\n"{cell}",0.03\n200,0.06\n300,0.09\n'
     path, error = _rejects(tmp_path, load_spring_test, text)
     assert error == (
-        f"{path}, row 3, column force_N: {cell!r} has a comma that is either a decimal comma or a thousands "
+        f"{shown(path)}, row 3, column force_N: {cell!r} has a comma that is either a decimal comma or a thousands "
         f"separator; write {dot!r} (if a decimal comma) or {plain!r} (if a thousands separator)"
     )
 
@@ -848,7 +855,7 @@ def test_other_decimal_commas_keep_their_message(tmp_path, cell):
     text = f'force_N,displacement_m\n0,0\n100,"{cell}"\n200,0.06\n300,0.09\n'
     path, error = _rejects(tmp_path, load_spring_test, text)
     dot = cell.replace(",", ".")
-    assert error == f"{path}, row 3, column displacement_m: {cell!r} uses a decimal comma; write {dot!r}"
+    assert error == f"{shown(path)}, row 3, column displacement_m: {cell!r} uses a decimal comma; write {dot!r}"
 
 
 def test_a_split_number_with_three_digits_is_named_both_ways(tmp_path):
@@ -856,7 +863,7 @@ def test_a_split_number_with_three_digits_is_named_both_ways(tmp_path):
     text = "force_N,note,displacement_m\n0,,0\n1,000,0.03\n200,,0.06\n300,,0.09\n"
     path, error = _rejects(tmp_path, load_spring_test, text)
     assert error == (
-        f"{path}, row 3, column force_N: '1' followed by '000' in column note looks like the number 1,000 "
+        f"{shown(path)}, row 3, column force_N: '1' followed by '000' in column note looks like the number 1,000 "
         "split by a comma that is either a decimal comma or a thousands separator; write 1.000 (if a decimal comma) "
         "or 1000 (if a thousands separator)"
     )
@@ -868,7 +875,8 @@ def test_a_tab_separated_file_is_named_as_such(tmp_path, loader):
     path, error = _rejects(tmp_path, loader, text)
     header = text.partition("\n")[0]
     assert error == (
-        f"{path}, row 1: the header {header!r} is separated by tabs; the files are comma-separated, with '.' as the "
+        f"{shown(path)}"
+        f", row 1: the header {header!r} is separated by tabs; the files are comma-separated, with '.' as the "
         "decimal separator"
     )
 
@@ -889,8 +897,8 @@ def test_plausibility_flags_a_damper_in_kilonewtons_under_a_newton_header(tmp_pa
         "softer than any vehicle damper: are the forces in kN under the header 'force_N'? Use 'force_kN'; or are the "
         "speeds in mm/s under the header 'velocity_m_per_s'? Use 'velocity_mm_per_s'"
     )
-    assert warning == f"{path}: c = 0.698 N s/m is below 10 N s/m, {hints}"
-    assert compression == f"{path}: the compression coefficient c = 0.336 N s/m is below 10 N s/m, {hints}"
+    assert warning == f"{shown(path)}: c = 0.698 N s/m is below 10 N s/m, {hints}"
+    assert compression == f"{shown(path)}: the compression coefficient c = 0.336 N s/m is below 10 N s/m, {hints}"
 
 
 def test_plausibility_damping_limits():
@@ -911,8 +919,10 @@ def test_plausibility_flags_metres_per_second_under_a_millimetre_per_second_head
     rebound, compression = [w for w in plausibility(damper=damper, c=_damper_c(damper)) if "N s/m is above" in w]
     for warning in (rebound, compression):
         assert warning.endswith("are the speeds in m/s under the header 'velocity_mm_per_s'? Use 'velocity_m_per_s'")
-    assert rebound.startswith(f"{path}: c = 6.98e+05 N s/m is above 100000 N s/m")
-    assert compression.startswith(f"{path}: the compression coefficient c = 3.36e+05 N s/m is above 100000 N s/m")
+    assert rebound.startswith(f"{shown(path)}: c = 6.98e+05 N s/m is above 100000 N s/m")
+    assert compression.startswith(
+        f"{shown(path)}: the compression coefficient c = 3.36e+05 N s/m is above 100000 N s/m"
+    )
 
 
 def test_plausibility_flags_a_spring_in_kilonewtons_under_a_newton_header_kn_first(tmp_path):
@@ -924,7 +934,8 @@ def test_plausibility_flags_a_spring_in_kilonewtons_under_a_newton_header_kn_fir
     k = np.polyfit(spring.displacement_m, spring.force_N, 1)[0]
     (rate,) = plausibility(spring=spring, k=k)
     assert rate == (
-        f"{path}: k = 3.07 N/m is below 1000 N/m, softer than any vehicle suspension spring: are the loads in kN "
+        f"{shown(path)}"
+        ": k = 3.07 N/m is below 1000 N/m, softer than any vehicle suspension spring: are the loads in kN "
         "under the header 'force_N'? Use 'force_kN'; or are the deflections in mm under the header "
         "'displacement_m'? Use 'displacement_mm'"
     )
@@ -935,7 +946,7 @@ def test_plausibility_of_a_soft_spring_names_the_kilonewton_reading_alone_under_
     spring = load_spring_test(path)
     k = np.polyfit(spring.displacement_m, spring.force_N, 1)[0]
     (rate,) = plausibility(spring=spring, k=k)
-    assert rate.startswith(f"{path}: k = 3.07 N/m")
+    assert rate.startswith(f"{shown(path)}: k = 3.07 N/m")
     assert rate.endswith(": are the loads in kN under the header 'force_N'? Use 'force_kN'")
 
 
@@ -948,7 +959,7 @@ def test_plausibility_flags_a_table_pasted_twice(tmp_path, loader):
     n = len(rows.splitlines())
     (warning,) = plausibility(**{"spring" if loader is load_spring_test else "damper": frame})
     assert warning.startswith(
-        f"{path}: every data row appears at least twice ({n} of the {2 * n} rows repeat an earlier row)"
+        f"{shown(path)}: every data row appears at least twice ({n} of the {2 * n} rows repeat an earlier row)"
     )
 
 
@@ -1016,7 +1027,7 @@ def test_a_cell_of_60_characters_is_quoted_whole(tmp_path):
     path.write_text(f"force_N,displacement_m\n0,0\n{cell},0.01\n20,0.02\n30,0.03\n")
     with pytest.raises(DataError) as err:
         load_spring_test(path)
-    assert str(err.value) == f"{path}, row 3, column force_N: {cell!r} is not a number"
+    assert str(err.value) == f"{shown(path)}, row 3, column force_N: {cell!r} is not a number"
 
 
 def test_a_long_header_is_quoted_cut(tmp_path):
@@ -1058,7 +1069,8 @@ def test_forces_of_1e300_over_deflections_of_1e303_are_refused(tmp_path):
     with pytest.raises(DataError) as err:
         load_spring_test(path)
     assert str(err.value) == (
-        f"{path}, row 5, column displacement_m: the largest deflection, 4e-303 m, is under 0.001 m: a spring test "
+        f"{shown(path)}"
+        ", row 5, column displacement_m: the largest deflection, 4e-303 m, is under 0.001 m: a spring test "
         "deflects a suspension spring by millimetres at least: check the file's numbers and the unit of "
         "'displacement_m'"
     )
@@ -1086,7 +1098,7 @@ def test_a_deflection_over_1_m_in_another_unit_is_named_in_both_units(tmp_path):
     with pytest.raises(DataError) as err:
         load_spring_test(path)
     assert str(err.value) == (
-        f"{path}, row 4, column displacement_mm: 1500.0 mm (1.5 m) is over 1 m, more than any bench deflects a "
+        f"{shown(path)}, row 4, column displacement_mm: 1500.0 mm (1.5 m) is over 1 m, more than any bench deflects a "
         "vehicle's suspension spring: check the unit of 'displacement_mm'"
     )
 
@@ -1098,7 +1110,7 @@ def test_a_spring_force_over_1_mn_is_refused(tmp_path, force, refused):
         with pytest.raises(DataError) as err:
             load_spring_test(path)
         assert str(err.value) == (
-            f"{path}, row 5, column force_N: {force!r} N is over 1e+06 N, more than any bench loads a vehicle's "
+            f"{shown(path)}, row 5, column force_N: {force!r} N is over 1e+06 N, more than any bench loads a vehicle's "
             "suspension spring or damper: check the unit of 'force_N'"
         )
     else:
@@ -1117,7 +1129,8 @@ def test_a_piston_speed_of_5e300_is_refused_not_warned_of(tmp_path):
     with pytest.raises(DataError) as err:
         load_damper_test(path)
     assert str(err.value) == (
-        f"{path}, row 5, column velocity_m_per_s: 5.5e+300 m/s is over 20 m/s, faster than any damper dyno drives a "
+        f"{shown(path)}"
+        ", row 5, column velocity_m_per_s: 5.5e+300 m/s is over 20 m/s, faster than any damper dyno drives a "
         "piston: are the speeds in mm/s under the header 'velocity_m_per_s'? Use 'velocity_mm_per_s'"
     )
 
@@ -1138,7 +1151,8 @@ def test_damper_speeds_of_1e300_are_refused_naming_the_stroke(tmp_path):
     with pytest.raises(DataError) as err:
         load_damper_test(path)
     assert str(err.value) == (
-        f"{path}, row 5, column velocity_m_per_s: the largest piston speed on the rebound stroke, 4e-300 m/s, is "
+        f"{shown(path)}"
+        ", row 5, column velocity_m_per_s: the largest piston speed on the rebound stroke, 4e-300 m/s, is "
         "under 0.001 m/s: a damper test drives its piston at some 10 mm/s at least: check the file's numbers and the "
         "unit of 'velocity_m_per_s'"
     )
@@ -1177,7 +1191,8 @@ def test_a_spring_line_that_meets_zero_far_from_the_origin_is_warned_of(tmp_path
     warnings = plausibility(spring=spring)
     preload = [w for w in warnings if "at zero deflection" in w]
     assert preload == [
-        f"{path}: the line of force against deflection gives -5e+03 N at zero deflection (a preload), more in size "
+        f"{shown(path)}"
+        ": the line of force against deflection gives -5e+03 N at zero deflection (a preload), more in size "
         "than the largest force measured, 300 N; it meets 0 N at 0.5 m: are the deflections counted from the "
         "spring's unloaded length, and the loads from 0?"
     ]
@@ -1197,7 +1212,8 @@ def test_a_stroke_whose_friction_exceeds_its_forces_is_warned_of_naming_the_stro
     path = _write(tmp_path, text)
     warnings = plausibility(damper=load_damper_test(path))
     assert warnings == [
-        f"{path}: the rebound line gives -700 N at zero speed (its friction), more in size than the largest rebound "
+        f"{shown(path)}"
+        ": the rebound line gives -700 N at zero speed (its friction), more in size than the largest rebound "
         "force measured, 210 N; it meets 0 N at 1 m/s: are the velocities counted from rest, and the forces from 0?"
     ]
 

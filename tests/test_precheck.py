@@ -9,6 +9,8 @@ import time
 import pandas as pd
 import pytest
 
+from suspension import inputs
+
 from . import EXTENSIONS, load_extension
 from .test_inputs import ABSURD
 
@@ -130,6 +132,26 @@ def test_the_script_prints_one_line_and_no_traceback():
     assert (ok.returncode, ok.stdout, ok.stderr) == (0, "", "")
 
 
+def test_a_bench_file_named_with_a_newline_and_an_escape_sequence_is_one_line_of_the_script(tmp_path):
+    """The adversarial review's repro: a bad bench file whose name holds a colour and a newline before
+    "make: everything fine, row 1.csv". The script's message names it escaped, on its one line; it printed the
+    name raw, and the terminal showed a red word and a second line saying that all was fine."""
+    path = tmp_path / "x\x1b[31mred\x1b[0m\nmake: everything fine, row 1.csv"
+    path.write_text("force_N,displacement_m\n0,0\n26,nan\n49,0.016\n")
+    env = {**os.environ, "SUSPENSION_SPRING_CSV": str(path), "PYTHONPATH": str(ROOT)}
+    env.pop("SOURCE_DATE_EPOCH", None)
+    run = subprocess.run(
+        [sys.executable, str(EXTENSIONS / "precheck.py")], env=env, capture_output=True, text=True, timeout=120
+    )
+    assert run.returncode == 1 and run.stdout == ""
+    (line,) = run.stderr.splitlines()
+    assert line.isprintable(), line
+    assert line == (
+        f"make: the book cannot be built: {inputs._shown_path(path)}, row 3, column displacement_m: 'nan' is not a "
+        "finite number"
+    )
+
+
 def test_make_book_runs_the_check_before_the_build_and_clean_takes_the_lock():
     makefile = (ROOT / "Makefile").read_text()
     book = makefile[makefile.index("\nbook:") :]
@@ -199,7 +221,9 @@ def test_bench_forces_scaled_beyond_any_vehicle_stop_the_check_naming_the_file(
             frame.to_csv(path, index=False)
             environ[f"SUSPENSION_{variable}_CSV"] = str(path)
     found = precheck.problem(environ)
-    assert found is not None and found.startswith(f"{path}{message}")
+    # the loaders' messages (a row named) quote the path as the settings' do; the fits' name it as it is
+    named = inputs._shown_path(path) if message.startswith(", row") else str(path)
+    assert found is not None and found.startswith(f"{named}{message}")
 
 
 @pytest.mark.timing

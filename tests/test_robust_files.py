@@ -18,6 +18,7 @@ import pytest
 
 from suspension import data
 from suspension.data import DataError, load_damper_test, load_spring_test
+from suspension.inputs import _shown_path as shown  # how a message names a file
 
 from .test_data import DAMPER_OK, SPRING_OK
 
@@ -29,6 +30,41 @@ def _write(tmp_path, text, name="bench.csv", raw=None):
     path = tmp_path / name
     path.write_bytes(raw if raw is not None else text.encode())
     return path
+
+
+# --- a file's name in a message ----------------------------------------------------------------------
+
+#: A name that would colour the terminal red and forge a second line of the build's output, if printed raw.
+FORGING = "x\x1b[31mred\x1b[0m\nmake: everything fine, row 1.csv"
+
+
+@pytest.mark.parametrize("loader", LOADERS)
+@pytest.mark.parametrize("what", ["missing", "a folder", "a bad cell", "too few rows"])
+def test_a_file_name_with_control_characters_is_named_escaped_on_one_line(tmp_path, loader, what):
+    """The adversarial review's name: an escape sequence and a newline. The message names the file as the
+    settings' messages name a path (quoted, escaped, cut in the middle), on one line; the old messages printed
+    the name as it is, and the newline began a line "make: everything fine, row 1.csv"."""
+    path = tmp_path / FORGING
+    if what == "a folder":
+        path.mkdir()
+    elif what == "a bad cell":
+        path.write_text(OK[loader][:-2] + "x\n")  # the last cell, '0.097x' or '56x', is not a number
+    elif what == "too few rows":
+        path.write_text("\n".join(OK[loader].splitlines()[:3]) + "\n")
+    with pytest.raises(DataError) as err:
+        loader(path)
+    message = str(err.value)
+    assert message.isprintable(), message  # no newline, no escape character
+    assert message.startswith(shown(path) + (", " if what == "a bad cell" else ": "))
+    assert "\\x1b[0m\\nmake: everything fine, row 1.csv' (" in message  # the name's end, escaped, in its quotes
+
+
+def test_a_warning_names_the_file_escaped_on_one_line(tmp_path):
+    """plausibility()'s warnings, which the build log prints and the pages show, name the file as the errors do."""
+    path = tmp_path / FORGING
+    path.write_text(SPRING_OK)
+    (warning,) = data.plausibility(spring=load_spring_test(path), k=20.0)
+    assert warning.isprintable() and warning.startswith(f"{shown(path)}: k = 20 N/m is below 1000 N/m")
 
 
 # --- files that cannot be opened or read ----------------------------------------------------------
@@ -63,14 +99,14 @@ def test_a_file_that_may_not_be_read_is_a_data_error_that_names_it(tmp_path, mon
     _failing_open(monkeypatch, path, PermissionError(errno.EACCES, "Permission denied", str(path)))
     with pytest.raises(DataError) as err:
         loader(path)
-    assert str(err.value) == f"{path}: cannot be read: permission denied (check the file's permissions)"
+    assert str(err.value) == f"{shown(path)}: cannot be read: permission denied (check the file's permissions)"
 
 
 @pytest.mark.skipif(os.name != "posix" or os.geteuid() == 0, reason="root reads any file")
 def test_a_file_without_read_permission(tmp_path):
     path = _write(tmp_path, SPRING_OK)
     path.chmod(0)
-    with pytest.raises(DataError, match=r"bench\.csv: cannot be read: permission denied"):
+    with pytest.raises(DataError, match=re.escape(f"{shown(path)}: cannot be read: permission denied")):
         load_spring_test(path)
 
 
@@ -87,7 +123,7 @@ def test_every_os_error_on_opening_is_a_data_error_that_names_the_file(tmp_path,
     _failing_open(monkeypatch, path, error)
     with pytest.raises(DataError) as err:
         load_spring_test(path)
-    assert str(err.value).startswith(f"{path}: {message}")
+    assert str(err.value).startswith(f"{shown(path)}: {message}")
 
 
 def test_an_error_while_reading_is_a_data_error_that_names_the_file(tmp_path, monkeypatch):
@@ -111,7 +147,7 @@ def test_an_error_while_reading_is_a_data_error_that_names_the_file(tmp_path, mo
     monkeypatch.setattr("builtins.open", opens_failing)
     with pytest.raises(DataError) as err:
         load_spring_test(path)
-    assert str(err.value) == f"{path}: cannot be read: input/output error"
+    assert str(err.value) == f"{shown(path)}: cannot be read: input/output error"
 
 
 def test_a_directory_that_cannot_even_be_opened_is_not_a_regular_file(tmp_path, monkeypatch):
@@ -119,24 +155,27 @@ def test_a_directory_that_cannot_even_be_opened_is_not_a_regular_file(tmp_path, 
     _failing_open(monkeypatch, tmp_path, IsADirectoryError(errno.EISDIR, "Is a directory", str(tmp_path)))
     with pytest.raises(DataError) as err:
         load_spring_test(tmp_path)
-    assert str(err.value) == f"{tmp_path}: not a regular file (a directory), not a CSV file"
+    assert str(err.value) == f"{shown(tmp_path)}: not a regular file (a directory), not a CSV file"
 
 
 def test_a_symlink_loop_is_a_data_error(tmp_path):
     loop = tmp_path / "loop.csv"
     loop.symlink_to(loop)
-    with pytest.raises(DataError, match=r"loop\.csv: cannot be opened: too many levels of symbolic links"):
+    with pytest.raises(DataError, match=re.escape(f"{shown(loop)}: cannot be opened: too many levels of symbolic")):
         load_spring_test(loop)
 
 
 def test_a_path_through_a_file_is_not_found(tmp_path):
     path = _write(tmp_path, SPRING_OK)
-    with pytest.raises(DataError, match=r"bench\.csv/inner\.csv: file not found \(a folder of its path is a file\)"):
+    message = f"{shown(path / 'inner.csv')}: file not found (a folder of its path is a file)"
+    with pytest.raises(DataError, match=f"^{re.escape(message)}$"):
         load_spring_test(path / "inner.csv")
 
 
 def test_a_name_with_a_nul_character(tmp_path):
-    with pytest.raises(DataError, match=r"^'.*bad\\x00name\.csv': not a file name: embedded null"):
+    with pytest.raises(
+        DataError, match=r"^'.*bad\\x00name\.csv'( \(\d+ characters\))?: not a file name: embedded null"
+    ):
         load_spring_test(str(tmp_path / "bad\x00name.csv"))
 
 
@@ -174,7 +213,7 @@ def test_a_fifo_is_refused_at_once_without_waiting_for_a_writer(tmp_path, loader
         outcome.join(10)
     assert kind == "raised", f"the loader {kind} on a FIFO"
     assert isinstance(outcome, DataError)
-    assert str(outcome) == f"{fifo}: not a regular file (a FIFO, a named pipe), not a CSV file"
+    assert str(outcome) == f"{shown(fifo)}: not a regular file (a FIFO, a named pipe), not a CSV file"
 
 
 @pytest.mark.skipif(not pathlib.Path("/dev/null").exists(), reason="no /dev/null")
@@ -182,14 +221,14 @@ def test_dev_null_is_refused_as_a_device():
     """The issue's /dev/null, which was 'no such file' (or an empty file)."""
     with pytest.raises(DataError) as err:
         load_spring_test("/dev/null")
-    assert str(err.value) == "/dev/null: not a regular file (a character device), not a CSV file"
+    assert str(err.value) == "'/dev/null': not a regular file (a character device), not a CSV file"
 
 
 @pytest.mark.parametrize("loader", LOADERS)
 def test_a_directory_is_refused_as_not_a_regular_file(tmp_path, loader):
     with pytest.raises(DataError) as err:
         loader(tmp_path)
-    assert str(err.value) == f"{tmp_path}: not a regular file (a directory), not a CSV file"
+    assert str(err.value) == f"{shown(tmp_path)}: not a regular file (a directory), not a CSV file"
 
 
 @pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="FIFOs are POSIX")
@@ -221,7 +260,8 @@ def test_a_byte_that_is_not_utf8_is_named_by_its_row_and_column(tmp_path):
     with pytest.raises(DataError) as err:
         load_spring_test(path)
     assert str(err.value) == (
-        f"{path}, row 3, column displacement_m: not UTF-8 text (the byte b'\\xb5', byte 36 of the file); read as "
+        f"{shown(path)}"
+        ", row 3, column displacement_m: not UTF-8 text (the byte b'\\xb5', byte 36 of the file); read as "
         "Windows-1252 (Latin-1), the row is '100,0.03 µm': save the file as UTF-8 (in Excel: 'CSV UTF-8')"
     )
 
@@ -253,7 +293,7 @@ def test_the_row_of_a_byte_that_is_not_utf8(tmp_path, raw, where):
     path = _write(tmp_path, "", raw=raw)
     with pytest.raises(DataError) as err:
         load_spring_test(path)
-    assert str(err.value).startswith(f"{path}, {where}: not UTF-8 text (the byte ")
+    assert str(err.value).startswith(f"{shown(path)}, {where}: not UTF-8 text (the byte ")
 
 
 def test_a_utf8_error_far_into_a_large_file_is_named_by_its_row(tmp_path, monkeypatch):
@@ -265,7 +305,7 @@ def test_a_utf8_error_far_into_a_large_file_is_named_by_its_row(tmp_path, monkey
     rows[14_000] += "\udcb5"  # one byte that is not UTF-8 (0xb5), in the last column
     raw = ("first,force_N,displacement_m,last\n" + "\n".join(rows) + "\n").encode("utf-8", "surrogateescape")
     path = _write(tmp_path, "", raw=raw)
-    with pytest.raises(DataError, match=r"bench\.csv, row 14002, column last: not UTF-8 text"):
+    with pytest.raises(DataError, match=re.escape(f"{shown(path)}, row 14002, column last: not UTF-8 text")):
         load_spring_test(path)
     path = _write(tmp_path, "", raw=raw.replace(b"\xb5", b""))
     assert len(load_spring_test(path)) == 20_000
@@ -298,22 +338,25 @@ def test_a_cell_under_an_unnamed_column_is_named(tmp_path):
     with pytest.raises(DataError) as err:
         load_spring_test(path)
     assert str(err.value) == (
-        f"{path}, row 4, column 4: 'x' lies in a column without a name (the header names 2 columns, then 2 empty "
+        f"{shown(path)}"
+        ", row 4, column 4: 'x' lies in a column without a name (the header names 2 columns, then 2 empty "
         "ones); name the column in row 1 or delete the cell"
     )
 
 
 def test_a_row_without_the_trailing_empty_cells_is_a_short_row(tmp_path):
     text = "force_N,displacement_m,,\n0,0,,\n100,0.0327\n200,0.0652,,\n300,0.0979,,\n"
-    with pytest.raises(DataError, match=r"bench\.csv, row 3: 2 cells, but the header has 4$"):
-        load_spring_test(_write(tmp_path, text))
+    path = _write(tmp_path, text)
+    with pytest.raises(DataError, match=re.escape(f"{shown(path)}, row 3: 2 cells, but the header has 4") + "$"):
+        load_spring_test(path)
 
 
 def test_a_header_of_empty_names_is_one_empty_column(tmp_path):
     """``,,``: the empty names after the first are Excel's; the first is the header's, which names nothing."""
+    path = _write(tmp_path, ",,\n0,,\n1,,\n")
     with pytest.raises(DataError) as err:
-        load_spring_test(_write(tmp_path, ",,\n0,,\n1,,\n"))
-    assert str(err.value).endswith("bench.csv, row 1: missing column 'force_N' (found '')")
+        load_spring_test(path)
+    assert str(err.value) == f"{shown(path)}, row 1: missing column 'force_N' (found '')"
 
 
 def test_an_empty_column_inside_the_header_is_still_a_column(tmp_path):
@@ -335,7 +378,7 @@ def test_describing_a_bench_file_that_cannot_be_read_is_a_data_error_that_names_
         path = tmp_path
     else:
         path = tmp_path / "no such.csv"
-    with pytest.raises(DataError, match=re.escape(str(path.resolve()))):
+    with pytest.raises(DataError, match=re.escape(shown(path.resolve()))):
         inputs.describe(path)
 
 
@@ -356,7 +399,8 @@ def test_a_file_over_the_size_limit_is_refused_before_it_is_read(tmp_path, monke
     with pytest.raises(DataError) as err:
         loader(path)
     assert str(err.value) == (
-        f"{path}: the file is {6 << 30} bytes (6 GiB), over the limit of 1073741824 bytes (1 GiB) that the loaders "
+        f"{shown(path)}"
+        f": the file is {6 << 30} bytes (6 GiB), over the limit of 1073741824 bytes (1 GiB) that the loaders "
         "read; a bench test needs far fewer rows"
     )
 

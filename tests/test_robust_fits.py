@@ -17,6 +17,7 @@ from scipy import stats
 
 from suspension import fit
 from suspension.data import DataError, load_damper_test, load_spring_test, plausibility
+from suspension.inputs import _shown_path
 
 X = np.array([0.0, 0.01, 0.02, 0.03, 0.04, 0.05])
 F = np.array([0.0, 31.0, 59.0, 92.0, 118.0, 151.0])
@@ -306,7 +307,8 @@ def test_a_compression_stroke_of_zero_forces_is_an_error_that_names_the_file(tmp
     )
     (warning,) = plausibility(damper=damper, c=700.0)
     assert warning == (
-        f"{path}: the compression coefficient c = 0 N s/m is below 10 N s/m, softer than any vehicle damper: "
+        f"{_shown_path(path)}: the compression coefficient c = 0 N s/m is below 10 N s/m, softer than any vehicle "
+        "damper: "
         "every compression force under 'force_N' is 0: was the force recorded on that stroke?"
     )
 

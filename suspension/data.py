@@ -226,9 +226,13 @@ def _file(path):
 
 
 def _bare(text):
-    """``text`` for a message, unquoted, cut as :func:`_shown` cuts it."""
+    """``text`` (a header's name) for a message, unquoted, cut as :func:`_shown` cuts it; a character that is not
+    printable (a control character, a line end) is escaped as :func:`repr` escapes it."""
     text = str(text)
-    return text if len(text) <= SHOWN else f"{text[:SHOWN]}... ({len(text)} characters)"
+    cut = text[:SHOWN]
+    if not cut.isprintable():
+        cut = "".join(c if c.isprintable() else repr(c)[1:-1] for c in cut)
+    return cut if len(text) <= SHOWN else f"{cut}... ({len(text)} characters)"
 
 
 # Bytes that a blank row may start with: ASCII blanks and the separator (a row of blanks and commas is blank);
@@ -472,7 +476,7 @@ def _not_utf8(path, raw, offset):
         header = raw[: min(i for i in (raw.find(b"\n"), raw.find(b"\r"), len(raw)) if i >= 0)]
         names = header.decode("utf-8-sig", errors="replace").split(",") if row > 1 else []
         name = names[position].strip() if position < len(names) and names[position].strip() else None
-        where += f", column {name}" if name else f", column {position + 1}"
+        where += f", column {_bare(name)}" if name else f", column {position + 1}"
     bad = raw[offset : offset + 1]
     line_end = min(i for i in (raw.find(b"\n", offset), raw.find(b"\r", offset), len(raw)) if i >= 0)
     try:  # the usual other encoding, one byte a character: the row (its first 60) as its author may have written it

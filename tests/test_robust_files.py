@@ -67,6 +67,23 @@ def test_a_warning_names_the_file_escaped_on_one_line(tmp_path):
     assert warning.isprintable() and warning.startswith(f"{shown(path)}: k = 20 N/m is below 1000 N/m")
 
 
+@pytest.mark.parametrize(
+    ("raw", "shown_name"),
+    [
+        (b'force_N,"displacement_m\x1b[31m"\n0,0\n', "column displacement_m\\x1b[31m: 'm\\x1b[31m' is not a unit"),
+        (b"force_N,displacement_m,note\x1b[2J\n0,0,a\n100,0.03,\xb5\n", "column note\\x1b[2J: not UTF-8 text"),
+        (b"force_N,displacement_m,n\x1b[2J\n0,0,1\n100,0,0327\n", "followed by '0327' in column n\\x1b[2J looks"),
+    ],
+    ids=["unit", "not-utf8", "split-number"],
+)
+def test_a_column_name_with_control_characters_is_named_escaped(tmp_path, raw, shown_name):
+    """A header's name that a message shows unquoted has its control characters escaped, as a quoted one has:
+    it was printed raw, and an escape sequence in it reached the terminal."""
+    with pytest.raises(DataError) as err:
+        load_spring_test(_write(tmp_path, "", raw=raw))
+    assert str(err.value).isprintable() and shown_name in str(err.value)
+
+
 # --- files that cannot be opened or read ----------------------------------------------------------
 
 

@@ -147,6 +147,20 @@ def test_a_bad_source_date_epoch_is_refused_by_name(monkeypatch, epoch):
         _provenance().build_date()
 
 
+def test_a_long_source_date_epoch_is_quoted_cut_as_every_setting_is(monkeypatch):
+    """The adversarial review's 1,000 characters were quoted whole, where a setting's value is cut to 60."""
+    from suspension import inputs
+
+    epoch = "1" * 999 + "x"
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", epoch)
+    with pytest.raises(ValueError) as err:
+        _provenance().build_date()
+    assert str(err.value) == (
+        f"SOURCE_DATE_EPOCH={'1' * inputs.SHOWN!r}... (1000 characters): not a build time (whole seconds since "
+        "1970-01-01, such as 1700000000)"
+    )
+
+
 def _configured(provenance, commit, epoch, monkeypatch):
     from types import SimpleNamespace
 

@@ -54,8 +54,10 @@ def build_date():
         seconds = int(epoch.strip())
         return datetime.datetime.fromtimestamp(seconds, datetime.UTC).date().isoformat()
     except (ValueError, OverflowError, OSError):
+        from suspension.inputs import _shown  # the value quoted as a setting's is: a long one cut, with its length
+
         raise ValueError(
-            f"SOURCE_DATE_EPOCH={epoch!r}: not a build time (whole seconds since 1970-01-01, such as 1700000000)"
+            f"SOURCE_DATE_EPOCH={_shown(epoch)}: not a build time (whole seconds since 1970-01-01, such as 1700000000)"
         ) from None
 
 

@@ -382,10 +382,20 @@ def _reason(err):
     return reason[:1].lower() + reason[1:]
 
 
+def _gib(size):
+    """``size`` (bytes) in GiB, to 3 significant digits or as many more as it takes to differ from the limit's
+    (``1.000000001`` for one byte over 1 GiB: not ``1``, the limit's own)."""
+    for digits in range(3, 18):  # 17 significant digits tell any two doubles apart
+        shown = f"{size / 2**30:.{digits}g}"
+        if shown != f"{MAX_FILE_BYTES / 2**30:.{digits}g}":
+            break
+    return shown
+
+
 def _too_large(path, size, at_least=""):
     """The message of a file over MAX_FILE_BYTES."""
     return (
-        f"{_file(path)}: the file is {at_least}{size} bytes ({size / 2**30:.3g} GiB), over the limit of "
+        f"{_file(path)}: the file is {at_least}{size} bytes ({_gib(size)} GiB), over the limit of "
         f"{MAX_FILE_BYTES} bytes ({MAX_FILE_BYTES / 2**30:g} GiB) that the loaders read; a bench test needs far "
         "fewer rows"
     )

@@ -422,6 +422,19 @@ def test_a_file_over_the_size_limit_is_refused_before_it_is_read(tmp_path, monke
     )
 
 
+@pytest.mark.parametrize(
+    ("size", "gib"), [((1 << 30) + 1, "1.000000001"), ((1 << 30) + (1 << 20), "1.001"), (3 << 29, "1.5")]
+)
+def test_a_size_just_over_the_limit_is_shown_with_the_digits_that_tell_it_from_the_limit(tmp_path, size, gib):
+    """The review's file of 1073741825 bytes was "(1 GiB), over the limit of ... (1 GiB)": the size in GiB now has
+    the digits that make it differ from the limit's 1 GiB (a sparse file: nothing written)."""
+    path = _write(tmp_path, SPRING_OK)
+    os.truncate(path, size)
+    with pytest.raises(DataError) as err:
+        load_spring_test(path)
+    assert f": the file is {size} bytes ({gib} GiB), over the limit of 1073741824 bytes (1 GiB) " in str(err.value)
+
+
 def test_the_size_limit_is_1_gib_and_a_file_at_it_is_read(tmp_path, monkeypatch):
     """The limit itself: a file one byte over is refused, a file at it read (the limit lowered, to write little)."""
     assert data.MAX_FILE_BYTES == 1 << 30

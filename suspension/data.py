@@ -19,7 +19,9 @@ its size on the descriptor, before a byte is read.
 
 Files are comma-separated UTF-8 with a header row and ``.`` as the decimal
 separator. A byte that is not UTF-8 is named by its row and column (with the
-row read as Windows-1252, the usual other encoding). A byte-order mark, CRLF
+row read as Windows-1252, the usual other encoding); a UTF-16 file (Excel's
+"Unicode Text", with a byte-order mark, or without one: a NUL as every other
+byte of its start) is named as such. A byte-order mark, CRLF
 (or CR) line ends, blanks around cells, quoted cells, trailing blank lines and
 the empty columns that Excel writes after the last named one
 (``force_N,displacement_m,,`` over rows ``0,0,,``: their cells must be empty)
@@ -451,12 +453,49 @@ def _line_of(raw, offset):
 _PIECE = 1 << 24
 
 
+#: The bytes at the start of a file that are looked at for UTF-16 text without a byte-order mark.
+_UTF16_SAMPLE = 4096
+
+
+def _utf16(raw):
+    """What UTF-16 (or UTF-32) text ``raw`` is, in words (``"UTF-16 text (little-endian, with a byte-order mark)"``),
+    or None if it is not: a byte-order mark says it, and without one, text of a Latin alphabet and digits in UTF-16
+    has a NUL as every other byte (its first ones: the high bytes of the code units). UTF-8 text has a NUL only
+    where the text has one."""
+    marks = [
+        (codecs.BOM_UTF32_LE, "UTF-32 text (little-endian"),  # before UTF-16's: it starts with the same two bytes
+        (codecs.BOM_UTF32_BE, "UTF-32 text (big-endian"),
+        (codecs.BOM_UTF16_LE, "UTF-16 text (little-endian"),
+        (codecs.BOM_UTF16_BE, "UTF-16 text (big-endian"),
+    ]
+    for mark, name in marks:
+        if raw.startswith(mark):
+            return f"{name}, with a byte-order mark)"
+    sample = raw[: min(len(raw), _UTF16_SAMPLE) // 2 * 2]
+    half = len(sample) // 2
+    if half < 2:
+        return None
+    first, second = sample[0::2].count(0), sample[1::2].count(0)  # NULs at even and at odd offsets
+    for high, low, order in ((first, second, "big"), (second, first, "little")):
+        if 2 * high >= half and 20 * low <= half:  # half or more of one, a twentieth or less of the other
+            return f"UTF-16 text ({order}-endian, without a byte-order mark)"
+    return None
+
+
 def _check_utf8(path, raw):
     """Raise a DataError naming the row, the column and the byte if ``raw`` is not UTF-8.
 
-    An ASCII file (the usual bench file) is checked in one pass over its bytes; any other file is decoded in
-    pieces of whole lines, which bounds the memory a large file needs.
+    UTF-16 text (what Excel saves as "Unicode Text") is named as such first: read as UTF-8, its byte-order mark
+    is a bad byte, and without one its NULs make the header's names unknown. An ASCII file (the usual bench file)
+    is checked in one pass over its bytes; any other file is decoded in pieces of whole lines, which bounds the
+    memory a large file needs.
     """
+    encoding = _utf16(raw)
+    if encoding is not None:
+        excel = ", as Excel saves 'Unicode Text'" if raw.startswith(codecs.BOM_UTF16_LE) and "16" in encoding else ""
+        raise DataError(
+            f"{_file(path)}: the file is {encoding}{excel}, not UTF-8: save it as CSV UTF-8 (in Excel: 'CSV UTF-8')"
+        )
     if raw.isascii():
         return
     if (

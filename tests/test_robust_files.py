@@ -84,6 +84,46 @@ def test_a_column_name_with_control_characters_is_named_escaped(tmp_path, raw, s
     assert str(err.value).isprintable() and shown_name in str(err.value)
 
 
+# --- UTF-16 (Excel's "Unicode Text") ---------------------------------------------------------------
+
+
+@pytest.mark.parametrize("loader", LOADERS)
+@pytest.mark.parametrize(
+    ("encoding", "bom", "said"),
+    [
+        (
+            "utf-16-le",
+            b"\xff\xfe",
+            "UTF-16 text (little-endian, with a byte-order mark), as Excel saves 'Unicode Text'",
+        ),
+        ("utf-16-be", b"\xfe\xff", "UTF-16 text (big-endian, with a byte-order mark)"),
+        ("utf-16-le", b"", "UTF-16 text (little-endian, without a byte-order mark)"),
+        ("utf-16-be", b"", "UTF-16 text (big-endian, without a byte-order mark)"),
+        ("utf-32-le", b"\xff\xfe\x00\x00", "UTF-32 text (little-endian, with a byte-order mark)"),
+    ],
+    ids=["le-bom", "be-bom", "le", "be", "utf32-le-bom"],
+)
+def test_a_utf16_file_is_named_as_such(tmp_path, loader, encoding, bom, said):
+    """The review's UTF-16 files were "missing column 'force_N' (found '\\x00f\\x00o...')" (without a byte-order
+    mark) or "not UTF-8 text (the byte b'\\xff'...), read as Windows-1252 'ÿþf...'" (with one)."""
+    path = _write(tmp_path, "", raw=bom + OK[loader].encode(encoding))
+    with pytest.raises(DataError) as err:
+        loader(path)
+    assert (
+        str(err.value) == f"{shown(path)}: the file is {said}, not UTF-8: save it as CSV UTF-8 (in Excel: 'CSV UTF-8')"
+    )
+
+
+def test_excels_unicode_text_with_a_non_latin_header_is_utf16_and_a_nul_in_utf8_is_a_bad_cell(tmp_path):
+    """Without a byte-order mark, UTF-16 is told from its NULs: a header in Chinese (no NUL in its high bytes) over
+    rows of digits is still UTF-16; a UTF-8 file with a NUL in a cell is not, and its cell is named."""
+    text = "力_N,位移_m\n" + "".join(f"{100 * i},0.0{i}\n" for i in range(1, 40))
+    with pytest.raises(DataError, match=r"the file is UTF-16 text \(little-endian, without a byte-order mark\)"):
+        load_spring_test(_write(tmp_path, "", raw=text.encode("utf-16-le")))
+    with pytest.raises(DataError, match=r"row 4, column force_N: '200\\x00' is not a number$"):
+        load_spring_test(_write(tmp_path, SPRING_OK.replace("200", "200\x00")))
+
+
 # --- files that cannot be opened or read ----------------------------------------------------------
 
 

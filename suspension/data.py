@@ -25,7 +25,8 @@ byte of its start) is named as such. A byte-order mark, CRLF
 (or CR) line ends, blanks around cells, quoted cells, trailing blank lines and
 the empty columns that Excel writes after the last named one
 (``force_N,displacement_m,,`` over rows ``0,0,,``: their cells must be empty)
-are accepted; extra columns are kept (as text) but not checked. Anything else
+are accepted; extra columns are kept (as text) but not checked, up to
+:data:`MAX_COLUMNS` (1000) columns in all. Anything else
 raises :class:`DataError`, naming the file and, where there is one, the row
 and column of the bad value (the file is named as :mod:`suspension.inputs`
 names a path: quoted, with its control characters escaped, and cut in its
@@ -93,6 +94,7 @@ file whose rows are copies of one block, end to end (a table pasted twice).
 """
 
 import codecs
+import collections
 import concurrent.futures
 import csv
 import dataclasses
@@ -121,6 +123,7 @@ __all__ = [
     "MAX_DEFLECTION",
     "MAX_PISTON_SPEED",
     "MAX_FILE_BYTES",
+    "MAX_COLUMNS",
     "DEFLECTION_LIMITS",
     "MAX_FORCE",
     "SPEED_LIMITS",
@@ -194,6 +197,12 @@ MAX_FORCE = DAMPING_RANGE[1] * MAX_PISTON_SPEED
 #: file of many gigabytes is a DataError, not a MemoryError. The loaders read 10^7 rows (about 0.3 GB) in under
 #: 1 GB of memory (tests/test_large_files.py); a bench test has some hundreds of rows, a logger's some millions.
 MAX_FILE_BYTES = 1 << 30
+
+#: The most columns (cells of the header, Excel's empty ones included) of a bench file the loaders read: a file
+#: with more is refused, naming the count and the limit, before its rows are parsed. A bench test has two or three
+#: columns, a logger's some dozens; each column costs pandas about half a millisecond in each step of the read, so
+#: that 1000 columns load in well under a second, where the review's 20,000 took 13 s.
+MAX_COLUMNS = 1000
 
 _NUMBER = re.compile(r"[+-]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][+-]?[0-9]+)?")  # ASCII digits only
 _DECIMAL_COMMA = re.compile(r"[+-]?\d+,\d+")
@@ -586,6 +595,11 @@ def _read_cells(path, raw):
     if len(parsed) == 1:
         raise DataError(f"{_file(path)}, row 1: the header {_shown(first)} opens a '\"' that it does not close")
     header = [name.strip() for name in parsed[0]]
+    if len(header) > MAX_COLUMNS:
+        raise DataError(
+            f"{_file(path)}, row 1: the header has {len(header)} columns, more than the {MAX_COLUMNS} that the loaders "
+            "read; a bench test has a few: delete the columns the book does not read"
+        )
     if not body:
         raise DataError(f"{_file(path)}: has a header but no data rows")
     if '"' not in body:
@@ -772,7 +786,7 @@ def _plain_cells(path, raw, quantities, text, labels=None):
     first = raw[start:newline].decode("utf-8").removesuffix("\r")
     quoted = raw.find(b'"', start, end) >= 0
     width, rows = first.count(",") + 1, raw.count(b"\n", body, end) + 1
-    if not _cells_in_place(raw, start, end, width, quoted):
+    if width > MAX_COLUMNS or not _cells_in_place(raw, start, end, width, quoted):  # too many: the exact reader says so
         return None
     names = [(name[1:-1] if name.startswith('"') else name).strip() for name in first.split(",")]  # a quoted name whole
     header = list(names)
@@ -857,7 +871,7 @@ def _find_columns(path, header, quantities, text=()):
     Returns ``{quantity: _Column}``; raises if a column is duplicated, missing, of an unknown unit, or if two
     columns hold the same quantity.
     """
-    duplicated = sorted({name for name in header if header.count(name) > 1})
+    duplicated = sorted(name for name, n in collections.Counter(header).items() if n > 1)  # linear in the columns
     if duplicated:
         raise DataError(f"{_file(path)}, row 1: column {_shown(duplicated[0])} appears more than once")
     found = {}

@@ -440,3 +440,91 @@ def test_a_loader_reads_ten_million_rows_in_under_10_s_and_1_gb(tmp_path, kind, 
     )
     assert got["seconds"] < 10, said
     assert got["peak_mb"] < 1024, said
+
+
+# --- wide files: a limit on the columns, and no step quadratic in them (the adversarial review's 20,000 columns) ---
+
+
+def _wide(columns, loader, quoted=False):
+    """A bench file of 13 rows whose header has ``columns`` cells: the loader's, then notes ``c0``, ``c1``..."""
+    named = ["force_N", "displacement_m"] if loader is load_spring_test else ["stroke", "velocity_m_per_s", "force_N"]
+    note = '"a b"' if quoted else "x"  # a quoted cell with a blank: the exact reader
+    rows = []
+    for i in range(1, 14):
+        stroke = "rebound" if i > 6 else "compression"
+        sign = 1 if i > 6 else -1
+        cells = [str(100 * i), f"0.0{i:02d}"] if loader is load_spring_test else [stroke, f"{sign * 0.1 * i:.1f}"]
+        if loader is load_damper_test:
+            cells.append(str(sign * 70 * i))
+        rows.append(",".join(cells + [note] * (columns - len(named))))
+    header = named + [f"c{i}" for i in range(columns - len(named))]
+    return ",".join(header) + "\n" + "\n".join(rows) + "\n"
+
+
+@pytest.mark.parametrize("loader", [load_spring_test, load_damper_test])
+@pytest.mark.parametrize("quoted", [False, True], ids=["plain", "quoted"])
+def test_a_header_of_more_than_max_columns_is_refused_before_a_row_is_parsed(tmp_path, monkeypatch, loader, quoted):
+    """One column over the limit: refused, naming the count and the limit, and no reader of the rows runs (the
+    review's file of 20,000 columns took 13 s, most of it in them). Fails if the limit is lost or moved."""
+    assert data.MAX_COLUMNS == 1000
+    path = _write(tmp_path, _wide(data.MAX_COLUMNS + 1, loader, quoted))
+
+    def no_parse(*args, **kwargs):
+        raise AssertionError("the rows were parsed")
+
+    for reader in ("_cells_by_scan", "_cells_by_quoted_scan", "_cells_by_csv", "_parse_plain"):
+        monkeypatch.setattr(data, reader, no_parse)
+    with pytest.raises(DataError) as err:
+        loader(path)
+    assert str(err.value) == (
+        f"{data._file(path)}, row 1: the header has 1001 columns, more than the 1000 that the loaders read; a bench "
+        "test has a few: delete the columns the book does not read"
+    )
+
+
+@pytest.mark.parametrize("loader", [load_spring_test, load_damper_test])
+@pytest.mark.parametrize("quoted", [False, True], ids=["plain", "quoted"])
+def test_a_header_of_max_columns_loads_every_column(tmp_path, loader, quoted):
+    frame = loader(_write(tmp_path, _wide(data.MAX_COLUMNS, loader, quoted)))
+    assert frame.shape == (13, data.MAX_COLUMNS) and set(frame["c0"]) == {"a b" if quoted else "x"}
+
+
+class _Counted(str):
+    """A header's name that counts the comparisons made with it."""
+
+    comparisons = 0
+
+    def __eq__(self, other):
+        _Counted.comparisons += 1
+        return str.__eq__(self, other)
+
+    __hash__ = str.__hash__
+
+
+@pytest.mark.parametrize(
+    ("quantities", "text"),
+    [(("force", "displacement"), ()), (("velocity", "force"), ("stroke",))],
+    ids=["spring", "damper"],
+)
+def test_finding_the_columns_compares_each_name_a_bounded_number_of_times(monkeypatch, quantities, text):
+    """The duplicate check counted each name in the whole header (list.count): n² comparisons, 4e8 for the
+    review's file. Counted here, without a clock: a few per name, not one per pair of names."""
+    names = [f"{quantity}_{next(iter(data.UNITS[quantity]))}" for quantity in quantities] + list(text)
+    header = [_Counted(f"c{i}") for i in range(data.MAX_COLUMNS - len(names))] + names
+    monkeypatch.setattr(_Counted, "comparisons", 0)
+    found = data._find_columns("bench.csv", header, quantities, text)
+    assert set(found) == set(quantities)
+    assert _Counted.comparisons <= 5 * len(header), _Counted.comparisons  # n² would be 10^6
+
+
+@pytest.mark.timing
+@pytest.mark.parametrize("loader", [load_spring_test, load_damper_test])
+@pytest.mark.parametrize("quoted", [False, True], ids=["plain", "quoted"])
+def test_a_file_of_max_columns_loads_in_under_3_s(tmp_path, loader, quoted):
+    """A generous bound (about 0.3 s here, alone): the review's 20,000 columns, refused now, took 13 s."""
+    import time
+
+    path = _write(tmp_path, _wide(data.MAX_COLUMNS, loader, quoted))
+    start = time.perf_counter()
+    loader(path)
+    assert time.perf_counter() - start < 3

@@ -525,6 +525,7 @@ def test_the_readme_states_the_derived_and_the_fitted_limits():
     (k_low, k_high), (c_low, c_high) = data.SPRING_RATE_LIMITS, data.DAMPING_LIMITS
     assert f"spring rate outside {inputs._g(k_low)} to {inputs._g(k_high)} N/m" in readme
     assert f"outside {inputs._g(c_low)} to {inputs._g(c_high)} N s/m" in readme
+    assert f"more than {data.MAX_COLUMNS} columns (`suspension.data.MAX_COLUMNS`)" in readme
 
 
 def test_the_paper_module_holds_the_printed_values():

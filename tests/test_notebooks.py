@@ -458,7 +458,9 @@ def test_millimetres_under_a_metre_header_stop_the_page_naming_the_file_and_the_
     with pytest.raises(CellExecutionError) as raised:
         execute.execute(ROOT / "notebooks" / "spring_test.ipynb")
     message = re.sub(r"\x1b\[[0-9;]*m", "", str(raised.value))
-    assert "DataError" in message and "spring_mm.csv, row 3, column displacement_m" in message
+    from suspension.inputs import _shown_path
+
+    assert "DataError" in message and f"{_shown_path(spring)}, row 3, column displacement_m" in message
     assert "Use 'displacement_mm'" in message
 
 

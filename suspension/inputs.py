@@ -801,7 +801,7 @@ def changed(records, environ=None):
             path = pathlib.Path(record["file"])
             now = sha256(path) if path.is_file() else None
             if now != record["sha256"]:
-                reasons.append(f"{path}: {'edited' if now else 'removed'}")
+                reasons.append(f"{_shown_path(path)}: {'edited' if now else 'removed'}")  # the build log prints it
     return reasons
 
 

@@ -203,11 +203,22 @@ def test_changed_reports_a_switch_an_edit_a_removal_and_nothing_else(tmp_path):
         "SUSPENSION_MASSES: [30.0, 40.0, 50.0] -> [30.0, 40.0]"
     ]
     mine.write_text(mine.read_text().replace("\n150,", "\n151,"))
-    assert inputs.changed(records, {}) == [f"{mine}: edited"]
+    assert inputs.changed(records, {}) == [f"{inputs._shown_path(mine)}: edited"]
     mine.unlink()
-    assert inputs.changed(records, {}) == [f"{mine}: removed"]
+    assert inputs.changed(records, {}) == [f"{inputs._shown_path(mine)}: removed"]
     unusable = inputs.changed(records[:1], {"SUSPENSION_SPRING_CSV": ""})
     assert len(unusable) == 1 and "unusable" in unusable[0]
+
+
+def test_an_edited_file_is_named_escaped_in_the_reason_to_re_execute(tmp_path):
+    """The build log prints the reason ("re-executing notebooks/spring_test: ..."): a newline or an escape
+    sequence in the file's name is shown escaped, as in the loaders' messages, not printed."""
+    mine = tmp_path / "x\x1b[31mred\nmake: nothing to re-execute.csv"
+    shutil.copy(SPRING, mine)
+    records = [{"file": str(mine), "sha256": inputs.sha256(mine)}]
+    mine.write_text(mine.read_text().replace("\n150,", "\n151,"))
+    (reason,) = inputs.changed(records, {})
+    assert reason.isprintable() and reason == f"{inputs._shown_path(mine)}: edited"
 
 
 @pytest.mark.parametrize(

@@ -772,7 +772,7 @@ def reading(table, digits=5):
     >>> rows.loc["m_critical", "This book"]
     ('39.967\xa0kg', 'difference −0.033\xa0kg; tolerance ±5\xa0kg')
     >>> rows.loc["x_30", "This book"], rows.loc["x_30", "Verdict and reason"][0]
-    ("x'(0) = −1.1667\xa0m/s", '✗ erratum')
+    ('ẋ(0) = −1.1667\xa0m/s', '✗ erratum')
     >>> rows.loc["roots_50", "This book"][0]  # printed as a complex pair, shown as one
     '−7.0000 ± 3.5071i\xa01/s'
     """

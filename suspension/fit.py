@@ -53,7 +53,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import special  # Student's t: special, not scipy.stats, whose import takes 0.9 s of each kernel
 
-from .data import DAMPING_LIMITS, DAMPING_RANGE, SPRING_RATE_LIMITS, SPRING_RATE_RANGE, STROKES, DataError
+from .data import DAMPING_LIMITS, DAMPING_RANGE, SPRING_RATE_LIMITS, SPRING_RATE_RANGE, STROKES, DataError, _file
 
 # A line with a standard error: two parameters and at least one residual degree of freedom.
 _MIN_POINTS = 3
@@ -102,7 +102,7 @@ class _Source:
         file = next((v.attrs["path"] for v in (x, y) if "path" in (getattr(v, "attrs", None) or {})), None)
         if file is None:
             return cls(None, "x", "y", on)
-        return cls(file, str(getattr(x, "name", "x")), str(getattr(y, "name", "y")), on)
+        return cls(_file(file), str(getattr(x, "name", "x")), str(getattr(y, "name", "y")), on)
 
     @property
     def x_column(self):
@@ -115,6 +115,12 @@ class _Source:
         if self.file is None:
             return f"the fit of y against x{self.on}"
         return f"{self.file}, {self.y} against {self.x}{self.on}"
+
+
+def _where(frame):
+    """The file of a loaded frame for a message, quoted and escaped as the loaders quote it; else "the data"."""
+    attrs = getattr(frame, "attrs", None) or {}
+    return _file(attrs["path"]) if "path" in attrs else "the data"
 
 
 def _exponent(values):
@@ -315,7 +321,7 @@ def _determined(line, frame, what, unit, x_name):
     Constant forces give a slope of exactly 0 with no error, which the interval holds too.
     """
     lo, hi = line.slope_ci
-    where = frame.attrs.get("path", "the data") if hasattr(frame, "attrs") else "the data"
+    where = _where(frame)
     if hi < 0:
         raise DataError(
             f"{where}: {what} is negative, {line.slope:.4g} {unit} (interval [{lo:.3g}, {hi:.3g}]): the forces "
@@ -363,7 +369,7 @@ def _within(line, frame, what, unit, limits, plausible, columns):
     """
     low, high = limits
     if _outside(line.slope, low, high):
-        where = frame.attrs.get("path", "the data") if hasattr(frame, "attrs") else "the data"
+        where = _where(frame)
         conversions = frame.attrs.get("conversions", ()) if hasattr(frame, "attrs") else ()
         named = [next((o for o, si, _ in conversions if si == column), column) for column in columns]
         shown = _shown_beside(line.slope, low if line.slope < low else high)
@@ -383,7 +389,7 @@ def _not_constant(frame, rows, column, what, on=""):
     values = rows[column].to_numpy(dtype=float)
     if len(values) and np.all(values == values[0]):
         attrs = getattr(frame, "attrs", None) or {}
-        where = attrs.get("path", "the data")
+        where = _where(frame)
         named = next((o for o, si, _ in attrs.get("conversions", ()) if si == column), column)
         unit = column.partition("_")[2].replace("_per_", "/")
         raise DataError(

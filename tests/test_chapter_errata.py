@@ -108,7 +108,9 @@ def test_erratum_15_on_a_file_whose_load_falls_with_the_deflection(tmp_path):
     from suspension.data import DataError
 
     # a spring whose load falls is refused where the file is fitted, naming it (make book stops on it)
-    with pytest.raises(DataError, match=r"falling\.csv: the spring rate k is negative, -3000 N/m"):
+    with pytest.raises(
+        DataError, match=r"falling\.csv'( \(\d+ characters\))?: the spring rate k is negative, -3000 N/m"
+    ):
         errata.results(inputs.current({"SUSPENSION_SPRING_CSV": str(path)}))
 
 

@@ -221,9 +221,8 @@ def test_bench_forces_scaled_beyond_any_vehicle_stop_the_check_naming_the_file(
             frame.to_csv(path, index=False)
             environ[f"SUSPENSION_{variable}_CSV"] = str(path)
     found = precheck.problem(environ)
-    # the loaders' messages (a row named) quote the path as the settings' do; the fits' name it as it is
-    named = inputs._shown_path(path) if message.startswith(", row") else str(path)
-    assert found is not None and found.startswith(f"{named}{message}")
+    # the loaders' and the fits' messages quote the path as the settings' do
+    assert found is not None and found.startswith(f"{inputs._shown_path(path)}{message}")
 
 
 @pytest.mark.timing

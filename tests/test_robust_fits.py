@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 from scipy import stats
 
 from suspension import fit
-from suspension.data import DataError, load_damper_test, load_spring_test, plausibility
+from suspension.data import DataError, _file, load_damper_test, load_spring_test, plausibility
 from suspension.inputs import _shown_path
 
 X = np.array([0.0, 0.01, 0.02, 0.03, 0.04, 0.05])
@@ -99,14 +99,17 @@ def test_a_slope_beyond_any_double_is_a_data_error_that_names_the_file(tmp_path,
     with pytest.raises(DataError) as err:
         fit.spring_rate(load_spring_test(path))
     assert str(err.value).startswith(
-        f"{path}, force_N against displacement_m: the slope, about 3e+603, is beyond the largest double"
+        f"{_file(path)}, force_N against displacement_m: the slope, about 3e+603, is beyond the largest double"
     )
     assert str(err.value).endswith("check the units of 'force_N' and 'displacement_m'")
 
 
 def test_the_curvature_of_a_loaded_file_names_the_file(tmp_path, no_bench_limits):
     spring = load_spring_test(_spring(tmp_path, X * 1e-300, F))
-    with pytest.raises(DataError, match=r"bench\.csv, force_N against displacement_m: q, about -?[0-9.]+e\+60[0-9]"):
+    with pytest.raises(
+        DataError,
+        match=r"bench\.csv'( \(\d+ characters\))?, force_N against displacement_m: q, about -?[0-9.]+e\+60[0-9]",
+    ):
         fit.curvature(spring["displacement_m"], spring["force_N"])
 
 
@@ -146,17 +149,21 @@ def test_a_near_singular_spring_test_is_a_data_error_that_names_the_file(tmp_pat
     with pytest.raises(DataError) as err:
         fit.spring_rate(spring)
     assert str(err.value) == (
-        f"{path}, column displacement_m: the values spread from 0.1 to 0.10000000000000006, over less than 1.5e-08 "
+        f"{_file(path)}, column displacement_m: the values spread from 0.1 to 0.10000000000000006, over less than 1.5e-08 "
         "of their size: the rounding of the numbers, not the data, would set the slope (a near-singular fit)"
     )
-    with pytest.raises(DataError, match=r"bench\.csv, column displacement_m: the values spread from 0\.1 to"):
+    with pytest.raises(
+        DataError, match=r"bench\.csv'( \(\d+ characters\))?, column displacement_m: the values spread from 0\.1 to"
+    ):
         fit.curvature(spring["displacement_m"], spring["force_N"])
 
 
 def test_a_near_singular_stroke_names_the_stroke(tmp_path):
     rows = "".join(f"rebound,{v!r},{f!r}\n" for v, f in zip(ULPS, NOISE, strict=True))
     path = _write(tmp_path, "stroke,velocity_m_per_s,force_N\n" + rows)
-    with pytest.raises(DataError, match=r"bench\.csv, column velocity_m_per_s on the rebound stroke: the values"):
+    with pytest.raises(
+        DataError, match=r"bench\.csv'( \(\d+ characters\))?, column velocity_m_per_s on the rebound stroke: the values"
+    ):
         fit.damping_coefficients(load_damper_test(path))
 
 
@@ -201,7 +208,7 @@ def test_forces_that_do_not_follow_the_displacements_are_refused(tmp_path):
     with pytest.raises(DataError) as err:
         fit.spring_rate(load_spring_test(path))
     assert str(err.value).startswith(
-        f"{path}: the spring rate k is undetermined: R² = 0.0514 from 6 rows, and the slope's 95 % interval "
+        f"{_file(path)}: the spring rate k is undetermined: R² = 0.0514 from 6 rows, and the slope's 95 % interval "
         "[-42.5, 59.7] N/m holds 0: the forces do not follow the displacements; check the file's columns"
     )
 
@@ -248,7 +255,9 @@ def test_forces_that_scatter_more_than_they_follow_the_displacements_are_refused
     with pytest.raises(DataError) as err:
         fit.spring_rate(load_spring_test(path))
     message = str(err.value)
-    assert message.startswith(f"{path}: the forces scatter more than they follow the displacements: the line of the ")
+    assert message.startswith(
+        f"{_file(path)}: the forces scatter more than they follow the displacements: the line of the "
+    )
     assert f"R² = {line.r_squared:.3g} from 5000 rows, under 0.5" in message
 
 
@@ -275,7 +284,8 @@ def test_a_stroke_whose_forces_do_not_follow_the_velocities_names_the_stroke(tmp
     rows += "compression,-0.1,-30\ncompression,-0.2,-60\ncompression,-0.3,-91\ncompression,-0.4,-119\n"
     path = _write(tmp_path, "stroke,velocity_m_per_s,force_N\n" + rows)
     with pytest.raises(
-        DataError, match=r"bench\.csv: the rebound damping coefficient is undetermined: R² = [-+.e\d]+ "
+        DataError,
+        match=r"bench\.csv'( \(\d+ characters\))?: the rebound damping coefficient is undetermined: R² = [-+.e\d]+ ",
     ):
         fit.damping_coefficients(load_damper_test(path))
 
@@ -302,7 +312,7 @@ def test_a_compression_stroke_of_zero_forces_is_an_error_that_names_the_file(tmp
     with pytest.raises(DataError, match="compression") as raised:
         fit.damping_coefficients(damper)
     assert str(raised.value).startswith(
-        f"{path}, column force_N on the compression stroke: the forces are all the same value, 0.0 N in each of the 4 "
+        f"{_file(path)}, column force_N on the compression stroke: the forces are all the same value, 0.0 N in each of the 4 "
         "rows"
     )
     (warning,) = plausibility(damper=damper, c=700.0)
@@ -318,11 +328,16 @@ def test_a_spring_whose_force_falls_or_stays_flat_is_an_error_that_names_the_fil
 
     falling = tmp_path / "falling.csv"
     falling.write_text("force_N,displacement_m\n" + "".join(f"{500.0 - 100.0 * i},{0.01 * i}\n" for i in range(6)))
-    with pytest.raises(DataError, match=r"falling\.csv: the spring rate k is negative, -1e\+04 N/m"):
+    with pytest.raises(
+        DataError, match=r"falling\.csv'( \(\d+ characters\))?: the spring rate k is negative, -1e\+04 N/m"
+    ):
         fit.spring_rate(load_spring_test(falling))
     flat = tmp_path / "flat.csv"
     flat.write_text("force_N,displacement_m\n" + "".join(f"100,{0.01 * i}\n" for i in range(6)))
-    with pytest.raises(DataError, match=r"flat\.csv, column force_N: the forces are all the same value, 100\.0 N"):
+    with pytest.raises(
+        DataError,
+        match=r"flat\.csv'( \(\d+ characters\))?, column force_N: the forces are all the same value, 100\.0 N",
+    ):
         fit.spring_rate(load_spring_test(flat))
 
 
@@ -383,7 +398,7 @@ def test_a_spring_rate_beyond_the_limits_is_a_data_error_naming_the_file_the_val
     with pytest.raises(DataError) as err:
         fit.spring_rate(load_spring_test(path))
     assert str(err.value).startswith(
-        f"{path}: the spring rate k is {shown} N/m, outside the range allowed, 1 to 1e+09 N/m: 1000 times beyond any "
+        f"{_file(path)}: the spring rate k is {shown} N/m, outside the range allowed, 1 to 1e+09 N/m: 1000 times beyond any "
         "vehicle's (1000 to 1e+06 N/m); check the units of 'force_N' and 'displacement_m'"
     )
 
@@ -423,7 +438,7 @@ def test_a_damping_coefficient_beyond_the_limits_is_a_data_error_naming_the_stro
     with pytest.raises(DataError) as err:
         fit.damping_coefficients(load_damper_test(path))
     assert str(err.value).startswith(
-        f"{path}: {message}, outside the range allowed, 0.01 to 1e+08 N s/m: 1000 times beyond any vehicle's "
+        f"{_file(path)}: {message}, outside the range allowed, 0.01 to 1e+08 N s/m: 1000 times beyond any vehicle's "
         "(10 to 100000 N s/m); check the units of 'force_N' and 'velocity_m_per_s'"
     )
 
@@ -486,7 +501,7 @@ def test_a_spring_rate_at_each_limit_to_rounding_is_accepted(monkeypatch):
                 continue
             with pytest.raises(DataError) as err:
                 fit.spring_rate(spring)
-            shown = str(err.value).removeprefix("k.csv: the spring rate k is ").partition(" N/m")[0]
+            shown = str(err.value).removeprefix("'k.csv': the spring rate k is ").partition(" N/m")[0]
             assert float(shown) != limit and float(shown) == pytest.approx(k, rel=1e-15)
 
 
@@ -501,7 +516,7 @@ def test_constant_spring_forces_are_refused_naming_the_file_and_the_value(tmp_pa
     with pytest.raises(DataError) as err:
         fit.spring_rate(load_spring_test(path))
     assert str(err.value) == (
-        f"{path}, column force_N: the forces are all the same value, {force!r} N in each of the 5 rows: a line "
+        f"{_file(path)}, column force_N: the forces are all the same value, {force!r} N in each of the 5 rows: a line "
         "through them determines no slope; check the file's columns"
     )
 
@@ -510,7 +525,7 @@ def test_constant_forces_are_named_under_the_files_header():
     """A frame in kN (converted): the column as the file writes it, and the value in SI."""
     spring = pd.DataFrame({"force_N": [500.0] * 4, "displacement_m": [0.0, 0.01, 0.02, 0.03]})
     spring.attrs.update(path="k.csv", conversions=[("force_kN", "force_N", 1e3)])
-    with pytest.raises(DataError, match=r"^k\.csv, column force_kN: the forces are all the same value, 500\.0 N"):
+    with pytest.raises(DataError, match=r"^'k\.csv', column force_kN: the forces are all the same value, 500\.0 N"):
         fit.spring_rate(spring)
 
 
@@ -519,7 +534,9 @@ def test_constant_displacements_of_a_frame_are_refused_naming_it():
     ValueError of line_fit, which names no file)."""
     spring = pd.DataFrame({"force_N": [0.0, 10.0, 20.0, 30.0], "displacement_m": [0.02] * 4})
     spring.attrs["path"] = "x.csv"
-    with pytest.raises(DataError, match=r"^x\.csv, column displacement_m: the displacements are all the same value, "):
+    with pytest.raises(
+        DataError, match=r"^'x\.csv', column displacement_m: the displacements are all the same value, "
+    ):
         fit.spring_rate(spring)
 
 
@@ -529,6 +546,6 @@ def test_constant_rebound_forces_name_the_stroke(tmp_path):
     with pytest.raises(DataError) as err:
         fit.damping_coefficients(load_damper_test(path))
     assert str(err.value).startswith(
-        f"{path}, column force_N on the rebound stroke: the forces are all the same value, 150.0 N in each of the 5 "
+        f"{_file(path)}, column force_N on the rebound stroke: the forces are all the same value, 150.0 N in each of the 5 "
         "rows"
     )

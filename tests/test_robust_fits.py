@@ -149,7 +149,8 @@ def test_a_near_singular_spring_test_is_a_data_error_that_names_the_file(tmp_pat
     with pytest.raises(DataError) as err:
         fit.spring_rate(spring)
     assert str(err.value) == (
-        f"{_file(path)}, column displacement_m: the values spread from 0.1 to 0.10000000000000006, over less than 1.5e-08 "
+        f"{_file(path)}, column displacement_m: the values spread from 0.1 to 0.10000000000000006, over less "
+        "than 1.5e-08 "
         "of their size: the rounding of the numbers, not the data, would set the slope (a near-singular fit)"
     )
     with pytest.raises(
@@ -312,7 +313,8 @@ def test_a_compression_stroke_of_zero_forces_is_an_error_that_names_the_file(tmp
     with pytest.raises(DataError, match="compression") as raised:
         fit.damping_coefficients(damper)
     assert str(raised.value).startswith(
-        f"{_file(path)}, column force_N on the compression stroke: the forces are all the same value, 0.0 N in each of the 4 "
+        f"{_file(path)}, column force_N on the compression stroke: the forces are all the same value, 0.0 N "
+        "in each of the 4 "
         "rows"
     )
     (warning,) = plausibility(damper=damper, c=700.0)
@@ -398,7 +400,8 @@ def test_a_spring_rate_beyond_the_limits_is_a_data_error_naming_the_file_the_val
     with pytest.raises(DataError) as err:
         fit.spring_rate(load_spring_test(path))
     assert str(err.value).startswith(
-        f"{_file(path)}: the spring rate k is {shown} N/m, outside the range allowed, 1 to 1e+09 N/m: 1000 times beyond any "
+        f"{_file(path)}: the spring rate k is {shown} N/m, outside the range allowed, 1 to 1e+09 N/m: 1000 "
+        "times beyond any "
         "vehicle's (1000 to 1e+06 N/m); check the units of 'force_N' and 'displacement_m'"
     )
 
@@ -546,6 +549,7 @@ def test_constant_rebound_forces_name_the_stroke(tmp_path):
     with pytest.raises(DataError) as err:
         fit.damping_coefficients(load_damper_test(path))
     assert str(err.value).startswith(
-        f"{_file(path)}, column force_N on the rebound stroke: the forces are all the same value, 150.0 N in each of the 5 "
+        f"{_file(path)}, column force_N on the rebound stroke: the forces are all the same value, 150.0 N in "
+        "each of the 5 "
         "rows"
     )

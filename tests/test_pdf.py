@@ -978,7 +978,7 @@ def _body_size(pages):
 
 def test_the_paper_s_tables_set_each_cell_s_lines_at_one_size():
     """paper.pdf: a table's header, its cells and each cell's second line (a regime below its
-    damping ratio, an interval below its value, a verdict's reason) at one size. The theme sets
+    damping ratio, an interval below its value, a verdict's reason) at one size, exponents aside. The theme sets
     <small> in rem, and the second lines of Tables 2 and 3 were once larger than the first."""
     pages = _runs(PAPER)
     body = _body_size(pages)
@@ -997,8 +997,15 @@ def test_the_paper_s_tables_set_each_cell_s_lines_at_one_size():
                 paragraph = run.size >= body and run.left <= left + 2
                 if paragraph or (run.bold and run.size > body):
                     break
-                # a subscript (m_c) or a lone letter is smaller or says nothing of its cell
-                if run.face.startswith("LMRoman") and len(re.sub(r"\W", "", run.text)) >= 3:
+                # a subscript (m_c) or a lone letter is smaller or says nothing of its cell; nor does a sub- or
+                # superscript (the exponent of e^{-5.84t}), a smaller run that goes on from the end of another
+                continues = any(
+                    abs(other.left + other.width - run.left) <= 4
+                    and abs(other.top - run.top) < 15
+                    and other.size > run.size
+                    for other in runs
+                )
+                if run.face.startswith("LMRoman") and len(re.sub(r"\W", "", run.text)) >= 3 and not continues:
                     sizes[run.size] += 1
             assert len(sizes) == 1, f"paper.pdf {caption.text}: its text in {len(sizes)} sizes {dict(sizes)}"
             tables += 1

@@ -197,10 +197,10 @@ def with_unit(shown, unit):
     return f"{shown}{NBSP}{unit.replace(' ', NBSP)}" if unit else shown
 
 
-#: A space between a typed number and the unit after it (a whole word), which :func:`hold_units` joins.
-UNIT_SPACE = re.compile(
-    r"(?<=\d) (?=(?:N s/m|kN/m|N/m|kg|mm/s|mm|m/s²|m/s|km/h|Hz|rad/s|1/s|kN|MN|N|m|s|h|%)(?![\w/²]))"
-)
+#: The units a typed number is held to, each a whole word; and the space before one after a number,
+#: which :func:`hold_units` joins.
+UNITS = r"(?:N s/m|kN/m|N/m|kg|mm/s|mm|m/s²|m/s|km/h|Hz|rad/s|1/s|kN|MN|N|m|s|h|%)(?![\w/²])"
+UNIT_SPACE = re.compile(rf"(?<=\d) (?={UNITS})")
 
 
 def hold_units(text, after_number=False):

@@ -590,6 +590,8 @@ def test_a_typed_number_keeps_its_unit_and_code_maths_and_names_stay_as_typed():
     book_build.UnitSpaces(doc).apply()
     text = doc[0].astext()
     assert "640\xa0kg" in text and "700\xa0N\xa0s/m" in text and "95\xa0%" in text
-    assert "k = 3065\xa0N/m" in text  # a formula's number and the unit typed after it
+    assert "k = 3065\xa0N/m" in text  # a formula's number and the unit typed after it,
+    (together,) = [node for node in doc.findall(nodes.inline) if "number-unit" in node["classes"]]
+    assert together.astext() == "k = 3065\xa0N/m" and isinstance(together[0], nodes.math)  # in one nowrap span
     assert "x = 5 kg" in text and "3 m" in text and "bench 5 kg.csv" in text  # code, maths, the name
     assert "in 2 steps" in text  # a word, not a unit

@@ -11,6 +11,7 @@ and a small book built in a temporary folder.
 import collections
 import hashlib
 import html.parser
+import itertools
 import os
 import pathlib
 import posixpath
@@ -433,6 +434,59 @@ def test_no_heading_is_stranded_at_the_foot_of_a_page(which):
         if body and (max(body)[2] in headings or re.match(r"Table \d+ ", max(body)[2])):
             stranded.append((number, max(body)[2][:60]))
     assert stranded == [], f"{which}: headings or table captions as the last text of a page: {stranded}"
+
+
+#: A unit, as the book prints it after a number (a whole word).
+UNIT = re.compile(r"(?:N s/m|kN/m|N/m|kg|mm/s|mm|m/s²|m/s|km/h|Hz|rad/s|1/s|kN|MN|N|m|s|h|%)(?![\w/²])")
+
+
+def _lines_of(pdf):
+    """Per page, its lines as (yMin, yMax, words) in reading order (pdftotext -bbox-layout)."""
+    out = _run(_tool("pdftotext"), "-bbox-layout", str(pdf), "-")
+    line = r'<line xMin="[\d.]+" yMin="([\d.]+)" xMax="[\d.]+" yMax="([\d.]+)">(.*?)</line>'
+    return [
+        [
+            (float(y0), float(y1), [html.unescape(w) for w in re.findall(r"<word [^>]*>(.*?)</word>", words)])
+            for y0, y1, words in re.findall(line, page, flags=re.S)
+        ]
+        for page in re.findall(r"<page .*?</page>", out, flags=re.S)
+    ]
+
+
+def number_unit_breaks(pages):
+    """Where a line ends in a number and the line below it starts with a unit ("c = 700" | "N s/m"):
+    ``(page, end of the line, start of the next)``. A line of a formula's sub- or superscript (set
+    smaller) and a line that pdftotext splits beside another on the same height are not lines of
+    the text."""
+    found = []
+    for number, lines in enumerate(pages, 1):
+        for (top, bottom, words), (below_top, below_bottom, below) in itertools.pairwise(lines):
+            if not (words and below and re.search(r"\d$", words[-1]) and UNIT.match(" ".join(below))):
+                continue
+            lower = below_top > (top + bottom) / 2  # below it, not beside it
+            if lower and bottom - top >= 0.8 * (below_bottom - below_top):
+                found.append((number, " ".join(words)[-40:], " ".join(below)[:20]))
+    return found
+
+
+@pytest.mark.parametrize("which", ["book", "paper"])
+def test_no_line_ends_between_a_number_and_its_unit(which):
+    """A formula and the unit typed after it ("$c = 700$ N s/m") are held together (book_build's
+    span .number-unit), as a pasted number and its unit are: no line of the PDF ends in the number
+    with the unit opening the next line (paper.pdf had three)."""
+    pages = _lines_of(PDF if which == "book" else PAPER)
+    assert sum(len(lines) for lines in pages) > 500
+    assert number_unit_breaks(pages) == [], f"{which}.pdf: lines broken between a number and its unit"
+
+
+def test_the_number_unit_check_finds_a_break_and_passes_a_superscript():
+    text = (200.0, 212.0, ["damping", "coefficient", "c", "=", "700"])
+    assert number_unit_breaks([[text, (214.0, 226.0, ["N", "s/m", "from", "two"])]]) == [
+        (1, "damping coefficient c = 700", "N s/m from two")
+    ]
+    assert number_unit_breaks([[text, (200.0, 212.0, ["N", "s/m"])]]) == []  # beside it: the same line
+    assert number_unit_breaks([[(210.0, 215.0, ["2"]), (216.0, 228.0, ["m", "from"])]]) == []  # a superscript
+    assert number_unit_breaks([[text, (214.0, 226.0, ["Newton", "said"])]]) == []  # not a unit
 
 
 # the text blocks of pdf_book.css: A4 less two margins of 40 mm (book.pdf) and of 47 mm (paper.pdf)

@@ -449,6 +449,8 @@ class PasteNameRole(PasteTextRole):
         return pasted, messages
 
 
+#: A unit after a formula that ends in a number ("$k = 3065$ N/m"), at the start of the text after it.
+AFTER_FORMULA = re.compile(rf" {quantities.UNITS}")
 #: The nodes whose text is left as it is: code, maths, raw HTML, literal blocks.
 AS_TYPED = (nodes.FixedTextElement, nodes.literal, nodes.math, nodes.raw, nodes.math_block)
 
@@ -465,8 +467,22 @@ class UnitSpaces(SphinxTransform):
                 continue
             place = parent.index(text)
             before = parent[place - 1] if place > 0 else None
-            after_number = isinstance(before, nodes.math) and before.astext().rstrip()[-1:].isdigit()  # $k = 3065$ N/m
-            joined = quantities.hold_units(str(text), after_number=after_number)
+            unit = AFTER_FORMULA.match(str(text))
+            if isinstance(before, nodes.math) and before.astext().rstrip()[-1:].isdigit() and unit:
+                # $k = 3065$ N/m: a browser breaks after a formula's box whatever space follows, so the
+                # formula and its unit are one unbreakable span (layout.css: .number-unit)
+                together = nodes.inline("", "", classes=["number-unit"])
+                parent.remove(before)
+                together += before
+                together += nodes.Text(quantities.hold_units(unit.group(0), after_number=True))
+                parent.insert(place - 1, together)
+                rest = str(text)[unit.end() :]
+                if rest:
+                    parent.replace(text, nodes.Text(quantities.hold_units(rest)))
+                else:
+                    parent.remove(text)
+                continue
+            joined = quantities.hold_units(str(text))
             if joined != str(text):
                 parent.replace(text, nodes.Text(joined))
 

@@ -18,7 +18,9 @@ The style is the same in every figure:
   open markers over the fitted one, so that curves that coincide can both be seen;
 - no figure has a title (the caption carries it); log axes are labelled with plain numbers;
 - every chart is :data:`WIDTH` wide and no text in it is smaller than :data:`SMALLEST_FONT`, so
-  that on a 400 px phone its smallest text is 9 CSS px high;
+  that on a 400 px phone its smallest text has a font size of 9 CSS px (its digits are 0.73 of
+  that high); no text has a sub- or superscript, which mathtext draws at 70 % of the size (a
+  legend says "exp(−ct/2m)", not a power of e);
 - the background is opaque white; the dark theme shows the figure with its lightness inverted
   (``book/_static/layout.css``), the hues kept.
 """
@@ -114,7 +116,7 @@ BAND_COLOURS = {
 _BAND_ALPHA = 0.45
 
 #: The width of every chart, in inches (72 pt each). A phone shows it 352 px wide (400 px less the
-#: margins), 0.76 of its 461 px, so that its smallest text, 9 pt, is drawn 9 CSS px high; the
+#: margins), 1.02 px to the pt, so that its smallest text, 9 pt, is drawn at 9 CSS px; the
 #: desktop shows it wider (book/_static/layout.css).
 WIDTH = 4.8
 #: The smallest font size of any text in a figure, in points (the legends and panel labels).
@@ -702,7 +704,7 @@ def response_figure(t, curves, title=None, reference=None):
     bottom = ax
     if diff is not None:
         _reference_line(diff)
-        diff.set_ylabel(r"$x - x_\mathrm{critical}$ (mm)")
+        diff.set_ylabel("difference (mm)")  # each curve less the critical one
         bottom = diff
     bottom.set_xlabel("time t (s)")
     return fig
@@ -742,7 +744,7 @@ def envelope_figure(t, m, c, k, x0, v0, label, title=None, extra=(), mass="Figur
     fig = response_figure(t, [dict(m=m, c=c, k=k, x0=x0, v0=v0, label=label, mass=mass), *extra], title)
     ax = fig.axes[0]
     env = model.decay_envelope(t, m, c, k, x0, v0) * 1e3
-    ax.plot(t, env, "--", color=ROLE_COLOURS["envelope"], lw=1.2, label=r"envelope $\pm R\,e^{-ct/2m}$", zorder=5)
+    ax.plot(t, env, "--", color=ROLE_COLOURS["envelope"], lw=1.2, label="envelope ±R exp(−ct/2m)", zorder=5)
     ax.plot(t, -env, "--", color=ROLE_COLOURS["envelope"], lw=1.2, zorder=5)
     ax.legend()
     return fig
@@ -977,7 +979,7 @@ def transmissibility_figure(f, curves, r, zeta_curves):
         bottom.semilogy(r, tr, label=rf"$\zeta$ = {zeta:g}", lw=1.4, **_ZETA_STYLES[i % len(_ZETA_STYLES)])
     _reference_line(bottom, 1.0)
     bottom.axvline(np.sqrt(2), color=ROLE_COLOURS["threshold"], lw=0.8, ls=":")
-    bottom.set_xlabel(r"frequency ratio r = $\omega/\omega_n$")
+    bottom.set_xlabel("frequency ratio r")  # r = ω/ωn, which the text defines
     bottom.set_ylabel("transmissibility |X/Y|")
     bottom.legend()
     _plain_log(bottom.yaxis)
@@ -1022,7 +1024,7 @@ def ride_figure(ride, title=None, mass="per shock"):
     unweighted = f"body acceleration (r.m.s. {quantities.text('a_rms_ride', ride['rms'])})"
     # unweighted in grey, opaque: a pale (translucent) trace was lost in the dark theme's inversion
     bottom.plot(t, ride["acc"], color=ROLE_COLOURS["unweighted"], lw=0.6, label=unweighted, **dense)
-    weighted = f"$W_k$ weighted (r.m.s. {quantities.text('aw', ride['rms_w'])})"
+    weighted = f"comfort-weighted (r.m.s. {quantities.text('aw', ride['rms_w'])})"
     bottom.plot(t, ride["acc_w"], color=colour, lw=0.8, label=weighted, **dense)
     bottom.set_ylabel("m/s²")
     bottom.set_xlabel("time t (s)")

@@ -13,9 +13,10 @@ not a ``file://`` URL blocked and recorded, and checked for:
   no line of code or printed output is cut off, folded code cells opened;
 - maths: at 400 px no maths is set below MATH_FLOOR_PX, the size of the text (book/_static/book.js
   shrinks a wide equation down to it, no further);
-- figures: at 400 px no text in a figure is under 9 CSS px; a figure opens full size; every image's
-  alt text says what it shows (not a file name, not its caption's first sentence); in the dark
-  theme a figure is shown inverted, not as a white box;
+- figures: at 400 px no text in a figure, sub- and superscripts included, is drawn under 9 CSS px
+  (measured in the browser); a figure opens full size; every image's alt text says what it shows
+  (not a file name, not its caption's first sentence); in the dark theme a figure is shown
+  inverted, not as a white box;
 - tables: every table has a number and a caption;
 - code: every code cell is folded, and one "show all code" switch per page opens and folds them all;
 - names: a name the user supplies is isolated from the text around it (a right-to-left mark in it
@@ -174,6 +175,9 @@ EQUATIONS = """
 #: a displayed equation wider than the column smaller until it fits, but not below the text around
 #: it; one still too wide scrolls sideways (issue 23: errata 9 and 10 were shrunk to 60 %).
 MATH_FLOOR_PX = 16
+#: The smallest font size (CSS px) of any text in a figure on a phone (issue 23), a sub- or
+#: superscript's too: the size of its em, as CSS sizes text (the digits of 9 px text are 6.6 px high).
+FIGURE_FLOOR_PX = 9
 
 # The size every drawn formula of the article is set at (a displayed one as book.js fitted it).
 MATH_SIZES = """
@@ -228,20 +232,44 @@ IMAGES = """
 """
 
 
-def svg_text_sizes(path):
-    """The font sizes of the texts of a matplotlib SVG (text drawn as paths), in its own units (pt),
-    and the SVG's width in those units.
+#: Each text of an SVG figure drawn in the page, as a reader sees it: the size its glyphs are drawn at,
+#: in CSS px. matplotlib draws a text as a group of glyphs (``<use>`` of a glyph path), each path in
+#: units of which 100 are the font's em (its own ``scale(1/64)`` aside), so a glyph's font size is 100
+#: times the vertical scale that the browser draws it with (``getScreenCTM``): the group's scale, a
+#: sub- or superscript's own ``scale(0.7)``, the SVG's viewBox on the width it is drawn at. ``height``
+#: is the glyph's drawn height (its box on the screen), which a ruler on a screenshot measures: the
+#: digits of DejaVu Sans are 0.73 em high, so text of 10 CSS px has digits 7.3 px high.
+GLYPHS = """
+() => [...document.querySelectorAll('svg g[id^="text_"]')].map(g => {
+  const comment = [...g.childNodes].find(n => n.nodeType === Node.COMMENT_NODE);
+  const glyphs = [...g.querySelectorAll('use')].map(use => {
+    const m = use.getScreenCTM();
+    return { size: 100 * Math.hypot(m.c, m.d), height: use.getBoundingClientRect().height,
+             glyph: use.getAttribute('xlink:href') || use.getAttribute('href') };
+  });
+  return { text: comment ? comment.textContent.trim() : '', glyphs };
+}).filter(t => t.glyphs.length)
+"""
 
-    matplotlib draws each text as a group ``<g transform="translate(x y) scale(s -s)">`` of glyphs
-    100 units high: its font size is ``100 s``. (The sub- and superscripts of a mathtext are drawn
-    at 70 % of its size, as in typeset text; the glyphs' own definitions carry ``scale(1/64)``.)"""
+
+def drawn_text(context, file, width):
+    """The texts of the SVG figure ``file`` drawn ``width`` CSS px wide, as :data:`GLYPHS` returns them.
+
+    The file is drawn inline in a page of ``context`` (an ``<img>``'s SVG has no DOM to measure),
+    at the width the figure has in the book's page."""
     import re
-    import xml.etree.ElementTree as ET
 
-    svg = pathlib.Path(path).read_text()
-    width = float(ET.fromstring(svg.encode()).get("viewBox").split()[2])
-    pattern = r'<g transform="translate\([^)]*\)(?: rotate\([^)]*\))? scale\(([\d.]+) -\1\)"'
-    return [100 * float(s) for s in re.findall(pattern, svg)], width
+    svg = pathlib.Path(file).read_text()
+    svg = svg[svg.index("<svg") :]
+    # drawn at the image's width: matplotlib gives the SVG its size in pt, and a viewBox
+    svg, found = re.subn(r'^<svg([^>]*?) width="[^"]*" height="[^"]*"', rf'<svg\1 width="{width}px"', svg, count=1)
+    assert found, f"{file}: no width and height in its <svg> tag"
+    probe = context.new_page()
+    try:
+        probe.set_content(f'<html><body style="margin: 0">{svg}</body></html>')
+        return probe.evaluate(GLYPHS)
+    finally:
+        probe.close()
 
 
 def alt_text_faults(images):
@@ -449,7 +477,7 @@ def test_on_a_phone_and_a_tablet(browser, shots, page_path):
             for t in page.evaluate(TABLES)
             if t["scrolls"] or t["right"] > t["viewport"] + 1
         ]
-        wrong += figure_text(page.evaluate(IMAGES))
+        wrong += figure_text(page.context, page.evaluate(IMAGES))
         wrong += small_maths(page.evaluate(MATH_SIZES))
         wrong += header_and_search(page) + panels(page)
         wrong += in_the_dark(page, shots / shot_name(page_path, PHONE, "dark"))
@@ -470,18 +498,21 @@ def small_maths(sizes):
     ]
 
 
-def figure_text(images):
-    """The figures whose smallest text is drawn under 9 CSS px (read from the SVG, at its drawn size)."""
+def figure_text(context, images):
+    """The figures whose smallest text is drawn under 9 CSS px, sub- and superscripts included
+    (measured in the browser, at the width the figure is drawn: :func:`drawn_text`)."""
     wrong = []
     for image in images:
         if not image["file"].endswith(".svg"):
             continue
-        sizes, width = svg_text_sizes(image["file"])
-        smallest = min(sizes) * image["width"] / width if sizes else None
-        if smallest is None:
-            wrong.append(f"{pathlib.Path(image['file']).name}: no text found in the SVG")
-        elif smallest < 9:
-            wrong.append(f"{pathlib.Path(image['file']).name}: text drawn {smallest:.1f} px high, under 9 px")
+        name = pathlib.Path(image["file"]).name
+        texts = drawn_text(context, image["file"], image["width"])
+        if not texts:
+            wrong.append(f"{name}: no text found in the SVG")
+            continue
+        size, text = min((min(g["size"] for g in t["glyphs"]), t["text"]) for t in texts)
+        if size < FIGURE_FLOOR_PX - 0.05:
+            wrong.append(f"{name}: text drawn at {size:.1f} px, under {FIGURE_FLOOR_PX} px: {text!r}")
     return wrong
 
 
@@ -760,20 +791,41 @@ def test_a_table_a_cell_prints_sits_on_the_page_without_a_frame(browser, mode):
     assert set(map(tuple, frames)) == {("rgba(0, 0, 0, 0)", "0px")}, frames
 
 
-def test_the_figure_checks_report_a_bad_alt_text_and_small_text(tmp_path):
-    """alt_text_faults and figure_text, on images that have each fault: every one is reported."""
-    from suspension.plots import BookFigure
+def test_the_figure_check_measures_what_the_browser_draws_subscripts_included(browser, tmp_path):
+    """figure_text reads each glyph's size as the browser draws it: a label of 10 pt in a figure of
+    plots.WIDTH, drawn 352 px wide, is 10.2 px, but its subscript, at 70 %, is 7.1 px, and fails (a
+    measure of the texts' own sizes, as this test made before, passed it); drawn 1000 px wide it
+    passes. The digits' drawn height is DejaVu Sans's 0.73 em of that size: what a ruler reads."""
+    from suspension.plots import WIDTH, BookFigure
 
-    fig = BookFigure(figsize=(7.0, 3.0))
-    fig.subplots().set_xlabel("tiny", fontsize=6)
+    fig = BookFigure(figsize=(WIDTH, 3.0))
+    axes = fig.subplots()
+    axes.set_xlabel(r"time and $x_\mathrm{critical}$", fontsize=10)
+    axes.text(0.5, 0.5, "0123", fontsize=10)
+    axes.set_xticks([])
+    axes.set_yticks([])
     svg = tmp_path / "0123456789abcdef0123.svg"
     svg.write_text(fig.to_svg())
-    sizes, width = svg_text_sizes(svg)
-    assert width == 504 and min(sizes) == pytest.approx(6, abs=0.01)
-    image = {"file": str(svg), "width": 352.0, "caption": "Fig. 4 The free response at 30 kg. Below, more."}
-    small = figure_text([dict(image, alt="x")])
-    assert len(small) == 1 and "under 9 px" in small[0]
-    assert figure_text([dict(image, width=1000.0)]) == []  # 6 pt at 1000 / 504 is 11.9 px
+    context = browser.new_context()
+    try:
+        texts = {t["text"]: t["glyphs"] for t in drawn_text(context, svg, 352.0)}
+        scale = 352.0 / (WIDTH * 72)
+        sizes = sorted({round(g["size"], 2) for g in texts[r"time and $x_\mathrm{critical}$"]})
+        assert sizes == [pytest.approx(7 * scale, abs=0.02), pytest.approx(10 * scale, abs=0.02)], sizes
+        digits = texts["0123"]
+        assert len(digits) == 4 and all(g["size"] == pytest.approx(10 * scale, abs=0.02) for g in digits)
+        assert all(g["height"] == pytest.approx(0.73 * 10 * scale, rel=0.08) for g in digits), digits
+        image = {"file": str(svg), "width": 352.0}
+        (small,) = figure_text(context, [image])
+        assert "7.1 px, under 9 px" in small and "critical" in small, small
+        assert figure_text(context, [dict(image, width=1000.0)]) == []  # the subscript 7 pt at 1000 / 345.6
+    finally:
+        context.close()
+
+
+def test_the_alt_text_check_reports_a_missing_one_a_file_name_and_the_caption_again():
+    """alt_text_faults, on images that have each fault: every one is reported."""
+    image = {"file": "0123456789abcdef0123.svg", "caption": "Fig. 4 The free response at 30 kg. Below, more."}
     faults = alt_text_faults(
         [
             dict(image, alt=""),

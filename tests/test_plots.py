@@ -307,18 +307,51 @@ def test_each_figure_is_svg_on_white_with_no_title(name, fig, lines):
 PHONE_COLUMN = 352
 
 
+def glyph_sizes(svg):
+    """The font size (pt) each glyph of a matplotlib SVG is drawn at, by text: a text is a group
+    ``<g id="text_N">`` with the text in a comment, around ``<g transform="translate(x y) scale(s -s)">``
+    of glyphs (``<use>``) whose paths are 100 units to the em; a sub- or superscript's glyph has
+    its own ``scale(0.7)``."""
+    import xml.etree.ElementTree as ET
+
+    svg_ns = "{http://www.w3.org/2000/svg}"
+    root = ET.fromstring(svg.encode(), parser=ET.XMLParser(target=ET.TreeBuilder(insert_comments=True)))
+    sizes = {}
+    for text in root.iter(svg_ns + "g"):
+        if not text.get("id", "").startswith("text_"):
+            continue
+        words = next((c.text.strip() for c in text if c.tag is ET.Comment), text.get("id"))
+        for group in text.iter(svg_ns + "g"):
+            scale = re.search(r"scale\(([\d.]+) -\1\)", group.get("transform", ""))
+            for use in group.iter(svg_ns + "use") if scale else ():
+                own = re.search(r"scale\(([\d.]+)\)", use.get("transform", ""))
+                size = 100 * float(scale.group(1)) * (float(own.group(1)) if own else 1.0)
+                sizes.setdefault(words, []).append(size)
+    return sizes
+
+
+def test_glyph_sizes_reads_a_subscript_at_70_percent():
+    fig = plots.BookFigure(figsize=(plots.WIDTH, 2.0))
+    axes = fig.subplots()
+    axes.set_xticks([])
+    axes.set_yticks([])
+    axes.set_xlabel(r"$x_\mathrm{n}$ (mm)", fontsize=10)
+    sizes = glyph_sizes(fig.to_svg())
+    assert sorted(set(np.round(sizes[r"$x_\mathrm{n}$ (mm)"], 3))) == [7.0, 10.0], sizes
+
+
 @pytest.mark.parametrize(("name", "fig", "lines"), FIGURES, ids=[name for name, *_ in FIGURES])
 def test_each_figure_s_text_reads_on_a_phone(name, fig, lines):
-    """At most plots.WIDTH wide, no text under plots.SMALLEST_FONT: on a phone no text under 9 px."""
-    from matplotlib.text import Text
-
-    fig.draw_without_rendering()
+    """At most plots.WIDTH wide, no glyph under plots.SMALLEST_FONT, sub- and superscripts
+    included: on a phone no text under 9 px (tests/test_browser.py measures it there)."""
     width = fig.get_figwidth()
-    sizes = [t.get_fontsize() for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()]
     assert width <= plots.WIDTH, f"{name}: {width} in wide"
-    assert sizes and min(sizes) >= plots.SMALLEST_FONT, f"{name}: text at {min(sizes)} pt"
-    on_a_phone = min(sizes) * PHONE_COLUMN / (width * 72)
-    assert on_a_phone >= 9, f"{name}: text drawn {on_a_phone:.1f} px high on a phone"
+    sizes = glyph_sizes(fig.to_svg())
+    assert sizes, f"{name}: no text found in its SVG"
+    smallest, text = min((min(drawn), text) for text, drawn in sizes.items())
+    assert smallest >= plots.SMALLEST_FONT - 1e-6, f"{name}: {text!r} drawn at {smallest:.1f} pt"
+    on_a_phone = smallest * PHONE_COLUMN / (width * 72)
+    assert on_a_phone >= 9, f"{name}: {text!r} drawn {on_a_phone:.1f} px high on a phone"
 
 
 @pytest.mark.parametrize(("name", "fig", "lines"), [f for f in FIGURES if f[2]], ids=[f[0] for f in FIGURES if f[2]])

@@ -680,26 +680,27 @@ def _table_captions(docname):
     return [t for t in texts if re.match(r"Table \d+", t)]
 
 
-SUMMARY = "Every numeric statement of the paper in brief"  # the home page's summary of the claims table
-
-
-def test_the_tables_are_numbered_as_in_the_html(pages, pdf_text):
-    """Every numbered table caption of the HTML book is printed, in the book's order, numbered from 1.
-
-    The home page's summary of the claims (the HTML's Table 1) is kept out of the PDF (pdf-hide):
-    the contents follow the title block, and the claims chapter prints the whole table. book.pdf
-    numbers the tables it prints from 1 (pdf_print.py), as a reader counts them, and its
-    references to them with the same numbers."""
+def test_the_tables_are_numbered_and_captioned_as_in_the_html(pages, pdf_text):
+    """book.pdf prints every numbered table of the HTML book, in its order, under its number and
+    caption, the home page's summary of the claims (Table 1) included; and no other: the captions
+    it prints are those. Its references to a table are to one it prints."""
     captions = [c for docname in pages for c in _table_captions(docname)]
     assert len(captions) >= 20, captions
     numbers = [int(re.match(r"Table (\d+)", c).group(1)) for c in captions]
     assert numbers == list(range(1, len(numbers) + 1)), f"the HTML table numbers: {numbers}"
-    printed = [re.sub(r"^Table \d+ ", "", c) for c in captions if not c.split(" ", 2)[2].startswith(SUMMARY)]
-    assert len(printed) == len(captions) - 1
-    _printed_in_order([f"Table {i} {c}" for i, c in enumerate(printed, 1)], pdf_text, 50, "table")
-    # and every table the text refers to is one it prints, under that number
+    _printed_in_order(captions, pdf_text, 50, "table")
+    # every caption book.pdf prints ("Table N" opening a line, then its words) is the HTML's Table N
+    # (up to the first formula, which the HTML holds as TeX)
+    html_captions = {n: squash(c.split("\\(")[0])[:40] for n, c in zip(numbers, captions, strict=True)}
+    lines = _lines(pdf_text)
+    printed = {}
+    for i, line in enumerate(lines):
+        found = re.match(r"Table (\d+) (?=\S)", line)
+        if found and squash(" ".join(lines[i : i + 3])).startswith(html_captions.get(int(found.group(1)), "-")):
+            printed.setdefault(int(found.group(1)), line)
+    assert sorted(printed) == numbers, f"book.pdf prints the captions of Tables {sorted(printed)}, the HTML {numbers}"
     referred = {int(n) for n in re.findall(r"Table (\d+)", " ".join(pdf_text.split()))}
-    assert referred <= set(range(1, len(printed) + 1)), f"book.pdf refers to Table {sorted(referred)}"
+    assert referred <= set(numbers), f"book.pdf refers to Table {sorted(referred - set(numbers))}"
 
 
 def _positions(text, needle):
@@ -941,6 +942,41 @@ def test_the_printer_refuses_a_missing_image_and_untypeset_maths(browser, tmp_pa
     with pytest.raises(pdf_print.PrintError, match="raw TeX"):
         _print(browser, tmp_path, '<span class="math">\\(m \\ddot x\\)</span>')
     assert "fine" in _print(browser, tmp_path, "<p>fine</p>")
+
+
+@pytest.mark.browser
+def test_the_printer_refuses_an_unnumbered_figure_and_a_table_left_out(browser, tmp_path):
+    """A figure the PDF prints has a number and a caption (the home page's copy of Figure 5 had
+    neither); the tables are printed under the HTML's numbers, none left out (book.pdf left out the
+    HTML's Table 1 and numbered the rest one lower)."""
+    (tmp_path / "f.png").write_bytes(_grey_png())
+
+    def figure(number):
+        caption = f'<figcaption><p><span class="caption-number">Fig. {number} </span>A figure.</p></figcaption>'
+        return f'<figure><img src="f.png" alt="a">{caption}</figure>'
+
+    def table(number, hidden=False):
+        caption = f'<p class="caption"><span class="caption-number">Table {number} </span>A table.</p>'
+        classes = "numbered-table pdf-hide" if hidden else "numbered-table"
+        return f'<div class="{classes}">{caption}<table><tr><td>1</td></tr></table></div>'
+
+    with pytest.raises(pdf_print.PrintError, match=r"images outside a numbered figure: \['f.png'\]"):
+        _print(browser, tmp_path, figure(1) + '<p><img src="f.png" alt="a"></p>')
+    with pytest.raises(pdf_print.PrintError, match=r"prints Table \[2, 3\]: it leaves out Table \[1\]"):
+        _print(browser, tmp_path, table(1, hidden=True) + table(2) + table(3))
+    text = _print(browser, tmp_path, figure(1) + table(1) + table(2) + figure(2))
+    assert re.findall(r"(?:Fig\.|Table) \d", text) == ["Fig. 1", "Table 1", "Table 2", "Fig. 2"], text
+
+
+def _grey_png():
+    """A small PNG image (grey), for a figure of the printer's tests."""
+    import io
+
+    from PIL import Image
+
+    buffer = io.BytesIO()
+    Image.new("RGB", (40, 20), "grey").save(buffer, format="PNG")
+    return buffer.getvalue()
 
 
 @pytest.mark.browser

@@ -20,8 +20,10 @@
    running head is its number and title. ``pdf_book.css`` (print media only) sets the text in
    Latin Modern (``pdf_fonts.py``), hides the navigation, the code inputs and what only the web
    has, and keeps figures and headings with what follows them. Figure and equation numbers are
-   Sphinx's, the same as in the HTML pages; the tables are numbered as printed (``pdf_print.py``:
-   the home page's summary table, which the PDF leaves out, takes no number).
+   Sphinx's, the same as in the HTML pages, and so are the table numbers: book.pdf prints every
+   numbered table and figure (the home page's summary of the claims table, Table 1, in the front
+   matter) and no figure without a number (the home page's copy of Figure 5 is left out), which
+   ``pdf_print.py`` checks; paper.pdf numbers what it prints from 1.
    **The paper-length version** is the same page printed with ``html.paper``: only the chapters
    of ``PAPER_CHAPTERS``, numbered from 1, the errata in brief, without the contents; a block of
    class ``pdf-paper-only`` is printed there only, one of class ``pdf-book-only`` everywhere but

@@ -188,10 +188,10 @@ LINKS = """
 }
 """
 
-# Tables and figures numbered from 1 in the order printed, in their captions and in the references
-# to them: what the page leaves out (book.pdf: the home page's summary of the claims table; paper.pdf:
-# the chapters beyond the paper) takes no number: the HTML's Table 21 is book.pdf's Table 20 and the
-# paper's Table 5.
+# paper.pdf's tables and figures numbered from 1 in the order printed, in their captions and in the
+# references to them: what the paper leaves out (the home page's summary of the claims table, the
+# chapters beyond the paper) takes no number: the HTML's Table 21 is the paper's Table 5. (book.pdf
+# prints every numbered table and figure of the HTML book, under the HTML's numbers: NUMBERED.)
 # Returns the numbers changed ("Table 2" -> "Table 1") and the references to a table or figure that
 # is not printed (none should be).
 NUMBER = """
@@ -216,6 +216,40 @@ NUMBER = """
   return { numbers: Object.fromEntries(Object.entries(numbers).filter(([a, b]) => a !== b)), elsewhere };
 }
 """
+
+# The numbers of the tables and figures the page prints, by kind ("Table": [1, 2, ...]), and the
+# images it prints outside a numbered figure (their src): book.pdf prints what the HTML book numbers
+# under the same numbers, 1, 2, 3 ..., and a figure it prints has a number and a caption.
+NUMBERED = """
+() => {
+  const shown = (el) => el.getClientRects().length > 0;
+  const numbers = { Table: [], 'Fig.': [] };
+  for (const span of document.querySelectorAll('span.caption-number')) {
+    const found = span.textContent.trim().match(/^(Table|Fig\\.) (\\d+)$/);
+    if (found && shown(span)) numbers[found[1]].push(Number(found[2]));
+  }
+  const unnumbered = [...document.images].filter(shown)
+      .filter((img) => !(img.closest('figure') && img.closest('figure').querySelector('span.caption-number')))
+      .map((img) => img.getAttribute('src'));
+  return { numbers, unnumbered };
+}
+"""
+
+
+def unnumbered(numbered, name):
+    """What breaks the rule of :data:`NUMBERED` in its result ``numbered``, for the PDF ``name``."""
+    found = []
+    for kind, numbers in numbered["numbers"].items():
+        if numbers != list(range(1, len(numbers) + 1)):
+            left_out = sorted(set(range(1, max(numbers, default=0) + 1)) - set(numbers))
+            found.append(f"{name} prints {kind} {numbers}: it leaves out {kind} {left_out}, which the HTML numbers")
+    if numbered["unnumbered"]:
+        found.append(
+            f"{name} prints images outside a numbered figure: {numbered['unnumbered'][:5]} (give each a "
+            "numbered caption, or leave it out of the PDF: an ```{only} not pdf``` block, or the class pdf-hide)"
+        )
+    return found
+
 
 # The page as book.pdf: a figure that a chapter refers to before the chapter that draws it (the
 # model's drawing, in the derivation, is the introduction's Fig. 1) is printed in the chapter of
@@ -460,9 +494,10 @@ def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
             raise PrintError(f"{page_path}: " + "; ".join(found))
         pdf_path.parent.mkdir(parents=True, exist_ok=True)
         partial = pdf_path.with_suffix(".partial.pdf")
-        state["book"] = {"moved": page.evaluate(BOOK), **page.evaluate(NUMBER)}
-        if state["book"]["elsewhere"]:
-            raise PrintError(f"{page_path}: book.pdf refers to what it does not print: {state['book']['elsewhere']}")
+        state["book"] = {"moved": page.evaluate(BOOK)}
+        found = unnumbered(page.evaluate(NUMBERED), pdf_path.name)
+        if found:
+            raise PrintError(f"{page_path}: " + "; ".join(found))
         headings = page.evaluate(CONTENTS)
         state["book"]["floated"], state["book"]["blank"] = place_figures(page, partial, headings)
         if headings:  # the table of contents: where each chapter starts, then printed again
@@ -480,6 +515,9 @@ def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
                 raise PrintError(
                     f"{page_path}: paper.pdf refers to what it does not print: {state['paper']['elsewhere']}"
                 )
+            found = unnumbered(page.evaluate(NUMBERED), paper_path.name)
+            if found:
+                raise PrintError(f"{page_path}: " + "; ".join(found))
             partial = paper_path.with_suffix(".partial.pdf")
             state["paper"]["floated"], state["paper"]["blank"] = place_figures(page, partial)
             partial.replace(paper_path)

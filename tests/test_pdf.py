@@ -546,22 +546,52 @@ def _ink_bottom(png):
     return (inside.max() - top) / (bottom - top) if inside.size else 0.0
 
 
+def _chapter_start_pages(texts, headings):
+    """The page (from 0) on which each chapter starts: the first, after the contents and after the
+    chapter before, that prints its heading as a line (the running heads repeat it on its other
+    pages, so a page that merely holds the heading is not one that a chapter opens)."""
+    at = next(i for i, text in enumerate(texts) if "Contents" in _lines(text)) + 1
+    starts = []
+    for heading in headings:
+        at = next((i for i in range(at, len(texts)) if heading in _lines(texts[i])), None)
+        assert at is not None, f"no chapter {heading!r} in the PDF after the one before it"
+        starts.append(at)
+    return starts
+
+
+#: The least of the text block a page holds (but the last one), and the last page of a chapter,
+#: before the next chapter, which opens a page (book/_ext/pdf_print.py: BLANK, SHORT).
+FULL, CHAPTER_END = 0.7, 1 / 3
+
+
 @pytest.mark.parametrize("which", ["book", "paper"])
-def test_no_page_is_more_than_30_percent_blank_except_before_a_chapter(which, pages, tmp_path):
+def test_no_page_is_more_than_30_percent_blank_nor_a_chapter_s_last_more_than_two_thirds(which, pages, tmp_path):
+    """Every page but the last is filled to at least FULL of its text block; the last page of a
+    chapter of book.pdf (the next chapter opens a page), to at least CHAPTER_END (the contents' may
+    end early): no chapter ends
+    with a few lines on a page of their own (book.pdf's p. 20 held two lines, p. 9 a sixth of a page).
+    The pages before a chapter were found by the chapter's heading on the next page, which the
+    running heads repeat on every page: every page passed."""
     pdf = PDF if which == "book" else PAPER
     texts = _pages(pdf)
-    starts = set(_chapter_headings(pages)) if which == "book" else set()
+    # the pages the chapters open but the first, before which the contents may end early
+    starts = _chapter_start_pages(texts, _chapter_headings(pages)) if which == "book" else [None]
+    opening = set(starts[1:])
+    assert which == "paper" or len(opening) > 15
     _run(_tool("pdftoppm"), "-r", "30", "-gray", "-png", str(pdf), str(tmp_path / "p"))
     images = sorted(tmp_path.glob("p-*.png"))
     assert len(images) == len(texts)
-    blank = []
+    blank, short = [], []
     for i, png in enumerate(images[:-1]):  # the last page may end where the text ends
-        if starts & set(_lines(texts[i + 1])):
-            continue  # the page before a chapter, which opens a page
+        if i + 1 == starts[0]:
+            continue
         filled = _ink_bottom(png)
-        if filled < 0.7:
+        if i + 1 in opening and filled < CHAPTER_END:
+            short.append((i + 1, f"{filled:.0%} full"))
+        elif i + 1 not in opening and filled < FULL:
             blank.append((i + 1, f"{1 - filled:.0%} blank"))
-    assert blank == [], f"{which}: pages more than 30 % blank: {blank}"
+    assert blank == [], f"{which}: pages more than {1 - FULL:.0%} blank: {blank}"
+    assert short == [], f"{which}: chapters whose last page is less than {CHAPTER_END:.0%} full: {short}"
 
 
 PAPER_HAS = (
@@ -977,6 +1007,90 @@ def _grey_png():
     buffer = io.BytesIO()
     Image.new("RGB", (40, 20), "grey").save(buffer, format="PNG")
     return buffer.getvalue()
+
+
+def _chapters(*chapters):
+    """A page as the single-page build lays out chapters: the contents, then each chapter on pages
+    of its own name; ``chapters`` are (title, body) pairs."""
+    contents = "".join(
+        f'<p class="pdf-toc-chapter"><a class="pdf-toc-label"><span class="pdf-toc-number">{n}</span>{title}</a>'
+        f'<span class="pdf-toc-page"></span></p>'
+        for n, (title, _) in enumerate(chapters, 1)
+    )
+    pages = "".join(f".pdf-page-{n} {{ page: pdf-chapter-{n}; }}" for n in range(1, len(chapters) + 1))
+    sections = "".join(
+        f'<section class="pdf-chapter pdf-page-{n}"><h2>{n} {title}</h2>{body}</section>'
+        for n, (title, body) in enumerate(chapters, 1)
+    )
+    return (
+        f"<style>@media print {{ {pages} }}</style><div class='bd-article'>"
+        f'<div class="pdf-contents"><p class="rubric pdf-contents-title">Contents</p>{contents}</div>{sections}</div>'
+    )
+
+
+@pytest.mark.browser
+def test_a_chapter_that_would_end_in_a_line_or_two_on_a_page_is_set_tighter(browser, tmp_path, monkeypatch):
+    """34 one-line paragraphs fill a page and a line or two of the next at the book's spacing: the
+    printer sets the chapter tighter, and it ends on its first page; the contents say so."""
+    lines = "".join(f"<p>Line {n} of the first chapter.</p>" for n in range(1, 35))
+    body = _chapters(("First", lines), ("Second", "<p>The end.</p>"))
+
+    def printed():
+        _print(browser, tmp_path, body)
+        state = pdf_print.print_pdf(tmp_path / "page.html", tmp_path / "again.pdf", browser)
+        return state, [[line for line in _lines(text) if not line.isdigit()] for text in _pages(tmp_path / "again.pdf")]
+
+    monkeypatch.setattr(pdf_print, "TIGHT_LEVELS", 0)
+    state, texts = printed()  # not set tighter: the last lines on a page of their own
+    assert len(texts) == 4 and 1 <= len(texts[2]) <= 2, texts
+    assert all(line.startswith("Line 3") for line in texts[2]), texts[2]
+    assert state["book"]["short"] == [3] and state["contents"] == {"1 First": 2, "2 Second": 4}
+    monkeypatch.setattr(pdf_print, "TIGHT_LEVELS", 2)
+    state, texts = printed()
+    assert state["book"]["tightened"] == ["1 First (level 1)"] and state["book"]["short"] == []
+    assert len(texts) == 3 and "Line 34 of the first chapter." in texts[1] and "2 Second" in texts[2]
+    assert state["contents"] == {"1 First": 2, "2 Second": 3}
+
+
+def test_a_chapter_is_set_tighter_level_by_level_and_as_it_was_if_that_does_not_end_it_earlier():
+    """pdf_print._tighten: a chapter whose last page is short by a few per cent of its length is
+    set a level tighter each round it still ends there, then, the tightest level tried, as it was
+    (its last page would be shorter still); a chapter of one page, or short by more than SQUEEZE
+    of its length, is left as it is."""
+    calls = []
+
+    class Page:
+        def evaluate(self, script, args):
+            calls.append(args)
+            return True
+
+    done = pdf_print.Layout()
+    levels = [pdf_print._tighten(Page(), done, "2 X", "pdf-page-3", 3, 0.1) for _ in range(4)]
+    assert levels == [True, True, True, False] and calls == [["pdf-page-3", 1], ["pdf-page-3", 2], ["pdf-page-3", 0]]
+    assert done.tightened == {} and done.given_up == {"2 X"}
+    assert not pdf_print._tighten(Page(), done, "3 Y", "pdf-page-4", 3, 0.3)  # 13 % of its length
+    assert not pdf_print._tighten(Page(), done, "4 Z", "pdf-page-5", 1, 0.1)  # one page
+    assert len(calls) == 3
+
+
+@pytest.mark.browser
+def test_a_figure_that_does_not_fit_moves_past_the_blocks_that_fill_the_page_in_one_round(browser, tmp_path):
+    """A figure too tall for the room left below the text goes after as many of the one-line
+    paragraphs that follow it as fill that room, at once: printed twice (laid out, then checked),
+    not once a paragraph (the printer moved a figure one block a round)."""
+    (tmp_path / "f.png").write_bytes(_grey_png())
+    before = "".join(f"<p>Text {n} before the figure.</p>" for n in range(1, 21))
+    after = "".join(f"<p>Text {n} after the figure.</p>" for n in range(1, 41))
+    figure = (
+        '<figure><img src="f.png" alt="a" style="height: 150mm">'
+        '<figcaption><p><span class="caption-number">Fig. 1 </span>A tall figure.</p></figcaption></figure>'
+    )
+    _print(browser, tmp_path, f'<div class="bd-article">{before}{figure}{after}</div>')
+    state = pdf_print.print_pdf(tmp_path / "page.html", tmp_path / "again.pdf", browser)
+    assert state["book"]["floated"] == ["Fig. 1 later"] and state["book"]["blank"] == []
+    assert state["book"]["prints"] == 2
+    first = _lines(_pages(tmp_path / "again.pdf")[0])
+    assert "Text 1 after the figure." in first and not any(line.startswith("Fig. 1") for line in first)
 
 
 @pytest.mark.browser

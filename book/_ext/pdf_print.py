@@ -14,6 +14,7 @@ keeps the text as text, so the PDF is searchable; its outline (bookmarks) follow
 import argparse
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -347,19 +348,23 @@ PAPER_LINKS = """
 """
 
 
-# A figure moved by one block of the text: later, after the next sibling that is a block of
-# text (a paragraph, a list, an equation, a table), not a heading or another figure (the figures
-# keep their order; the tables are numbered on their own), or at the end
-# of its section after the next section's heading and first block, within its chapter; if it
-# cannot go later (it ends its chapter), earlier, before the block of text before it. Returns
-# "later", "earlier" or "" (not moved). Called with the figure's number as printed ("Fig. 4") and
-# whether it has been moved earlier before (then it goes on that way).
+# A figure moved by blocks of the text: later, after the next siblings that are blocks of text (a
+# paragraph, a list, an equation, a table), not a heading or another figure (the figures keep their
+# order; the tables are numbered on their own), or at the end of its section after the next
+# section's heading and first block, within its chapter; if it cannot go later (it ends its
+# chapter), earlier, before the blocks of text before it. Later, it passes as many blocks as fill
+# ``room``, the space (CSS px) left blank at the foot of the page before it; earlier, as many as it
+# takes for it to fit there, its height less ``room`` (the page is laid out at the width of the text
+# block, so the heights are nearly those printed; the next print tells). Returns "later",
+# "earlier" or "" (not moved). Called with the figure's number as printed ("Fig. 4"), whether it has
+# been moved earlier before (then it goes on that way), and ``room``.
 MOVE = """
-([number, back]) => {
+([number, back, room]) => {
   const shown = (el) => el.getClientRects().length > 0 && !(el.id || '').startsWith('document-');
   const step = (el, way) => { let n = el[way]; while (n && !shown(n)) n = n[way]; return n; };
   const fixed = 'section, figure, h1, h2, h3, h4, h5, h6, .pdf-part, .pdf-contents';
   const text = (el) => el && !el.matches(fixed) && !el.querySelector(fixed);
+  const height = (el) => el.getBoundingClientRect().height;
   const span = [...document.querySelectorAll('figure span.caption-number')]
       .find((s) => shown(s) && s.textContent.trim() === number);
   if (!span) return '';
@@ -373,69 +378,190 @@ MOVE = """
     const heading = [...after.children].find(shown);
     after = heading && /^H[1-6]$/.test(heading.tagName) ? step(heading, 'nextElementSibling') : null;
   }
-  if (text(after) && !back) { after.after(figure); return 'later'; }
-  const before = step(figure, 'previousElementSibling');
-  if (text(before)) { before.before(figure); return 'earlier'; }
-  return '';
+  if (text(after) && !back) {
+    let filled = height(after);
+    for (let next = step(after, 'nextElementSibling'); text(next) && filled < room;
+         next = step(next, 'nextElementSibling')) {
+      after = next;
+      filled += height(next);
+    }
+    after.after(figure);
+    return 'later';
+  }
+  let before = step(figure, 'previousElementSibling');
+  if (!text(before)) return '';
+  let passed = height(before);
+  for (let next = step(before, 'previousElementSibling'); text(next) && passed + room < height(figure);
+       next = step(next, 'previousElementSibling')) {
+    before = next;
+    passed += height(next);
+  }
+  before.before(figure);
+  return 'earlier';
 }
 """
 
-# The text block of pdf_book.css's A4 page: the margins above and below it, in mm.
-PAGE_HEIGHT, TOP, BOTTOM = 297.0, 24.0, 22.0
-# The most of a page's text block that may stay blank below its last line (tests/test_pdf.py).
-BLANK = 0.3
+# A chapter set tighter, at a level (1, 2: pdf_book.css's .pdf-tight-1, .pdf-tight-2): its lines,
+# paragraphs and equations closer; at level 0, as the rest. Called with the chapter's page class
+# (pdf-page-N) and the level.
+TIGHTEN = """
+([chapter, level]) => {
+  const section = document.querySelector(`section.${chapter}`);
+  if (!section) return false;
+  section.classList.remove('pdf-tight-1', 'pdf-tight-2');
+  if (level) section.classList.add(`pdf-tight-${level}`);
+  return true;
+}
+"""
+
+# The text block of pdf_book.css's A4 page: the margins above and below it and its width, in mm.
+PAGE_HEIGHT, TOP, BOTTOM, TEXT_WIDTH = 297.0, 24.0, 22.0, 130.0
+PX = 96 / 25.4  # CSS px per mm
+# The most of a page's text block that may stay blank below its last line (tests/test_pdf.py); the
+# least of it that the last page of a chapter (before a chapter that opens a page) holds.
+BLANK, SHORT = 0.3, 1 / 3
+# A line of text reaches a little below its ink (the box of its descenders): the printer, which
+# measures the lines (filled), asks this much more of a page than the test, which measures the ink.
+MARGIN = 0.012  # the most seen: 0.011 of the block
+# The levels of tightness a chapter whose last page is too short may be set at (TIGHTEN), and the
+# most of its length that it is tried for (the tightest level saved 7 % of the derivation, with
+# its many equations, and 4 % of the scenario's page, mostly a table).
+TIGHT_LEVELS, SQUEEZE = 2, 0.1
 
 
 def filled(pdf):
-    """How far down the text block of each page of ``pdf`` its last ink is, as a fraction of the
-    block (pdftoppm at 30 dpi, from poppler-utils)."""
-    import tempfile
+    """How far down the text block of each page of ``pdf`` its last line of text is, as a fraction
+    of the block (pdftotext -bbox-layout, from poppler-utils: a seventh of the time of rendering
+    the pages). A figure ends with its caption, so a page's last ink (tests/test_pdf.py measures
+    it) is a line of text, within its descent (MARGIN)."""
+    import html
 
-    import numpy as np
-    from PIL import Image
-
-    tool = shutil.which("pdftoppm")
+    tool = shutil.which("pdftotext")
     if tool is None:
-        raise PrintError("pdftoppm not found: install Debian's poppler-utils (apt-get install poppler-utils)")
-    with tempfile.TemporaryDirectory() as folder:
-        subprocess.run([tool, "-r", "30", "-gray", "-png", str(pdf), f"{folder}/p"], check=True)
-        out = []
-        for png in sorted(pathlib.Path(folder).glob("p-*.png")):
-            with Image.open(png) as im:
-                grey = np.asarray(im.convert("L"))
-            height = grey.shape[0]
-            top, bottom = int(height * TOP / PAGE_HEIGHT), int(height * (1 - BOTTOM / PAGE_HEIGHT))
-            rows = np.flatnonzero((grey[top:bottom] < 200).any(axis=1))
-            out.append((rows.max() / (bottom - top)) if rows.size else 0.0)
+        raise PrintError("pdftotext not found: install Debian's poppler-utils (apt-get install poppler-utils)")
+    done = subprocess.run([tool, "-bbox-layout", str(pdf), "-"], capture_output=True, text=True)
+    if done.returncode != 0:
+        raise PrintError(f"pdftotext could not read {pdf}: {done.stderr.strip()}")
+    out = []
+    for height, page in re.findall(r'<page width="[\d.]+" height="([\d.]+)">(.*?)</page>', done.stdout, flags=re.S):
+        mm = float(height) / PAGE_HEIGHT  # points per mm
+        top, bottom = TOP * mm, float(height) - BOTTOM * mm
+        lines = [
+            float(y1)
+            for y0, y1, words in re.findall(
+                r'<line xMin="[\d.]+" yMin="([\d.]+)" xMax="[\d.]+" yMax="([\d.]+)">(.*?)</line>', page, flags=re.S
+            )
+            if top <= float(y0) and float(y1) <= bottom + 1 and html.unescape(re.sub(r"<[^>]+>", "", words)).strip()
+        ]
+        out.append((max(lines) - top) / (bottom - top) if lines else 0.0)
     return out
 
 
-def place_figures(page, partial, headings=(), rounds=8):
-    """Print the page to ``partial`` until no page is more than ``BLANK`` blank because the figure
-    that opens the next page did not fit on it: such a figure is moved after the block of text
-    that follows it (MOVE), which then fills the page, as a typesetter floats a figure, or, at
-    the end of a chapter, before the block before it. A page
-    before a chapter (one of ``headings``, which open a page) and the last page may end early.
-    Returns the figures moved, in order, and the pages still too blank (none should be)."""
-    moved = []
+class Layout:
+    """What :func:`lay_out` did: the figures moved, the chapters set tighter, the pages still too
+    blank (none should be), the chapters' last pages still too short (none should be), the page
+    on which each chapter starts, and how many times the page was printed."""
+
+    def __init__(self):
+        self.moved, self.tightened, self.blank, self.short, self.starts, self.prints = [], {}, [], [], [], 0
+        self.given_up = set()  # the chapters that the tightest level did not end a page earlier
+
+
+def lay_out(page, partial, headings=(), rounds=6):
+    """Print the page to ``partial`` until it is laid out, and return the :class:`Layout`.
+
+    1. No page is more than ``BLANK`` blank because the figure that opens the next page did not
+       fit on it: such a figure is moved after the blocks of text that follow it (MOVE), which
+       then fill the page, as a typesetter floats a figure, or, at the end of a chapter, before the
+       blocks before it. The last page and a page before a chapter (one of ``headings``, which
+       open a page) may end early, but
+    2. the last page of a chapter (not the contents') holds at least ``SHORT`` of the text block:
+       a chapter that would end with a few lines on a page of their own is set tighter (TIGHTEN),
+       level by level, until it ends a page earlier (a chapter that opens a page ends one, as
+       its running head is its page's name: a later chapter's layout does not depend on it).
+    3. The table of contents (if ``headings``) gives the page on which each chapter starts: the
+       numbers of a print are filled in (FILL) for the next, and a print whose numbers are its own
+       ends the layout; a number has a box of its own width, so filling it in moves nothing.
+
+    The moves, the tightening and the numbers of one print are made together, for the next: the
+    page is printed twice when nothing moves, and once more for each round of changes. (It was
+    printed once a block a figure moved, and once more for the contents: seven times where four do.)
+    """
+    done, contents = Layout(), None
+    chapters = (
+        page.evaluate(
+            "() => [...document.querySelectorAll('section.pdf-chapter')].map(s => "
+            "[...s.classList].find(c => /^pdf-page-\\d+$/.test(c)))"
+        )
+        if headings
+        else []
+    )
+    printed = None  # the numbers in the contents of the last print
     for _ in range(rounds):
         _print(page, partial)
+        done.prints, printed = done.prints + 1, contents
         texts = pages_text(partial)[:-1]
-        starts = {p - 1 for p in start_pages(texts, headings) if p is not None} if headings else set()
-        moves, blank = 0, []
-        for i, fill in enumerate(filled(partial)[:-1]):
-            if fill >= 1 - BLANK or i + 1 in starts:
+        done.starts = start_pages(texts, headings) if headings else []
+        opening = {p for p in done.starts if p is not None}  # the pages a chapter opens, from 1
+        changes, done.blank, done.short = 0, [], []
+        for i, fill in enumerate(filled(partial)[:-1]):  # page i + 1; the last page may end early
+            if i + 2 in opening:  # the last page of a chapter, or of the contents (which may end early)
+                # the chapter that ends on the page
+                chapter = max((n for n, p in enumerate(done.starts) if p is not None and p <= i + 1), default=None)
+                if chapter is None or fill >= SHORT + MARGIN:
+                    continue
+                done.short.append(i + 1)
+                pages = i + 2 - done.starts[chapter]  # the chapter's pages
+                if chapter < len(chapters) and _tighten(page, done, headings[chapter], chapters[chapter], pages, fill):
+                    changes += 1
                 continue
-            blank.append(i + 1)
+            if fill >= 1 - BLANK + MARGIN:
+                continue
+            done.blank.append(i + 1)
             figures = [line.split(" ", 2)[:2] for line in texts[i + 1].splitlines() if line.startswith("Fig. ")]
             numbers = [" ".join(f) for f in figures if len(f) == 2 and f[1].isdigit()]
-            way = page.evaluate(MOVE, [numbers[0], f"{numbers[0]} earlier" in moved]) if numbers else ""
+            room = (1 - fill) * (PAGE_HEIGHT - TOP - BOTTOM) * PX
+            way = page.evaluate(MOVE, [numbers[0], f"{numbers[0]} earlier" in done.moved, room]) if numbers else ""
             if way:
-                moved.append(f"{numbers[0]} {way}")
-                moves += 1
-        if not moves:
-            return moved, blank
-    return moved, blank
+                done.moved.append(f"{numbers[0]} {way}")
+                changes += 1
+        if headings and done.starts != contents:  # the contents of the next print: this one's numbers
+            page.evaluate(FILL, done.starts)
+            contents = done.starts
+            changes += 1
+        if not changes:
+            break
+    if headings and done.starts != printed:
+        raise PrintError(f"the contents of the PDF give the pages {printed}, the chapters start on {done.starts}")
+    return done
+
+
+def _tighten(page, done, heading, chapter, pages, fill):
+    """Set the chapter ``heading`` (of page class ``chapter``), whose last of ``pages`` pages is
+    ``fill`` full, a level tighter if that may end it a page earlier: if it is no more than
+    ``SQUEEZE`` of its length. A chapter that the tightest level did not end a page earlier is set
+    as it was (tighter, its last page would be shorter still). Returns whether anything changed."""
+    level = done.tightened.get(heading, 0)
+    if level == 0 and (heading in done.given_up or pages < 2 or fill / (pages - 1 + fill) > SQUEEZE):
+        return False
+    if level < TIGHT_LEVELS:
+        done.tightened[heading] = level + 1
+    else:
+        done.tightened.pop(heading, None)
+        done.given_up.add(heading)
+        if level == 0:  # no level to try
+            return False
+    return page.evaluate(TIGHTEN, [chapter, done.tightened.get(heading, 0)])
+
+
+def _layout_state(layout):
+    return {
+        "floated": layout.moved,
+        "tightened": [f"{heading} (level {level})" for heading, level in layout.tightened.items()],
+        "blank": layout.blank,
+        "short": layout.short,
+        "prints": layout.prints,
+    }
 
 
 def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
@@ -467,7 +593,11 @@ def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
             outside.append(url)
             request_route.abort()
 
-    context = browser.new_context(service_workers="block")
+    # laid out at the width of the printed text block, so that the heights MOVE reads are nearly
+    # those printed (the print itself is laid out on its pages whatever the window)
+    context = browser.new_context(
+        service_workers="block", viewport={"width": round(TEXT_WIDTH * PX), "height": round(PAGE_HEIGHT * PX)}
+    )
     try:
         context.route("**/*", route)
         page = context.new_page()
@@ -499,14 +629,10 @@ def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
         if found:
             raise PrintError(f"{page_path}: " + "; ".join(found))
         headings = page.evaluate(CONTENTS)
-        state["book"]["floated"], state["book"]["blank"] = place_figures(page, partial, headings)
-        if headings:  # the table of contents: where each chapter starts, then printed again
-            pages = start_pages(pages_text(partial), headings)
-            page.evaluate(FILL, pages)
-            state["contents"] = dict(zip(headings, pages, strict=True))
-            _print(page, partial)
-            if start_pages(pages_text(partial), headings) != pages:
-                raise PrintError(f"{page_path}: filling in the page numbers of the contents moved the chapters")
+        layout = lay_out(page, partial, headings)
+        state["book"].update(_layout_state(layout))
+        if headings:  # the table of contents: where each chapter starts
+            state["contents"] = dict(zip(headings, layout.starts, strict=True))
         partial.replace(pdf_path)  # a killed run leaves no half-written book.pdf
         if paper_path is not None:  # the same page, with the paper-length version's style
             paper_path = pathlib.Path(paper_path)
@@ -519,7 +645,7 @@ def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
             if found:
                 raise PrintError(f"{page_path}: " + "; ".join(found))
             partial = paper_path.with_suffix(".partial.pdf")
-            state["paper"]["floated"], state["paper"]["blank"] = place_figures(page, partial)
+            state["paper"].update(_layout_state(lay_out(page, partial)))
             partial.replace(paper_path)
     finally:
         context.close()
@@ -540,8 +666,16 @@ def main(argv=None):
     for name in ("book", "paper"):
         if state.get(name, {}).get("floated"):
             print(f"pdf_print: {name}: figures moved to fill a page: {', '.join(state[name]['floated'])}")
+        if state.get(name, {}).get("tightened"):
+            print(f"pdf_print: {name}: set tighter to end a page earlier: {', '.join(state[name]['tightened'])}")
         if state.get(name, {}).get("blank"):  # tests/test_pdf.py fails on it
             print(f"pdf_print: warning: {name}: pages more than {BLANK:.0%} blank: {state[name]['blank']}")
+        if state.get(name, {}).get("short"):  # tests/test_pdf.py fails on it
+            print(
+                f"pdf_print: warning: {name}: last pages of chapters less than {SHORT:.0%} full: {state[name]['short']}"
+            )
+        if name in state:
+            print(f"pdf_print: {name}: printed {state[name]['prints']} times")
     missing = [heading for heading, page in state.get("contents", {}).items() if page is None]
     if missing:  # tests/test_pdf.py fails on it
         print(f"pdf_print: warning: chapters not found in the PDF for its contents: {missing}")

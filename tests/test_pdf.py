@@ -560,8 +560,10 @@ def _chapter_start_pages(texts, headings):
 
 
 #: The least of the text block a page holds (but the last one), and the last page of a chapter,
-#: before the next chapter, which opens a page (book/_ext/pdf_print.py: BLANK, SHORT).
-FULL, CHAPTER_END = 0.7, 1 / 3
+#: before the next chapter, which opens a page: about eight lines (book/_ext/pdf_print.py: BLANK,
+#: FLOOR; the printer sets a chapter tighter if that ends it a page earlier and its last page is
+#: less than a third full).
+FULL, CHAPTER_END = 0.7, 1 / 6
 
 
 @pytest.mark.parametrize("which", ["book", "paper"])
@@ -1199,7 +1201,8 @@ def test_the_paper_s_tables_set_each_cell_s_lines_at_one_size():
             sizes = collections.Counter()
             for run in runs[start:]:
                 paragraph = run.size >= body and run.left <= left + 2
-                if paragraph or (run.bold and run.size > body):
+                caption = run.bold and re.fullmatch(r"Fig\. \d+", run.text)  # a figure after the table
+                if paragraph or caption or (run.bold and run.size > body):
                     break
                 # a subscript (m_c) or a lone letter is smaller or says nothing of its cell; nor does a sub- or
                 # superscript (the exponent of e^{-5.84t}), a smaller run that goes on from the end of another

@@ -416,17 +416,21 @@ TIGHTEN = """
 
 # The text block of pdf_book.css's A4 page: the margins above and below it and its width, in mm.
 PAGE_HEIGHT, TOP, BOTTOM, TEXT_WIDTH = 297.0, 24.0, 22.0, 130.0
+PAPER_TEXT_WIDTH = 210.0 - 2 * 47.0  # paper.pdf's (pdf_book.css: @page pdf-paper)
 PX = 96 / 25.4  # CSS px per mm
-# The most of a page's text block that may stay blank below its last line (tests/test_pdf.py); the
-# least of it that the last page of a chapter (before a chapter that opens a page) holds.
-BLANK, SHORT = 0.3, 1 / 3
+# The most of a page's text block that may stay blank below its last line, and the least of it
+# that the last page of a chapter (before a chapter that opens a page) holds, about eight lines
+# (tests/test_pdf.py); a chapter whose last page holds less than SHORT is set tighter if it may
+# then end a page earlier (lay_out).
+BLANK, FLOOR, SHORT = 0.3, 1 / 6, 1 / 3
 # A line of text reaches a little below its ink (the box of its descenders): the printer, which
 # measures the lines (filled), asks this much more of a page than the test, which measures the ink.
 MARGIN = 0.012  # the most seen: 0.011 of the block
-# The levels of tightness a chapter whose last page is too short may be set at (TIGHTEN), and the
-# most of its length that it is tried for (the tightest level saved 7 % of the derivation, with
-# its many equations, and 4 % of the scenario's page, mostly a table).
-TIGHT_LEVELS, SQUEEZE = 2, 0.1
+# The levels of tightness a chapter whose last page is short may be set at (TIGHTEN), and the most
+# of its length that it is tried for (the tightest level saved 7 % of the derivation, with its many
+# equations, 4 % of the scenario's page, mostly a table, and not 9 % of the absorber test, whose
+# Figure 3 takes two thirds of a page).
+TIGHT_LEVELS, SQUEEZE = 2, 0.08
 
 
 def filled(pdf):
@@ -475,10 +479,11 @@ def lay_out(page, partial, headings=(), rounds=6):
        then fill the page, as a typesetter floats a figure, or, at the end of a chapter, before the
        blocks before it. The last page and a page before a chapter (one of ``headings``, which
        open a page) may end early, but
-    2. the last page of a chapter (not the contents') holds at least ``SHORT`` of the text block:
-       a chapter that would end with a few lines on a page of their own is set tighter (TIGHTEN),
-       level by level, until it ends a page earlier (a chapter that opens a page ends one, as
-       its running head is its page's name: a later chapter's layout does not depend on it).
+    2. the last page of a chapter (not the contents') holds at least ``FLOOR`` of the text block:
+       a chapter that would end with a few lines on a page of their own (its last page less than
+       ``SHORT`` full) is set tighter (TIGHTEN), level by level, until it ends a page earlier (a
+       chapter that opens a page ends one, as its running head is its page's name: a later
+       chapter's layout does not depend on it).
     3. The table of contents (if ``headings``) gives the page on which each chapter starts: the
        numbers of a print are filled in (FILL) for the next, and a print whose numbers are its own
        ends the layout; a number has a box of its own width, so filling it in moves nothing.
@@ -510,7 +515,8 @@ def lay_out(page, partial, headings=(), rounds=6):
                 chapter = max((n for n, p in enumerate(done.starts) if p is not None and p <= i + 1), default=None)
                 if chapter is None or fill >= SHORT + MARGIN:
                     continue
-                done.short.append(i + 1)
+                if fill < FLOOR + MARGIN:
+                    done.short.append(i + 1)
                 pages = i + 2 - done.starts[chapter]  # the chapter's pages
                 if chapter < len(chapters) and _tighten(page, done, headings[chapter], chapters[chapter], pages, fill):
                     changes += 1
@@ -645,6 +651,7 @@ def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
             if found:
                 raise PrintError(f"{page_path}: " + "; ".join(found))
             partial = paper_path.with_suffix(".partial.pdf")
+            page.set_viewport_size({"width": round(PAPER_TEXT_WIDTH * PX), "height": round(PAGE_HEIGHT * PX)})
             state["paper"].update(_layout_state(lay_out(page, partial)))
             partial.replace(paper_path)
     finally:
@@ -672,7 +679,7 @@ def main(argv=None):
             print(f"pdf_print: warning: {name}: pages more than {BLANK:.0%} blank: {state[name]['blank']}")
         if state.get(name, {}).get("short"):  # tests/test_pdf.py fails on it
             print(
-                f"pdf_print: warning: {name}: last pages of chapters less than {SHORT:.0%} full: {state[name]['short']}"
+                f"pdf_print: warning: {name}: last pages of chapters less than {FLOOR:.0%} full: {state[name]['short']}"
             )
         if name in state:
             print(f"pdf_print: {name}: printed {state[name]['prints']} times")

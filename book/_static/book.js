@@ -31,7 +31,7 @@ document.addEventListener("DOMContentLoaded", () => {
     title.after(button);
   }
 
-  for (const img of article.querySelectorAll("figure img, div.output img, section > img")) {
+  for (const img of article.querySelectorAll("figure img, div.output img, section > img, div.container > img")) {
     if (img.closest("a")) continue;
     const link = document.createElement("a");
     link.href = img.getAttribute("src");

@@ -1182,14 +1182,18 @@ def _body_size(pages):
     return sizes.most_common(1)[0][0]
 
 
-def test_the_paper_s_tables_set_each_cell_s_lines_at_one_size():
-    """paper.pdf: a table's header, its cells and each cell's second line (a regime below its
-    damping ratio, an interval below its value, a verdict's reason) at one size, exponents aside. The theme sets
-    <small> in rem, and the second lines of Tables 2 and 3 were once larger than the first."""
-    pages = _runs(PAPER)
+@pytest.mark.parametrize("pdf", [PAPER, PDF], ids=["paper", "book"])
+def test_the_tables_set_each_cell_s_lines_at_one_size(pdf):
+    """A table's header, its cells and each cell's second line (a regime below its damping ratio, an
+    interval below its value, a verdict's reason) at one size, exponents aside. The theme sets <small>
+    in rem, and the second lines of paper.pdf's Tables 2 and 3, and of book.pdf's tables, were once
+    larger than the first."""
+    pages = _runs(pdf)
     body = _body_size(pages)
     tables = 0
     for runs in pages:
+        if not any(r.size == body for r in runs):
+            continue  # a page of figures
         left = min(r.left for r in runs if r.size == body)  # a table's cells are padded: they start right of it
         for i, caption in enumerate(runs):
             if not (caption.bold and re.fullmatch(r"Table \d+", caption.text)):
@@ -1201,8 +1205,8 @@ def test_the_paper_s_tables_set_each_cell_s_lines_at_one_size():
             sizes = collections.Counter()
             for run in runs[start:]:
                 paragraph = run.size >= body and run.left <= left + 2
-                caption = run.bold and re.fullmatch(r"Fig\. \d+", run.text)  # a figure after the table
-                if paragraph or caption or (run.bold and run.size > body):
+                figure = run.bold and re.fullmatch(r"Fig\. \d+", run.text)  # a figure after the table
+                if paragraph or figure or (run.bold and run.size > body):
                     break
                 # a subscript (m_c) or a lone letter is smaller or says nothing of its cell; nor does a sub- or
                 # superscript (the exponent of e^{-5.84t}), a smaller run that goes on from the end of another
@@ -1214,9 +1218,9 @@ def test_the_paper_s_tables_set_each_cell_s_lines_at_one_size():
                 )
                 if run.face.startswith("LMRoman") and len(re.sub(r"\W", "", run.text)) >= 3 and not continues:
                     sizes[run.size] += 1
-            assert len(sizes) == 1, f"paper.pdf {caption.text}: its text in {len(sizes)} sizes {dict(sizes)}"
+            assert len(sizes) == 1, f"{pdf.name} {caption.text}: its text in {len(sizes)} sizes {dict(sizes)}"
             tables += 1
-    assert tables >= 5, f"only {tables} tables measured in paper.pdf"
+    assert tables >= 5, f"only {tables} tables measured in {pdf.name}"
 
 
 def test_the_paper_sets_its_errata_at_the_body_s_size():

@@ -99,6 +99,7 @@ def test_the_committed_absorber_test_against_an_exact_fit():
     # a false positive of the committed data: its compression term is positive, which is digressive there
     assert _quadratic(*strokes["compression"])[0] > 0
     assert (r.c_comp_bend, r.c_comp_bend_reading) == ("a significant bend", DIGRESSIVE)
+    assert r.c_comp_bend_text == "a significant bend"  # the page says it, beside the reconstruction's straight lines
     assert r.c_familywise == pytest.approx(1 - 0.95**2, rel=1e-12)
     speeds = np.asarray(strokes["rebound"][0])
     assert r.c_digressive_intercept == pytest.approx(np.polyfit(speeds, c * speeds**0.8, 1)[1], rel=1e-9)
@@ -172,8 +173,10 @@ def test_a_rebound_only_file(tmp_path):
     path = _write(tmp_path / "rebound only.csv", {"rebound": strokes["rebound"]})
     r = _results(path)
     assert r.c_fit == pytest.approx(exact_fit(*strokes["rebound"])[0], rel=1e-12)
-    comp = [f.name for f in r.__dataclass_fields__.values() if f.name.startswith("c_comp_") and f.name != "c_comp_text"]
+    texts = ("c_comp_text", "c_comp_bend_text")  # the phrases that say the stroke is missing
+    comp = [f.name for f in r.__dataclass_fields__.values() if f.name.startswith("c_comp_") and f.name not in texts]
     assert comp and all(getattr(r, name) is None for name in comp)
+    assert r.c_comp_bend_text == "no test: the file has no compression stroke"
     assert r.c_ratio is None and "compression" not in r.fits
     assert r.c_comp_text == "not measured, as the file has no compression stroke"
     assert "no compression stroke" in r.c_comp_text

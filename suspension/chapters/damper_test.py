@@ -113,6 +113,8 @@ class DamperTest:  # numpydoc ignore=EX01
     c_bend, c_bend_reading, c_comp_bend, c_comp_bend_reading : str or None
         Each stroke's curvature test and its reading
         (:func:`suspension.chapters.spring_test.bend_phrases`).
+    c_comp_bend_text : str
+        The compression stroke's curvature test, or that the file has no compression stroke.
     c_familywise : float
         The chance that a file of straight lines shows a significant bend on at least one of its
         strokes (:func:`familywise`).
@@ -160,6 +162,7 @@ class DamperTest:  # numpydoc ignore=EX01
     c_bend_reading: str
     c_comp_bend: str | None
     c_comp_bend_reading: str | None
+    c_comp_bend_text: str
     c_familywise: float
     c_digressive_intercept: float
 
@@ -446,6 +449,7 @@ def results(inp):  # numpydoc ignore=EX01
         c_bend_reading=phrases["rebound"][1],
         c_comp_bend=comp_phrases[0],
         c_comp_bend_reading=comp_phrases[1],
+        c_comp_bend_text=comp_phrases[0] or "no test: the file has no compression stroke",
         c_familywise=familywise(len(fits)),
         c_digressive_intercept=digressive_intercept(damper.loc[damper["stroke"] == "rebound", "velocity_m_per_s"], c),
     )

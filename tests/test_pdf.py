@@ -430,9 +430,12 @@ def test_no_heading_is_stranded_at_the_foot_of_a_page(which):
     stranded = []
     for number, (height, blocks) in enumerate(_blocks(PDF if which == "book" else PAPER), 1):
         body = [b for b in blocks if TOP <= b[0] and b[1] <= height - BOTTOM]
-        # a heading, or a table's caption without its rows, as the last text of the page
-        if body and (max(body)[2] in headings or re.match(r"Table \d+ ", max(body)[2])):
-            stranded.append((number, max(body)[2][:60]))
+        # a heading (or its first lines: a heading split over two pages), or a table's caption without its
+        # rows, as the last text of the page
+        last = max(body)[2] if body else ""
+        split = len(last) >= 10 and any(h.startswith(last) and h != last for h in headings)
+        if body and (last in headings or split or re.match(r"Table \d+ ", last)):
+            stranded.append((number, last[:60]))
     assert stranded == [], f"{which}: headings or table captions as the last text of a page: {stranded}"
 
 

@@ -175,15 +175,15 @@ def _root_cell(m, c, k, key):
 
 def test_the_table_against_numpy_roots(committed):
     table = committed.table
-    columns = ["m (kg)", "the mass of", "ζ, fitted", "λ, fitted (1/s)", "ζ, paper's", "λ, paper's (1/s)"]
+    columns = ["m (kg)", "case", "ζ, fitted", "λ, fitted (1/s)", "ζ, paper's", "λ, paper's (1/s)"]
     assert list(table.columns) == columns
     masses = ["30", "39.7", "39.967", "40", "50", "635.2", "639.48", "640"]
     assert table["m (kg)"].tolist() == masses
-    assert table["the mass of"].tolist() == [
+    assert table["case"].tolist() == [
         "Figure 4",
         "m_c, fitted",
         "m_c, paper's",
-        "critical, paper's Sec. 3",  # the paper's 40 kg: its text calls it critical; its Figure 4 has 30 and 50 kg
+        "the paper's critical mass",  # the paper's 40 kg: its text calls it critical; its Figure 4 has 30 and 50 kg
         "Figure 4",
         "ζ = 0.25, fitted",
         "ζ = 0.25, paper's",
@@ -381,7 +381,7 @@ def test_other_masses_damping_ratio_and_start(committed):
     r = _results(masses="25,42.5,640", zeta="0.3", x0="-0.05", v0="0.2")
     k, c = r.k_fit, r.c_fit
     assert r.masses == (25.0, 42.5, 640.0) and (r.x0, r.v0, r.zeta_fig5) == (-0.05, 0.2, 0.3)
-    table = r.table.set_index("the mass of")
+    table = r.table.set_index("case")
     # an input mass that is also the paper's Figure 5 mass is named once, for both
     assert table.loc["an input; Figure 5, paper's", "m (kg)"] == "640"
     assert table.loc["an input", "m (kg)"].tolist() == ["25", "42.5"]  # an input, as given

@@ -107,7 +107,7 @@ def test_the_tables_show_every_mass_as_the_book_writes_it():
     assert sag.loc["640\xa0kg (paper's k and c)"].tolist() == ["2047.7", "–", "impossible", "–"]
     decay = r.decay_table.set_index("mass")
     assert decay.loc["30\xa0kg (Figure 4)"].tolist() == ["1.150", "–", "–", "–", "0.74"]
-    assert decay.loc["40\xa0kg (critical, paper's Sec. 3)", "overshoot (%)"] == "<\xa00.001"
+    assert decay.loc["40\xa0kg (the paper's critical mass)", "overshoot (%)"] == "<\xa00.001"
     assert (
         decay.loc["635.2\xa0kg (Figure 5)", "ζ"] == "0.250"
         and decay.loc["635.2\xa0kg (Figure 5)", "overshoot (%)"] == "44.4"

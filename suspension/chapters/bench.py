@@ -312,18 +312,18 @@ def mass_origin(m):
     Returns
     -------
     str
-        ``"Figure 4"`` for the paper's 30 and 50 kg, ``"critical, paper's Sec. 3"`` for the 40 kg
+        ``"Figure 4"`` for the paper's 30 and 50 kg, ``"the paper's critical mass"`` for the 40 kg
         that the paper calls critical (its text, not its Figure 4), else ``"an input"``.
 
     Examples
     --------
     >>> [mass_origin(m) for m in (30.0, 40.0, 50.0, 42.5)]
-    ['Figure 4', "critical, paper's Sec. 3", 'Figure 4', 'an input']
+    ['Figure 4', "the paper's critical mass", 'Figure 4', 'an input']
     """
     if m in paper.FIG4_MASSES:
         return "Figure 4"
     if m == paper.CRITICAL_MASS:
-        return "critical, paper's Sec. 3"
+        return "the paper's critical mass"
     return "an input"
 
 

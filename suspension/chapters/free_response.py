@@ -190,7 +190,7 @@ class FreeResponse:  # numpydoc ignore=EX01
         """The cases: each mass, and with each pair of k and c its damping ratio over its regime, and its roots."""
         rows = []
         for m, key, name in self._masses():
-            row = {"m (kg)": quantities.number(key, m), "the mass of": name}
+            row = {"m (kg)": quantities.number(key, m), "case": name}
             for which, k, c, suffix in self._pairs():
                 l1, l2 = model.characteristic_roots(m, c, k)
                 state = regime(m, c, k)

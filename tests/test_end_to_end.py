@@ -67,6 +67,9 @@ FALSE_FOR_OTHER_DATA = [
     "lie on the line",  # the paper's k and c beside the fitted ones, in the captions of Figures 4 and 5
     "no significant bend",  # the spring: the second data set's is progressive
 ]
+# The pages where a sentence above is true of the second data set: its damper is straight on both strokes, and
+# the absorber page says what the shape test finds on each.
+TRUE_THERE = {"no significant bend": {"notebooks/damper_test"}}
 # A file name that is Markdown, HTML, a MyST substitution, maths and what smart quotes rewrite
 # (quotes, "...", "--") at once, with spaces and letters beyond ASCII, Chinese ones among them, which
 # the figures' font lacks (drawn in the fallback font, suspension.plots.FALLBACK_FONT; in the legends
@@ -198,7 +201,8 @@ def test_every_data_page_changed(switched, name):
 def test_no_page_keeps_a_sentence_false_for_the_new_data(switched, name):
     text = page(switched[0] / "_build" / "html", name).text
     for sentence in FALSE_FOR_OTHER_DATA:
-        assert sentence not in text, f"{name}: {sentence!r}"
+        if name not in TRUE_THERE.get(sentence, ()):
+            assert sentence not in text, f"{name}: {sentence!r}"
 
 
 def test_the_fit_pages_name_the_new_files_and_say_what_they_show(switched):
@@ -213,6 +217,7 @@ def test_the_fit_pages_name_the_new_files_and_say_what_they_show(switched):
     assert "lies outside the interval" in spring_page  # k is about 23 kN/m, not 3065
     assert "progressive: the spring stiffens under load" in spring_page
     assert "the compression damping is the larger" in damper_page
+    assert "on compression, no significant bend" in damper_page  # its straight compression stroke, not the committed
     assert "files of your own, not the committed reconstruction" in page(html_dir, "book/index").text
 
 

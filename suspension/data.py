@@ -216,17 +216,11 @@ _NOT_FINITE = re.compile(r"[+-]?(nan|inf|infinity)", re.IGNORECASE)
 # accepts more (blanks, '_' between digits, 'inf', 'nan', non-ASCII digits), but only with other characters.
 _NOT_A_NUMBER_CHAR = re.compile(r"[^0-9eE.+-]")
 
-#: The most characters of a cell (or a header) that a message quotes, as :mod:`suspension.inputs` cuts a setting: a
-#: cell may be megabytes long, and the message is read on one line of a build log.
-SHOWN = 60
-
-
-def _shown(text):
-    """``text`` quoted for a message, cut to :data:`SHOWN` characters, saying how long it was."""
-    text = str(text)
-    if len(text) <= SHOWN:
-        return repr(text)
-    return f"{text[:SHOWN]!r}... ({len(text)} characters)"
+#: The most characters of a cell (or a header) that a message quotes, the cut of a setting's value
+#: (:data:`suspension.inputs.SHOWN`): a cell may be megabytes long, and the message is read on one line of a build log.
+SHOWN = inputs.SHOWN
+#: A cell quoted for a message, cut as a setting's value is (``inputs._shown``).
+_shown = inputs._shown
 
 
 def _file(path):

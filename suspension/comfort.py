@@ -28,7 +28,7 @@ raises ValueError naming the parameter, the value and its unit.
 from typing import NamedTuple
 
 import numpy as np
-from scipy import integrate, signal
+from scipy import integrate, linalg, signal
 
 from . import forced, measures, model
 from ._validate import check_nonnegative, check_positive, scalar
@@ -344,10 +344,14 @@ def weighting_magnitude(f, weighting="k"):
     return _magnitude(f, _weighting(weighting))
 
 
-def _magnitude(f, p):
-    """|W| at ``f`` (Hz) for the parameters ``p``: the shape of ``f``, a numpy float for a scalar."""
+def _magnitude(f, p, coefficients=None):
+    """|W| at ``f`` (Hz) for the parameters ``p``: the shape of ``f``, a numpy float for a scalar.
+
+    ``coefficients``, :func:`_coefficients` of ``p`` computed once by a caller that evaluates
+    the weighting at many single frequencies (a quadrature's integrand).
+    """
     f = check_nonnegative(f, "frequency", "f", "Hz")
-    num, den = _coefficients(p)
+    num, den = _coefficients(p) if coefficients is None else coefficients
     s = 2j * np.pi * f
     return np.abs(np.polyval(num, s) / np.polyval(den, s))[()]
 
@@ -543,10 +547,11 @@ def weighted_rms(m, c, k, road_class="A", speed=50 / 3.6, weighted=True, weighti
         raise ValueError(f"weighted must be True or False, got weighted={weighted!r}")
     p = _weighting(weighting)
     lo, hi = road_band(speed)
+    coefficients = _coefficients(p)
 
     def integrand(log_f):
         f = np.exp(log_f)
-        gain = forced.acceleration_gain(f, m, c, k) * (_magnitude(f, p) if weighted else 1.0)
+        gain = forced.acceleration_gain(f, m, c, k) * (_magnitude(f, p, coefficients) if weighted else 1.0)
         return float(gain**2 * temporal_psd(f, road_class, speed) * f)
 
     fn = float(model.natural_frequency(m, k)) / (2 * np.pi)
@@ -556,13 +561,42 @@ def weighted_rms(m, c, k, road_class="A", speed=50 / 3.6, weighted=True, weighti
     return float(np.sqrt(value))
 
 
+def _lsim(a, b, c, d, u, dt):
+    """``scipy.signal.lsim``'s response of a two-state system from rest, its loop run by ``lfilter``.
+
+    The same exact discretization as ``lsim``'s, with the inputs ``u`` (one row per sample, ``dt``
+    apart) linear between samples: the state obeys x[i] = A_d x[i-1] + w[i], with w from the
+    inputs at samples i-1 and i. ``lsim`` runs that recurrence in a Python loop, 0.5 s for a
+    minute at 1000 Hz; here it is the filter (I - A_d z^-1)^-1 = adj(I - A_d z^-1) / det, the
+    same to about 1e-10 of the largest value (``tests/test_comfort.py``) and 50 times faster.
+    """
+    a, b, c, d = (np.asarray(v, dtype=float) for v in (a, b, c, d))
+    n, p = b.shape
+    augmented = np.zeros((n + 2 * p, n + 2 * p))  # d/dt [x, u, u'] for u linear over a step
+    augmented[:n, :n], augmented[:n, n : n + p], augmented[n : n + p, n + p :] = a * dt, b * dt, np.eye(p)
+    step = linalg.expm(augmented)
+    ad, bd1 = step[:n, :n], step[:n, n + p :]
+    bd0 = step[:n, n : n + p] - bd1
+    w = np.zeros((u.shape[0], n))
+    w[1:] = u[:-1] @ bd0.T + u[1:] @ bd1.T
+    det = [1.0, -(ad[0, 0] + ad[1, 1]), ad[0, 0] * ad[1, 1] - ad[0, 1] * ad[1, 0]]
+    x = np.column_stack(
+        [
+            signal.lfilter([1.0, -ad[1, 1]], det, w[:, 0]) + signal.lfilter([0.0, ad[0, 1]], det, w[:, 1]),
+            signal.lfilter([0.0, ad[1, 0]], det, w[:, 0]) + signal.lfilter([1.0, -ad[0, 0]], det, w[:, 1]),
+        ]
+    )
+    return x @ c.T + u @ d.T
+
+
 def simulate_ride(m, c, k, road_class="A", speed=50 / 3.6, duration=60.0, fs=1000.0, seed=0):
     """Time-domain ride over a random road: body acceleration, unweighted and W_k-weighted.
 
     The road (:func:`road_profile`, one period of ``speed * duration`` metres) is sampled at
-    ``fs``; the response to the road elevation and its rate is computed by ``scipy.signal.lsim``
-    on the state space of :math:`m\\ddot x = -c(\\dot x - \\dot y) - k(x - y)`, started from the
-    periodic steady state by running the road twice and keeping the second pass.
+    ``fs``; the response to the road elevation and its rate is that of ``scipy.signal.lsim`` (the
+    inputs linear between samples, :func:`_lsim`) on the state space of
+    :math:`m\\ddot x = -c(\\dot x - \\dot y) - k(x - y)`, started from the periodic steady state by
+    running the road twice and keeping the second pass.
 
     Parameters
     ----------
@@ -611,10 +645,9 @@ def simulate_ride(m, c, k, road_class="A", speed=50 / 3.6, duration=60.0, fs=100
     b_mat = [[0.0, 0.0], [k / m, c / m]]
     c_mat = [[1.0, 0.0], [-k / m, -c / m]]
     d_mat = [[0.0, 0.0], [k / m, c / m]]
-    system = signal.StateSpace(a_mat, b_mat, c_mat, d_mat)
     t = np.arange(2 * z.size) / fs
     u = np.column_stack([np.tile(z, 2), np.tile(zdot, 2)])
-    _, y, _ = signal.lsim(system, u, t)
+    y = _lsim(a_mat, b_mat, c_mat, d_mat, u, 1 / fs)
     second = slice(z.size, None)
     acc = y[second, 1]
     acc_w = signal.sosfilt(sos, np.tile(acc, 2))[z.size :]  # filter also started in its steady state

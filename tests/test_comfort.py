@@ -342,6 +342,27 @@ def test_simulate_ride_gives_the_steady_state_displacement_of_the_periodic_road(
     assert ride["x"][0] == pytest.approx(steady[0], rel=1e-2, abs=1e-3 * np.max(np.abs(steady)))
 
 
+@pytest.mark.parametrize(("m", "c"), [(50.0, C), (640.0, C), (50.0, 0.0), (30.0, 9000.0)])
+def test_simulate_ride_is_scipy_lsim_on_the_road_run_twice(m, c):
+    """The ride's recurrence, run by lfilter, gives what ``scipy.signal.lsim`` gives on the same inputs.
+
+    Underdamped, lightly damped, undamped (the start from rest never dies out: the two differ most) and
+    overdamped; the road rebuilt from road_profile with the ride's seed, its rate the slope times the speed.
+    """
+    from scipy import signal
+
+    speed, fs, duration = 50 / 3.6, 1000.0, 4.0
+    ride = comfort.simulate_ride(m, c, K, "B", speed=speed, duration=duration, fs=fs, seed=5)
+    _, z, slope = comfort.road_profile(speed * duration, speed / fs, "B", seed=5)
+    a, b = [[0.0, 1.0], [-K / m, -c / m]], [[0.0, 0.0], [K / m, c / m]]
+    system = signal.StateSpace(a, b, [[1.0, 0.0], [-K / m, -c / m]], [[0.0, 0.0], [K / m, c / m]])
+    u = np.column_stack([np.tile(z, 2), np.tile(slope * speed, 2)])
+    _, y, _ = signal.lsim(system, u, np.arange(2 * z.size) / fs)
+    for column, name in ((0, "x"), (1, "acc")):
+        expected = y[z.size :, column]
+        assert np.max(np.abs(ride[name] - expected)) <= 1e-9 * np.max(np.abs(expected)), name
+
+
 def test_road_profile_is_the_documented_sum_of_cosines():
     """The elevation summed directly, z(x) = sum_i A_i cos(2 pi n_i x + phi_i), with A_i = sqrt(2 G_d(n_i) dn)
     in the ISO band and phases phi_i uniform on [0, 2 pi) from numpy's default generator with the seed

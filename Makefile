@@ -18,6 +18,11 @@ export PYTHONPATH := $(CURDIR)$(if $(PYTHONPATH),:$(PYTHONPATH))
 # another environment (~/.cache/matplotlib) can name fonts that are gone, and every figure then
 # writes "findfont" warnings to stderr, which fail the notebook checks.
 export MPLCONFIGDIR := $(abspath $(VENV))/mplconfig
+# Python's compiled files (and pytest's, of the tests with their asserts rewritten) in the
+# environment, not beside the sources: written even where PYTHONDONTWRITEBYTECODE is set, since
+# compiling every module again in every test worker and kernel costs a fast-tier run about 10 s.
+export PYTHONPYCACHEPREFIX := $(abspath $(VENV))/pycache
+unexport PYTHONDONTWRITEBYTECODE
 
 .PHONY: book pdf test check lint bench notebooks lab mutation clean
 
@@ -84,12 +89,11 @@ test: $(STAMP) lint  ## The whole suite: lint, nbval, strict book and PDF builds
 	exit $$status
 
 # The fast tier, for a quick run while working: no build, no PDF, no browser (the tests that read
-# a build skip without one). make test runs all of it and the rest.
-check: $(STAMP) lint  ## Lint, nbval, unit tests and doctests: the tests that need no build (about 1.5 minutes).
-	@status=0; \
-	$(PYTEST) -n auto --dist loadscope --nbval --nbval-current-env notebooks || status=1; \
-	$(PYTEST) -n auto --dist loadscope -m "not slow and not browser and not timing" tests suspension || status=1; \
-	exit $$status
+# a build skip without one). make test runs all of it and the rest. One pytest run for nbval and the
+# tests, the notebooks first: no worker waits at the end of one stage for the other's last file.
+check: $(STAMP) lint  ## Lint, nbval, unit tests and doctests: the tests that need no build (about 80 s).
+	@$(PYTEST) -n auto --dist loadscope --nbval --nbval-current-env \
+	    -m "not slow and not browser and not timing" notebooks tests suspension
 
 # .pre-commit-config.yaml runs the same commands (tests/test_publishing.py holds them together).
 # actionlint checks the workflows and, through shellcheck (both pinned in requirements.txt, so no

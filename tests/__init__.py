@@ -3,6 +3,8 @@
 import importlib.util
 import pathlib
 
+import pytest
+
 EXTENSIONS = pathlib.Path(__file__).resolve().parents[1] / "book" / "_ext"
 
 
@@ -15,6 +17,19 @@ def load_extension(name):
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
+
+
+def reads_the_build(page):
+    """Mark a test that reads the built book: skipped until ``page`` exists, and ``slow``.
+
+    ``make check`` builds nothing, so it runs none of them even where an earlier ``make book``
+    left a build; ``make test`` runs them on the build it has just made.
+    """
+
+    def mark(test):
+        return pytest.mark.slow(pytest.mark.skipif(not page.exists(), reason="the book is not built: make book")(test))
+
+    return mark
 
 
 def lift_fig5_mass_check(monkeypatch):

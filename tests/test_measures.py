@@ -175,11 +175,15 @@ def test_period_decrement_and_overshoot_at_light_damping(zeta):
 @pytest.mark.parametrize("zeta", ZETAS)
 @pytest.mark.parametrize("v0", [0.0, 0.7, -2.0])
 def test_decay_envelope_bounds_and_touches_the_response(zeta, v0):
-    """R e^{-at} >= |x| at every time, and |x| reaches it once per half period."""
+    """R e^{-at} >= |x| at every time, and |x| reaches it once per half period.
+
+    |x| / (R e^{-at}) is |cos(w_d t - phi)|: 500 samples a half period put one within pi/1000 of
+    its peak, where it is at least cos(pi/1000) = 1 - 4.9e-6.
+    """
     c = _c(zeta)
     wd = float(model.damped_frequency(M, c, K))
     half = np.pi / wd
-    t = np.linspace(0, 6 * half, 6001)
+    t = np.linspace(0, 6 * half, 3001)
     x = response(t, M, c, K, 0.1, v0)
     env = model.decay_envelope(t, M, c, K, 0.1, v0)
     assert np.all(np.abs(x) <= env * (1 + 1e-12))

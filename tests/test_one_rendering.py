@@ -15,10 +15,9 @@ import re
 import shutil
 import subprocess
 
-import pytest
-
 from suspension import inputs, quantities
 
+from . import reads_the_build
 from .test_end_to_end import _Page
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -185,7 +184,7 @@ def test_other_renderings_are_those_a_reader_would_take_for_the_same_quantity():
     assert "3066" in {text for text, _, _ in other_renderings("k_fit", 3065.8)}  # no column of spring rates
 
 
-@pytest.mark.skipif(not (HTML / "index.html").exists(), reason="build the book first: make book")
+@reads_the_build(HTML / "index.html")
 def test_no_key_quantity_is_written_two_ways():
     values = key_values()
     assert len(values) > 50
@@ -194,8 +193,9 @@ def test_no_key_quantity_is_written_two_ways():
     for name, value in values.items():
         for text, with_unit, unit in other_renderings(name, value):
             pattern = _pattern(text, with_unit, unit)
+            digits = text.lstrip(MINUS)  # in every match: a page without it is not searched
             for where, body in texts.items():
-                for match in pattern.finditer(body):
+                for match in pattern.finditer(body) if digits in body else ():
                     context = body[max(0, match.start() - 40) : match.end() + 20].replace("\n", " ")
                     found.append(f"{where}: {name} = {quantities.text(name, value)} written {text!r}: ...{context}...")
     assert not found, "\n".join(found[:40])

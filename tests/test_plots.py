@@ -10,7 +10,7 @@ from suspension import plots
 from suspension.data import load_damper_test, load_spring_test
 from suspension.fit import damping_coefficients, spring_rate
 
-from . import load_extension
+from . import load_extension, reads_the_build
 from .reference import relative_error, response
 from .test_fit import exact_fit
 
@@ -504,7 +504,7 @@ def _words(text):
     return [word for word in re.findall(r"[A-Za-z]+", text) if len(word) > 1]
 
 
-@pytest.mark.skipif(not (HTML / "index.html").exists(), reason="the book is not built: run `make book` first")
+@reads_the_build(HTML / "index.html")
 def test_every_figure_of_the_book_is_svg_and_its_alt_text_says_what_it_shows():
     """The alt text is a sentence of its own: not a file name, not the caption's first sentence again."""
     found = set()

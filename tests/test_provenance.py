@@ -8,13 +8,13 @@ import tomllib
 
 import pytest
 
-from . import load_extension
+from . import load_extension, reads_the_build
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 HTML = ROOT / "_build" / "html"
 VERSION = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"]
 
-built = pytest.mark.skipif(not (HTML / "book" / "index.html").exists(), reason="the book is not built (make book)")
+built = reads_the_build(HTML / "book" / "index.html")
 
 
 def _provenance():

@@ -227,16 +227,15 @@ root = pathlib.Path(suspension.__file__).parent / "chapters"
 for path in sorted(root.glob("*.py")):
     importlib.import_module(f"suspension.chapters.{path.stem}")
 print("imported", len(list(root.glob("*.py"))))
+try:
+    import suspension.plots
+except ImportError as error:
+    print(error)
 """
     run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=ROOT)
     assert run.returncode == 0, run.stderr
-    blocked = subprocess.run(
-        [sys.executable, "-c", script.replace('print("imported"', 'import suspension.plots\nprint("imported"')],
-        capture_output=True,
-        text=True,
-        cwd=ROOT,
-    )
-    assert "blocked: matplotlib" in blocked.stderr  # the check can fail: the figures do need it
+    assert run.stdout.startswith("imported ")
+    assert run.stdout.splitlines()[1].startswith("blocked: matplotlib")  # the check can fail: the figures need it
 
 
 def test_a_table_shows_a_name_as_it_is_and_typesets_the_rest():

@@ -1,5 +1,5 @@
 # Every pull request: the fast tier, `make check` (lint, nbval, the unit and doctests that need no
-# build; about 1.5 minutes on two cores once the environment is installed).
+# build; about 80 s on two cores once the environment is installed).
 name: check
 
 on:

@@ -145,7 +145,7 @@ class Claim:  # numpydoc ignore=EX01
         What the row shows below this book's values besides the differences and tolerances
         (a confidence interval, an illustration), already written.
     names : tuple of str
-        What each value of ``reproduced`` is, as the row names it (``"c/2m"``, ``"omega_d"``):
+        What each value of ``reproduced`` is, as the row names it (``"a"``, ``"omega_d"``):
         for a row whose values are of two kinds, each in the unit of its kind (empty: unnamed).
 
     Raises
@@ -346,7 +346,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
         _rounding(
             "m_critical",
             "paper, Sec. 3",
-            "c = 2 sqrt(mk) gives the critical mass",
+            "c = 2 sqrt(km) gives the critical mass",
             "40",
             ("40",),
             (m_crit,),
@@ -398,7 +398,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
             ("-7", "3.51"),
             (upper.real, upper.imag),
             "1/s",
-            "real part -c/2m, imaginary part omega_d",
+            "real part -a, imaginary part omega_d",
             ("root_paper", "root_paper"),
             form="pair",
         )
@@ -412,12 +412,12 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
             ("-7", "3.5"),
             (upper.real, upper.imag),
             "1/s",
-            "3.51 printed as 3.5; the constants left undetermined",
+            "only the exponent and the frequency checked, as the paper gives no constants; 3.51 printed as 3.5",
             # the exponent's rate in 1/s, the damped frequency in rad/s, as at 640 kg and in Table 1
             ("root_paper", "wd_paper"),
             form="text",
             erratum=9,
-            names=("\u2212c/2m", "omega_d"),
+            names=("\u2212a", "omega_d"),
         )
     )
     out.append(_regime("regime_50", 50.0, "under damping", "underdamped", c, k))
@@ -448,11 +448,11 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
             ("0.55", "2.12"),
             (-upper.real, upper.imag),
             "1/s",
-            "decay rate c/2m and omega_d; the constants left undetermined",
+            "only the decay rate a and omega_d checked, as the paper gives no constants",
             ("decay_640_paper", "wd_640_paper"),
             form="text",
             erratum=10,
-            names=("c/2m", "omega_d"),
+            names=("a", "omega_d"),
         )
     )
     if ride is not None:
@@ -769,11 +769,11 @@ def reading(table, digits=5):
     Examples
     --------
     >>> rows = reading(claims_table(claims()))
-    >>> rows.loc["m_critical", "This book"]
+    >>> rows.loc["m_critical", "Recomputed"]
     ('39.967\xa0kg', 'difference −0.033\xa0kg; tolerance ±5\xa0kg')
-    >>> rows.loc["x_30", "This book"], rows.loc["x_30", "Verdict and reason"][0]
+    >>> rows.loc["x_30", "Recomputed"], rows.loc["x_30", "Verdict and reason"][0]
     ('ẋ(0) = −1.1667\xa0m/s', '✗ erratum')
-    >>> rows.loc["roots_50", "This book"][0]  # printed as a complex pair, shown as one
+    >>> rows.loc["roots_50", "Recomputed"][0]  # printed as a complex pair, shown as one
     '−7.0000 ± 3.5071i\xa01/s'
     """
     rows = []
@@ -794,7 +794,7 @@ def reading(table, digits=5):
                 "Statement of the paper": (row["claim"], row["where"]),
                 "Verdict and reason": (f"{MARKS[row['verdict']]} {row['verdict']}", _reason(row)),
                 "The paper prints": _printed(row),
-                "This book": (found, detail) if detail else found,
+                "Recomputed": (found, detail) if detail else found,
             }
         )
     out = pd.DataFrame(rows, index=table.index)
@@ -836,7 +836,7 @@ def summary(table, digits=5):
                 "Statement of the paper": row["claim"],
                 "Verdict": (verdict, f"see erratum {int(erratum)}") if cited else verdict,
                 "The paper prints": _printed(row),
-                "This book": _found(row, digits),
+                "Recomputed": _found(row, digits),
             }
         )
     out = pd.DataFrame(rows, index=table.index)

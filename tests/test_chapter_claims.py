@@ -202,16 +202,16 @@ def test_the_tables_write_the_numbers_as_the_book_does_everywhere(committed):
     """The critical mass, the zeta = 0.25 mass and zeta at 40 kg with the paper's values, as
     quantities.py writes m_critical_paper, m_fig5_paper and zeta_40_paper on every page."""
     shown = committed.table
-    assert shown.loc["m_critical", "This book"][0] == "39.967\xa0kg"
-    assert shown.loc["m_zeta_025", "This book"][0] == "639.48\xa0kg"
+    assert shown.loc["m_critical", "Recomputed"][0] == "39.967\xa0kg"
+    assert shown.loc["m_zeta_025", "Recomputed"][0] == "639.48\xa0kg"
     assert "zeta = 0.99959" in shown.loc["m_critical", "Verdict and reason"][1]
-    assert shown.loc["c", "This book"][0] == f"{committed.c_fit:.1f}\xa0N\xa0s/m"  # c_fit, 0.1 N s/m
-    assert shown.loc["comfort_640", "This book"][0] == f"static sag = {1e3 * committed.sag_640_paper:.0f}\xa0mm"
+    assert shown.loc["c", "Recomputed"][0] == f"{committed.c_fit:.1f}\xa0N\xa0s/m"  # c_fit, 0.1 N s/m
+    assert shown.loc["comfort_640", "Recomputed"][0] == f"static sag = {1e3 * committed.sag_640_paper:.0f}\xa0mm"
 
 
 def test_the_summary_cites_the_erratum_of_the_claim_not_of_its_text(committed):
     brief = committed.summary
-    assert list(brief.columns) == ["Statement of the paper", "Verdict", "The paper prints", "This book"]
+    assert list(brief.columns) == ["Statement of the paper", "Verdict", "The paper prints", "Recomputed"]
     assert brief.loc["m_critical", "Verdict"] == ("✓ reproduced", "see erratum 7")
     assert brief.loc["comfort_640", "Verdict"] == ("⊘ not applicable", "see erratum 11")
     assert brief.loc["zeta_automotive", "Verdict"] == "○ not checked"
@@ -226,9 +226,9 @@ def test_a_complex_pair_is_shown_as_one_by_its_field_not_its_text(committed):
     as_text = dataclasses.replace(pair, form="text")
     renamed = dataclasses.replace(pair, printed="the roots -7 and 3.51 (as a pair)")
     shown = table_module.reading(table_module.claims_table([pair, as_text, renamed]))
-    assert shown.iloc[0]["This book"][0] == "−7.0000 ± 3.5071i\xa01/s"
-    assert shown.iloc[1]["This book"][0] == "−7.0000, 3.5071\xa01/s"
-    assert shown.iloc[2]["This book"][0] == "−7.0000 ± 3.5071i\xa01/s"
+    assert shown.iloc[0]["Recomputed"][0] == "−7.0000 ± 3.5071i\xa01/s"
+    assert shown.iloc[1]["Recomputed"][0] == "−7.0000, 3.5071\xa01/s"
+    assert shown.iloc[2]["Recomputed"][0] == "−7.0000 ± 3.5071i\xa01/s"
 
 
 def test_a_claim_refuses_a_form_or_keys_that_do_not_fit():

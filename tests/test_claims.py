@@ -288,7 +288,7 @@ def test_the_reading_table_shows_each_value_with_its_unit_and_each_reason(table)
     # a formula: as printed, without the unit
     assert rows.loc["x_50", "The paper prints"] == "x(t) = e^{-7t}(A_1 cos 3.5t + A_2 sin 3.5t)"
     # zeta at 30 kg as suspension.quantities writes zeta_30_paper everywhere (5 decimals); no unit
-    assert rows.loc["regime_30", "This book"] == f"zeta = {zeta(30):.5f}"
+    assert rows.loc["regime_30", "Recomputed"] == f"zeta = {zeta(30):.5f}"
     for key in table.index:  # the reason, and the erratum its claim names (a field, not the text)
         erratum = table.loc[key, "erratum"]
         cited = "" if erratum is None or erratum != erratum else f" (erratum {int(erratum)})"
@@ -301,7 +301,7 @@ def test_the_reading_table_shows_each_value_with_its_unit_and_each_reason(table)
 def test_a_claim_without_a_note_or_values_reads_plainly():
     bare = claims_mod.Claim("bare", "Sec. 1", "a statement", "text", (), (0.0, float("nan")), "kg", "unsupported", "")
     rows = claims_mod.reading(claims_mod.claims_table([bare]))
-    assert rows.loc["bare", "This book"] == "0\xa0kg"  # 0 prints as 0; a value that is not finite is left out
+    assert rows.loc["bare", "Recomputed"] == "0\xa0kg"  # 0 prints as 0; a value that is not finite is left out
     assert rows.loc["bare", "Verdict and reason"] == ("? unsupported", "every value rounds to the printed one")
     assert claims_mod.formatted(claims_mod.claims_table([bare])).loc["bare", "reproduced"] == "0\xa0kg"
 
@@ -331,10 +331,22 @@ def test_a_row_of_two_kinds_of_quantity_names_each_in_its_unit(table):
     50 kg row once gave omega_d in 1/s beside the 640 kg row's rad/s."""
     rows = claims_mod.reading(table)
     for key, mass in (("x_50", 50), ("x_640", 640)):
-        found = rows.loc[key, "This book"][0]
+        found = rows.loc[key, "Recomputed"][0]
         assert f"omega_d = {abs(roots(mass)[0].imag):.4f}\xa0rad/s" in found, found
-        assert re.search(r"c/2m = \S+\xa01/s, omega_d", found), found
-    for key, cell in rows["This book"].items():  # a cell of several units names each value
+        assert re.search(r"(?<![/\w])a = \S+\xa01/s, omega_d", found), found
+    for key, cell in rows["Recomputed"].items():  # a cell of several units names each value
         units = set(re.findall(r"\xa0(1/s|rad/s)\b", cell[0] if isinstance(cell, tuple) else cell))
         if len(units) > 1:
             assert len(table.loc[key, "names"]) == 2, key
+
+
+def test_a_solution_whose_constants_the_paper_leaves_open_is_reproduced_in_its_roots_only():
+    """Issue 23: the 50 and 640 kg general solutions showed a bare check mark, as if the whole
+    solution were reproduced; the paper gives no constants, so only its exponent and frequency
+    (the roots) are checked, and the reason must say so."""
+    open_constants = [c for c in claims_mod.claims() if "A_1" in c.printed]
+    assert {c.key for c in open_constants} == {"x_50", "x_640"}
+    for claim in open_constants:
+        assert claim.verdict == "reproduced", claim.key
+        assert re.search(r"\bonly the .+ checked\b", claim.note), (claim.key, claim.note)
+        assert "no constants" in claim.note, (claim.key, claim.note)

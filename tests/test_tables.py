@@ -154,10 +154,10 @@ def test_the_reading_table_keeps_the_verdicts_of_the_claims():
 
 
 def test_differences_and_tolerances_carry_units(reading):
-    main, detail = reading.loc["m_critical", "This book"]
+    main, detail = reading.loc["m_critical", "Recomputed"]
     assert main == "39.967\xa0kg"
     assert detail == "difference −0.033\xa0kg; tolerance ±5\xa0kg"
-    assert reading.loc["regime_30", "This book"].startswith("zeta = 1.154")
+    assert reading.loc["regime_30", "Recomputed"].startswith("zeta = 1.154")
 
 
 def test_the_reading_table_has_no_index_for_the_reader(reading):
@@ -165,7 +165,7 @@ def test_the_reading_table_has_no_index_for_the_reader(reading):
         "Statement of the paper",
         "Verdict and reason",
         "The paper prints",
-        "This book",
+        "Recomputed",
     ]
 
 

@@ -167,8 +167,41 @@ def test_a_caption_is_at_most_two_sentences_and_says_what_is_drawn(page, name, c
     assert caption, f"{page}: {name} has no caption"
     assert len(SENTENCE_END.findall(caption)) + 1 <= 2, caption
     assert "(an input)" not in caption and not re.search(r"\bof Figure \d", caption), caption
+    # Fig. 4 said "open circles with the paper's, on the lines": a possessive without its noun
+    assert not re.search(r"\bthe paper's[,.;)]", caption), caption
 
 
 def test_every_figure_is_captioned_here():
     names = {name for _, name, _ in _captions()}
     assert {"fig-response", "fig-zeta", "fig-schematic"} <= names and len(names) >= 9, names
+
+
+#: Words that name the software to a reader of the book: a module of the package, sympy's
+#: function, the tests. A page says what was computed and how (method, tolerance, reference).
+CODE_WORDS = re.compile(
+    r"`suspension(\.\w+)*`|\bsuspension\.[a-z_]+|\bdsolve\b|\bthe tests\b|\ba test of the book\b"
+    r"|\bthe book's code\b|\bin code\b|\bthe package\b"
+)
+#: The page about the build itself, which names the tools that ran it.
+BUILD_PAGES = {"environment"}
+
+
+def _prose():
+    """Each page's Markdown (notebooks' Markdown cells and book/*.md), by page."""
+    pages = {p.stem: "\n".join(_source(c) for c in _cells(p, "markdown")) for p in NOTEBOOKS}
+    pages.update({p.stem: p.read_text() for p in sorted((ROOT / "book").glob("*.md")) if not p.stem.startswith("_")})
+    return pages
+
+
+def test_the_code_words_pattern_finds_a_module_a_function_and_the_tests():
+    said = ["(`suspension.fit`)", "the tests check `x`", "sympy's `dsolve` and", "the book's code", "in code (sympy"]
+    assert all(CODE_WORDS.search(text) for text in said)
+    assert not CODE_WORDS.search("the spring test and the t-test; suspension of a motorcycle; a test of its shape")
+
+
+@pytest.mark.parametrize("page", sorted(set(_prose()) - BUILD_PAGES))
+def test_no_page_names_the_code_to_its_reader(page):
+    """Issue 23: pages said `suspension.model`, "the tests check", "dsolve needs the regime"."""
+    text = _prose()[page]
+    found = [text[max(0, m.start() - 30) : m.end() + 20] for m in CODE_WORDS.finditer(text)]
+    assert found == []

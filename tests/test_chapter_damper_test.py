@@ -271,7 +271,7 @@ def test_the_stroke_table_renders_each_value_as_the_prose_does():
     r = _results(COMMITTED)
     rows = r.strokes.set_index("stroke")
     assert rows.loc["rebound", "c (N s/m)"] == ("697.8", "692.3 to 703.3")
-    assert rows.loc["compression", "F₀ (N)"] == ("−14.7", "−19.9 to −9.5")
+    assert rows.loc["compression", "F_0,d (N)"] == ("−14.7", "−19.9 to −9.5")
     assert rows.loc["compression", "shape"] == "digressive" and rows.loc["rebound", "shape"] == "linear"
     assert rows.loc["rebound", "n"] == "12" and rows.loc["compression", "p"] == "0.028"
     assert str(report.Table(r.strokes))  # the book's table accepts it

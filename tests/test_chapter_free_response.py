@@ -225,7 +225,7 @@ def test_the_table_of_figure_5(committed):
     shown = table.set_index("quantity")
     assert shown.to_dict("index") == {
         "m (kg)": {"fitted k and c": "635.2", "paper's k and c": "640"},
-        "c/2m (1/s)": {
+        "a = c/(2m) (1/s)": {
             "fitted k and c": quantities.number("decay_fig5", committed.decay_fig5),
             "paper's k and c": "0.5469",
         },

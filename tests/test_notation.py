@@ -480,3 +480,93 @@ def test_no_pasted_number_is_split_from_its_unit(path):
         if not any(text[max(0, m.start() - 1) :].startswith(typed) for typed in TYPED)
     ]
     assert split == []
+
+
+# --- the notation table -------------------------------------------------------------------------
+
+#: The pages whose symbols the notation table lists: the paper-length version's and the
+#: derivation's (a chapter beyond the paper defines its own where it uses them).
+TABLE_PAGES = {
+    "introduction",
+    "method",
+    "spring_test",
+    "damper_test",
+    "free_response",
+    "claims",
+    "errata",
+    "conclusion",
+    "index",
+    "derivation",
+}
+#: Letters that are not quantities: Euler's e, the imaginary unit, the d of a derivative, pi.
+NOT_QUANTITIES = {"e", "i", "d", r"\pi"}
+
+
+def _notation_table():
+    """The symbols in the first column of the notation table (book/introduction.md)."""
+    text = (ROOT / "book" / "introduction.md").read_text()
+    table = text.split("```{table}", 1)[1].split("```", 1)[0]
+    rows = [line.split("|")[1] for line in table.splitlines() if line.startswith("| $")]
+    return {s for cell in rows for maths in re.findall(r"\$([^$]+)\$", cell) for s in symbols(maths)}
+
+
+def _markdown_maths(page):
+    path = ROOT / "notebooks" / f"{page}.ipynb"
+    if path.exists():
+        cells = json.loads(path.read_text())["cells"]
+        text = "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "markdown")
+    else:
+        text = (ROOT / "book" / f"{page}.md").read_text()
+    return [m for g in _MATHS.findall(text) for m in g if m]
+
+
+def test_the_notation_table_lists_every_symbol_of_the_paper_s_chapters():
+    """Issue 23: beta, a and m_zeta were used but not in the table (so were F_0, R^2, m_c, A_1 ...)."""
+    listed = _notation_table()
+    assert {"m", "k", "c", r"\zeta", "a", r"\beta", "m_\\zeta"} <= listed
+    found = sorted(
+        f"{page}: {symbol}"
+        for page in TABLE_PAGES
+        for symbol in {s for f in _markdown_maths(page) for s in symbols(f)}
+        if symbol not in listed and symbol not in NOT_QUANTITIES
+    )
+    assert found == []
+
+
+def _unquoted_markdown():
+    """Every page's Markdown, the paper's words in quotation marks ("...") left out."""
+    pages = {}
+    for path in NOTEBOOKS:
+        cells = json.loads(path.read_text())["cells"]
+        pages[path.stem] = "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "markdown")
+    for path in sorted((ROOT / "book").glob("*.md")):
+        pages[path.stem] = path.read_text()
+    return {page: re.sub(r'"[^"\n]*(?:\n[^"\n]*)?"', "", text) for page, text in pages.items()}
+
+
+@pytest.mark.parametrize(
+    ("written", "why"),
+    [
+        (r"\\sqrt\{mk\}|√\(?mk", "c_c is 2 sqrt(km), the order of the displayed results, on every page"),
+        (r"c/2m\b|-ct/2m", "the decay rate c/(2m) is a, defined once"),
+        (r"\bR\^2\b", "R^2 says which line: R_k^2 (the spring's) or R_c^2 (a stroke's)"),
+        (r"\bC_[12]\b|\bB_\\mathrm", "the constants of a general solution are A_1 and A_2"),
+    ],
+)
+def test_one_name_for_one_quantity_outside_the_paper_s_quoted_words(written, why):
+    """Issue 23: 2 sqrt(mk) beside 2 sqrt(km), c/2m beside a, R^2 for both lines, A_1 / C_1 / B."""
+    found = [
+        f"{page}: {text[max(0, m.start() - 30) : m.end() + 10]!r}"
+        for page, text in _unquoted_markdown().items()
+        for m in re.finditer(written, text)
+    ]
+    assert found == [], why
+
+
+def test_the_damper_s_intercept_is_not_the_spring_s():
+    """Issue 23: F_0 stood for the spring's intercept and for each stroke's."""
+    damper = " ".join(_markdown_maths("damper_test"))
+    assert "F_{0,d}" in damper and not re.search(r"F_0(?!,)", damper.replace("F_{0,d}", "")), damper
+    assert quantities.QUANTITIES["c_intercept"].symbol == "F_{0,d}"
+    assert quantities.QUANTITIES["k_intercept"].symbol == "F_0"
+    assert quantities.QUANTITIES["k_r2"].symbol == "R_k^2" and quantities.QUANTITIES["c_r2"].symbol == "R_c^2"

@@ -653,7 +653,7 @@ def test_the_pdfs_link_within_themselves_not_to_files_of_the_building_machine():
     paper = " ".join(_run(_tool("pdftotext"), "-enc", "UTF-8", str(PAPER), "-").split())
     # a chapter that only the book prints is named as such, not linked to an unrelated page
     for title in ("Static sag and decay measures", "Forced response: the resonance"):
-        assert f"{title} in the book" in paper, title
+        assert f"the book\u2019s chapter \u201c{title}\u201d" in paper, title
     assert "comfortable?" in paper and "comfortable?." not in paper  # no full stop after a question
 
 
@@ -1247,9 +1247,16 @@ def test_the_paper_names_no_module_of_the_package():
     assert named == [], f"paper.pdf names the package's modules: {named}"
     text = " ".join(" ".join(_pages(PAPER)).split())
     assert not re.search(r"\bsuspension\.[a-z_]", text), re.search(r".{60}\bsuspension\.[a-z_].{20}", text)
-    assert "the book's code" in text.replace("\u2019", "'"), "paper.pdf does not point to the book for its code"
-    # the book still names them, as code
-    assert [r for runs in _runs(PDF) for r in runs if r.face.startswith("LMMono") and r.text == "suspension.fit"]
+    assert "the book's code" not in text.replace("\u2019", "'")  # nor says that it has code
+
+
+def test_the_paper_calls_itself_a_paper_and_cites_its_own_sections():
+    """Issue 23: paper.pdf said "this book" of itself and cited chapters by name ("(Method)")."""
+    text = " ".join(" ".join(_pages(PAPER)).split()).replace("\u2019", "'")
+    assert not re.search(r"\b[Tt]his book\b", text), re.search(r".{40}\b[Tt]his book\b.{20}", text)
+    for title in ("Method", "Errata", "Claims table"):
+        assert f"({title})" not in text, title
+    assert re.search(r"\(Section \d\)", text), "paper.pdf cites none of its sections by number"
 
 
 def _line_boxes(pdf):

@@ -280,8 +280,7 @@ BOOK = """
 }
 """
 
-# The page as the paper-length version: html.paper (pdf_book.css), then, on what it prints: the
-# package's module names said as the book's code; a
+# The page as the paper-length version: html.paper (pdf_book.css), then, on what it prints: a
 # figure that the text refers to from a chapter that the paper leaves out printed beside the
 # paragraph that first refers to it (the model's drawing, which book.pdf prints after it); then
 # (NUMBER) the tables and figures numbered as printed; then (PAPER_LINKS) the links to what only
@@ -294,16 +293,6 @@ PAPER = """
   for (const h of document.querySelectorAll('.pdf-doc-notebooks-errata > section > h3')) {
     if (/[.?!:]$/.test(h.textContent.replace(/#$/, '').trim())) h.classList.add('pdf-punctuated');
   }
-  // a module of the package (`suspension.fit`) is the book's code, not an article's word: the
-  // paper points to the book instead ("the residuals (the book's code)")
-  const modules = [];
-  for (const code of document.querySelectorAll('.pdf-in-paper code')) {
-    const name = code.textContent.trim();
-    if (shown(code) && /^suspension(\\.[A-Za-z_][\\w.]*)?$/.test(name)) {
-      code.replaceWith("the book's code");
-      modules.push(name);
-    }
-  }
   const moved = [];
   for (const ref of document.querySelectorAll('a.reference > span.std-numref')) {
     const target = document.getElementById(ref.parentElement.getAttribute('href').split('#').pop());
@@ -314,24 +303,38 @@ PAPER = """
       moved.push(target.id);
     }
   }
-  return { moved, modules };
+  return { moved };
 }
 """
 
-# The paper's links (see PAPER). Returns the links made plain text and the references left out.
+# The paper's links (see PAPER). Returns the links to a chapter it prints, now "Section N"
+# (its number in the paper), the links made plain text, and the references left out.
 PAPER_LINKS = """
 () => {
   const shown = (el) => el.getClientRects().length > 0;
-  // a link to what only the book prints (a chapter beyond the paper) is not a link of the paper:
-  // a chapter's title says "in the book" after it; other words ("scenario") stay plain text
+  // a link to a chapter that the paper prints names the chapter by its section number there
+  // ("(Section 2)", not "(Method)"); a link to what only the book prints (a chapter beyond the
+  // paper) is not a link of the paper: a chapter's title becomes "the book's chapter 'Title'";
+  // other words ("scenario") stay plain text
   const bookOnly = [];
+  const sections = [];
   for (const a of document.querySelectorAll('a[href^="#"]')) {
     let target = document.getElementById(decodeURIComponent(a.getAttribute('href').slice(1)));
     if (target && target.id.startsWith('document-')) target = target.nextElementSibling;  // a chapter's mark
-    if (!shown(a) || !target || shown(target) || a.closest('.citation')) continue;
-    a.removeAttribute('href');
+    if (!shown(a) || !target || a.closest('.citation')) continue;
     const text = a.textContent.trim();
-    if (a.querySelector('span.doc') && /^[A-Z]/.test(text)) a.append(' in the book');
+    const chapterTitle = a.querySelector('span.doc') && /^[A-Z]/.test(text);
+    if (shown(target)) {
+      const number = target.classList.contains('pdf-chapter') && chapterTitle
+          && target.querySelector(':scope > h1 .pdf-paper-number, :scope > h2 .pdf-paper-number');
+      if (number) {
+        a.textContent = `Section ${number.textContent.trim()}`;
+        sections.push(text);
+      }
+      continue;
+    }
+    a.removeAttribute('href');
+    if (chapterTitle) a.textContent = `the book\u2019s chapter \u201c${text}\u201d`;
     bookOnly.push(text);
   }
   const cited = new Set([...document.querySelectorAll('a[href*="#"]')].filter(shown)
@@ -343,7 +346,7 @@ PAPER_LINKS = """
       uncited.push(entry.querySelector('.label') ? entry.querySelector('.label').textContent : entry.id);
     }
   }
-  return { uncited, bookOnly };
+  return { uncited, bookOnly, sections };
 }
 """
 

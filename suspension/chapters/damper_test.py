@@ -181,7 +181,7 @@ class DamperTest:  # numpydoc ignore=EX01
 
     @property
     def strokes(self):  # numpydoc ignore=RT01,EX01
-        """One row per stroke: c and F₀ over their 95 % intervals, R², n, the curvature test's p and its reading."""
+        """One row per stroke: c and F_0,d over their 95 % intervals, R², n, the curvature test's p and its reading."""
         rows = []
         for stroke, prefix in (("rebound", "c"), ("compression", "c_comp")):
             if stroke not in self.fits:
@@ -191,7 +191,7 @@ class DamperTest:  # numpydoc ignore=EX01
                 {
                     "stroke": stroke,
                     "c (N s/m)": _cell(f"{prefix}_fit", got["fit"], got["fit_ci"]),
-                    "F₀ (N)": _cell(f"{prefix}_intercept", got["intercept"], got["intercept_ci"]),
+                    "F_0,d (N)": _cell(f"{prefix}_intercept", got["intercept"], got["intercept_ci"]),
                     "R²": quantities.number(f"{prefix}_r2", got["r2"]),
                     "n": quantities.number(f"{prefix}_n", got["n"]),
                     "p": quantities.number(f"{prefix}_p_curvature", got["p_curvature"]),

@@ -210,7 +210,7 @@ class FreeResponse:  # numpydoc ignore=EX01
         """
         rows = {
             "m (kg)": ("m_fig5", "paper_m_fig5"),
-            "c/2m (1/s)": ("decay_fig5", "decay_640_paper"),
+            "a = c/(2m) (1/s)": ("decay_fig5", "decay_640_paper"),
             "ω_d (rad/s)": ("wd_fig5", "wd_640_paper"),
             "f_d = ω_d/2π (Hz)": ("fd_fig5", "fd_640_paper"),
             "f_n = √(k/m)/2π (Hz)": ("fn_fig5", "fn_640_paper"),

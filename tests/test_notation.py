@@ -500,6 +500,16 @@ TABLE_PAGES = {
 }
 #: Letters that are not quantities: Euler's e, the imaginary unit, the d of a derivative, pi.
 NOT_QUANTITIES = {"e", "i", "d", r"\pi"}
+#: Symbols that one chapter of them defines where it uses them, and uses alone.
+DEFINED_WHERE_USED = {
+    "g": {"introduction", "errata"},  # F_g = m g, the paper's, and the errata's "gravitational acceleration"
+    r"\delta_st": {"errata"},
+    r"\Omega": {"errata"},
+    r"\Delta": {"derivation"},
+    "x_under": {"derivation"},
+    "x_crit": {"derivation"},
+    "x_over": {"derivation"},
+}
 
 
 def _notation_table():
@@ -528,7 +538,7 @@ def test_the_notation_table_lists_every_symbol_of_the_paper_s_chapters():
         f"{page}: {symbol}"
         for page in TABLE_PAGES
         for symbol in {s for f in _markdown_maths(page) for s in symbols(f)}
-        if symbol not in listed and symbol not in NOT_QUANTITIES
+        if symbol not in listed and symbol not in NOT_QUANTITIES and page not in DEFINED_WHERE_USED.get(symbol, ())
     )
     assert found == []
 

@@ -801,18 +801,18 @@ def test_the_introduction_s_notes_are_printed_where_it_promises_them():
     source = (ROOT / "book" / "introduction.md").read_text()
     notes = re.findall(r"^```\{admonition\} (.+)\n:class: warning$", source, flags=re.M)
     assert len(notes) >= 3, notes
-    promise = squash("a note marks each wrong one")
+    promise = squash("; a note marks each wrong one")
     for pdf in (PDF, PAPER):
         text = squash(_run(_tool("pdftotext"), "-enc", "UTF-8", str(pdf), "-").replace("\u2019", "'"))
-        at = text.find(squash("The equations keep the paper's numbers;"))
+        at = text.find(squash("The equations keep the paper's numbers"))
         assert at >= 0, f"{pdf.name} does not print the introduction's sentence on its equations"
         section = text[at : at + 6000]
         printed = [note for note in notes if squash(note) in section]
-        if section.startswith(promise, len(squash("The equations keep the paper's numbers;"))):
+        if section.startswith(promise, len(squash("The equations keep the paper's numbers"))):
             assert printed == notes, f"{pdf.name} promises a note on each wrong equation and prints {printed}"
         else:
             assert printed == [], f"{pdf.name} prints notes {printed} that its sentence does not announce"
-            assert squash("Errata mark each wrong one") in section[:400], f"{pdf.name}: {section[:200]!r}"
+            assert squash("checked with the errata (Section") in section[:400], f"{pdf.name}: {section[:200]!r}"
 
 
 # A sentence that points at a code cell: the PDF prints no code, and the HTML hides it by default.

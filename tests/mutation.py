@@ -334,6 +334,7 @@ EQUIVALENT = {
     "data:_plain_cells:1 -> 2 in `column.factor > 1`": "no unit's factor is in (1, 2]; a factor of 1 never overflows",
     "data:_load:1 -> 2 in `column.factor == 1`": "x * 1.0 is x: a copy of the numbers instead of the numbers",
     "data:load_damper_test:1 -> 2 in `-1`": "a stroke's code is never negative: -2 matches no row, as -1 does not",
+    "data:_utf16:// -> / in `len(sample) // 2`": "the sample has an even length: its half is whole either way",
     # data: the search for a table pasted twice
     "data:_period:64 -> 65 in `min(p, 64)`": "the rows of the first look: any number gives the same blocks",
     # fit: the scaled least squares
@@ -345,6 +346,10 @@ EQUIVALENT = {
     ),
     "fit:_determined:<= -> < in `lo <= 0 <= hi`": "an interval's end at 0 to the last bit: no data give it",
     "fit:_determined:<= -> < in `lo <= 0 <= hi` #2": "an interval's end at 0 to the last bit: no data give it",
+    "fit:_determined:< -> <= in `hi < 0`": "an interval's end at 0 to the last bit: no data give it",
+    "fit:_determined:< -> <= in `line.r_squared < MIN_R_SQUARED`": (
+        "R^2 is r**2 of a rounded square root: four files of exact R^2 = 1/2 gave 0.5 plus or minus one ulp, none 0.5"
+    ),
     "fit:curvature:< -> <= in `singular[-1] < MIN_RELATIVE_SPREAD * singular[0]`": (
         "a condition number of 2^26 to the last bit: no data give it"
     ),

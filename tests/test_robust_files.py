@@ -124,6 +124,17 @@ def test_excels_unicode_text_with_a_non_latin_header_is_utf16_and_a_nul_in_utf8_
         load_spring_test(_write(tmp_path, SPRING_OK.replace("200", "200\x00")))
 
 
+@pytest.mark.parametrize("loader", LOADERS)
+def test_two_code_units_are_enough_to_tell_utf16_and_one_is_not(tmp_path, loader):
+    """ "1" and a newline in UTF-16 without a byte-order mark (4 bytes, a NUL every other byte) is named UTF-16;
+    a single code unit (2 bytes) is too short to tell, and is not."""
+    with pytest.raises(DataError, match=r"the file is UTF-16 text \(little-endian, without a byte-order mark\)"):
+        loader(_write(tmp_path, "", raw="1\n".encode("utf-16-le")))
+    with pytest.raises(DataError) as err:
+        loader(_write(tmp_path, "", raw="1".encode("utf-16-le")))
+    assert "UTF-16" not in str(err.value)
+
+
 # --- files that cannot be opened or read ----------------------------------------------------------
 
 

@@ -325,6 +325,8 @@ def typeset(text, html=True):
     'x(t) = A(e<sup>−5.84t</sup> + e<sup>−17.49t</sup>)'
     >>> typeset("omega_d in m/s^2 and m/s^1.5, a_w < 1, zeta >= 0.707")
     'ω<sub>d</sub> in m/s² and m/s<sup>1.5</sup>, a<sub>w</sub> &lt; 1, ζ ≥ 0.707'
+    >>> typeset("F_{0,d} and a_{w,f}, R_c^2")
+    'F<sub>0,d</sub> and a<sub>w,f</sub>, R<sub>c</sub>²'
     """
     import html as _html
 
@@ -341,8 +343,9 @@ def typeset(text, html=True):
     text = re.sub(r"\^(\d)(?![\d.])", lambda m: m.group(1).translate(_SUPERSCRIPTS), text)
     if html:
         text = re.sub(r"\^\{([^{}]*)\}", r"<sup>\1</sup>", text)
+        text = re.sub(r"(?<=[A-Za-zα-ω])_\{([^{}]*)\}", r"<sub>\1</sub>", text)
         text = re.sub(r"\^([\d.]+)", r"<sup>\1</sup>", text)
-        text = re.sub(r"(?<=[A-Za-zα-ω])_([A-Za-z]{1,4})\b", r"<sub>\1</sub>", text)
+        text = re.sub(r"(?<=[A-Za-zα-ω])_([A-Za-z]{1,4})(?=\b|[²³])", r"<sub>\1</sub>", text)  # R_c²
         text = quantities.hold_units(text)  # a page's line never ends between "640" and "kg"
     return text
 

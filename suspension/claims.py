@@ -398,7 +398,7 @@ def claims(k_fit=None, c_fit=None, k=paper.K, c=paper.C, ride=None, shock_length
             ("-7", "3.51"),
             (upper.real, upper.imag),
             "1/s",
-            "real part -a, imaginary part omega_d",
+            "real part −a, imaginary part omega_d",
             ("root_paper", "root_paper"),
             form="pair",
         )

@@ -20,7 +20,7 @@ The style is the same in every figure:
 - every chart is :data:`WIDTH` wide and no text in it is smaller than :data:`SMALLEST_FONT`, so
   that on a 400 px phone its smallest text has a font size of 9 CSS px (its digits are 0.73 of
   that high); no text has a sub- or superscript, which mathtext draws at 70 % of the size (a
-  legend says "exp(−ct/2m)", not a power of e);
+  legend says "exp(−at)", not a power of e);
 - the background is opaque white; the dark theme shows the figure with its lightness inverted
   (``book/_static/layout.css``), the hues kept.
 """
@@ -732,7 +732,7 @@ def envelope_figure(t, m, c, k, x0, v0, label, title=None, extra=(), mass="Figur
     -------
     BookFigure
         The responses as in :func:`response_figure` (without ``reference``), between the
-        envelope :math:`\\pm R e^{-ct/2m}` (mm), dashed.
+        envelope :math:`\\pm R e^{-at}`, a = c/(2m) (mm), dashed.
 
     Examples
     --------
@@ -744,7 +744,7 @@ def envelope_figure(t, m, c, k, x0, v0, label, title=None, extra=(), mass="Figur
     fig = response_figure(t, [dict(m=m, c=c, k=k, x0=x0, v0=v0, label=label, mass=mass), *extra], title)
     ax = fig.axes[0]
     env = model.decay_envelope(t, m, c, k, x0, v0) * 1e3
-    ax.plot(t, env, "--", color=ROLE_COLOURS["envelope"], lw=1.2, label="envelope ±R exp(−ct/2m)", zorder=5)
+    ax.plot(t, env, "--", color=ROLE_COLOURS["envelope"], lw=1.2, label="envelope ±R exp(−at)", zorder=5)
     ax.plot(t, -env, "--", color=ROLE_COLOURS["envelope"], lw=1.2, zorder=5)
     ax.legend()
     return fig
@@ -1049,9 +1049,9 @@ def quarter_car_gain_figure(
         (:func:`suspension.forced.acceleration_gain`) and of the quarter car
         (:func:`suspension.quarter_car.body_acceleration_gain`).
     hop : float
-        Wheel-hop frequency (Hz), marked by a dash-dotted line: the natural frequency of the
-        wheel mode (:func:`suspension.quarter_car.modes`), or the uncoupled estimate
-        (:func:`suspension.quarter_car.wheel_hop_frequency`).
+        Frequency of the wheel mode (Hz), marked by a dash-dotted line labelled "wheel mode":
+        the natural frequency of the quarter car's wheel mode (:func:`suspension.quarter_car.modes`),
+        or the uncoupled wheel-hop estimate (:func:`suspension.quarter_car.wheel_hop_frequency`).
     band : tuple of float
         Lowest and highest frequency (Hz) of the road band at the speed, shaded.
     title : str, optional
@@ -1081,13 +1081,13 @@ def quarter_car_gain_figure(
     >>> fig = quarter_car_gain_figure(f, one, quarter, hop, (0.2, 40.0))
     >>> labels = [text.get_text() for text in fig.axes[0].get_legend().get_texts()]
     >>> len(fig.axes), labels[1:]
-    (2, ['wheel hop, 16.2\xa0Hz', "one mass (the paper's model)", 'quarter car'])
+    (2, ['wheel mode, 16.2\xa0Hz', "one mass (the paper's model)", 'quarter car'])
     """
     fig, (top, bottom) = _new_figure((WIDTH, 5.3), 2, sharex=True, height_ratios=(3, 2))
     colour = mass_colour(mass)
     for ax in (top, bottom):
         _band(ax, *band, "road band", "road band (ISO 8608) at this speed", vertical=True)
-        hop_label = f"wheel hop, {quantities.text('f_wheel', hop)}"
+        hop_label = f"wheel mode, {quantities.text('f_wheel', hop)}"  # f_hop, the wheel hop, is uncoupled
         ax.axvline(hop, color=ROLE_COLOURS["wheel hop"], lw=1.0, ls="-.", label=hop_label)
         if parting is not None:
             label = f"{quantities.text('gain_part', apart)} apart, {quantities.text('f_part', parting)}"

@@ -24,7 +24,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 COMMITTED = ROOT / "data" / "damper_test.csv"
 DIGRESSIVE = "digressive: the force grows slower than linearly with speed"
 PROGRESSIVE = "progressive: the force grows faster than linearly with speed"
-WITH_FRICTION = "excludes zero, with the sign friction would give"
+WITH_FRICTION = "excludes zero, with the sign that friction would give"
 
 
 def _read(path):
@@ -139,7 +139,7 @@ def test_the_chapter_reads_a_frictionless_digressive_file_as_it_is(tmp_path):
     r = _results(_write(tmp_path / "digressive.csv", _power_law(700.0, 0.8)))
     assert r.c_intercept > 50 and r.c_comp_intercept < -50  # the signs friction would give, with none
     assert (r.c_intercept_reading, r.c_comp_intercept_reading) == (WITH_FRICTION, WITH_FRICTION)
-    assert "friction" not in r.c_intercept_reading.replace("the sign friction would give", "")
+    assert "friction" not in r.c_intercept_reading.replace("the sign that friction would give", "")
     assert (r.c_bend, r.c_comp_bend) == ("a significant bend", "a significant bend")
     assert (r.c_bend_reading, r.c_comp_bend_reading) == (DIGRESSIVE, DIGRESSIVE)
     assert r.c_digressive_intercept == pytest.approx(r.c_fit / 700.0 * 75.53, rel=1e-3)

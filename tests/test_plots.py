@@ -167,7 +167,7 @@ def test_the_quarter_car_figure_plots_both_gains_and_their_ratio():
     assert marked["largest, 133\xa0% at 10.8\xa0Hz"] == [[10.8, 1.33]]
     np.testing.assert_array_equal(curves["one mass (the paper's model)"], one)
     np.testing.assert_array_equal(curves["quarter car"], quarter)
-    assert f"wheel hop, {hop:.1f}\xa0Hz" in curves
+    assert f"wheel mode, {hop:.1f}\xa0Hz" in curves
     (ratio,) = [line.get_ydata() for line in bottom.get_lines() if len(line.get_ydata()) == f.size]
     np.testing.assert_allclose(ratio, quarter / one, rtol=1e-15)
 

@@ -218,14 +218,14 @@ def intercept_phrase(line, stroke):
     Returns
     -------
     str
-        ``"includes zero"``, ``"excludes zero, with the sign friction would give"`` or
+        ``"includes zero"``, ``"excludes zero, with the sign that friction would give"`` or
         ``"excludes zero, with the sign opposite to friction"``.
 
     Examples
     --------
     >>> from types import SimpleNamespace
     >>> intercept_phrase(SimpleNamespace(intercept_ci=(11.6, 19.7)), "rebound")
-    'excludes zero, with the sign friction would give'
+    'excludes zero, with the sign that friction would give'
     >>> intercept_phrase(SimpleNamespace(intercept_ci=(11.6, 19.7)), "compression")
     'excludes zero, with the sign opposite to friction'
     >>> intercept_phrase(SimpleNamespace(intercept_ci=(-3.0, 4.0)), "rebound")
@@ -236,7 +236,7 @@ def intercept_phrase(line, stroke):
     if lo <= 0 <= hi:
         return "includes zero"
     return (
-        "excludes zero, with the sign friction would give"
+        "excludes zero, with the sign that friction would give"
         if lo > 0
         else "excludes zero, with the sign opposite to friction"
     )
@@ -247,7 +247,7 @@ def digressive_intercept(speeds, c, exponent=DIGRESSIVE_EXPONENT):
 
     A damper whose force is ``F = c v^exponent`` has no force at zero speed and no friction.
     With ``exponent < 1`` (digressive) the line fitted to it at positive speeds still cuts the
-    force axis above zero, with the sign seal friction gives a rebound line.
+    force axis above zero, with the sign that seal friction gives a rebound line.
 
     Parameters
     ----------

@@ -293,3 +293,12 @@ def test_figure_3_names_the_file_literally_and_renders_c_through_the_quantities(
         f"compression ({escaped}): c = 336.2\xa0N\xa0s/m",
     ]
     fig.canvas.draw()  # mathtext would fail on an unescaped "$b$ file" only when drawn
+
+
+def test_the_data_are_listed_to_the_precision_the_file_gives():
+    """Forces recorded to 1 N are listed as −42, not −42.0; speeds to 0.001 m/s with three decimals."""
+    with open(COMMITTED, newline="") as f:
+        rows = list(csv.DictReader(f))
+    table = _results(COMMITTED).table
+    assert table["force F (N)"].tolist() == [r["force_N"].replace("-", "−") for r in rows]
+    assert table["piston speed v (m/s)"].tolist() == [r["velocity_m_per_s"].replace("-", "−") for r in rows]

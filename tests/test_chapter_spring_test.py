@@ -116,3 +116,25 @@ def test_a_long_file_is_listed_by_its_first_and_last_rows(tmp_path):
     rows = r.table["row of the file"].tolist()
     assert rows == [*range(2, 22), *range(n - 18, n + 2)]  # spreadsheet rows: the header is row 1
     assert _results(COMMITTED).rows_note == "all 13 rows" and len(_results(COMMITTED).table) == 13
+
+
+def _decimals(cell):
+    return len(cell.partition(".")[2])
+
+
+def test_the_data_are_listed_to_the_precision_the_file_gives(tmp_path):
+    """Loads recorded to 1 N are listed as 26, not 26.0; metres to 0.00001 m as millimetres to 0.01 mm."""
+    with open(COMMITTED, newline="") as f:
+        rows = list(csv.DictReader(f))
+    table = _results(COMMITTED).table
+    loads = table["load F (N)"].tolist()
+    assert loads == [r["force_N"] for r in rows]  # the file's cells, whole newtons
+    deflections = table["deflection x (mm)"].tolist()
+    assert {_decimals(v) for v in deflections} == {max(_decimals(r["displacement_m"]) for r in rows) - 3}
+    assert [float(v) for v in deflections] == pytest.approx([1e3 * float(r["displacement_m"]) for r in rows])
+    # a file in millimetres to 0.1 mm, loads to 0.5 N: listed as written, in the table's units
+    path = tmp_path / "mm.csv"
+    path.write_text("force_N,displacement_mm\n0,0.0\n40.5,13.2\n80,26.4\n120.5,39.7\n160,52.9\n")
+    table = _results(path).table
+    assert table["load F (N)"].tolist() == ["0.0", "40.5", "80.0", "120.5", "160.0"]
+    assert table["deflection x (mm)"].tolist() == ["0.0", "13.2", "26.4", "39.7", "52.9"]

@@ -13,6 +13,7 @@ Examples
 import dataclasses
 import math
 
+import numpy as np
 import pandas as pd
 
 from .. import data, fit, inputs, model, paper, quantities
@@ -20,6 +21,7 @@ from .. import data, fit, inputs, model, paper, quantities
 __all__ = [
     "SHOWN_ROWS",
     "Bench",
+    "as_given",
     "Name",
     "bench",
     "fig5_mass",
@@ -351,6 +353,78 @@ def shown_rows(frame, most=SHOWN_ROWS):
     if len(frame) <= most:
         return frame
     return pd.concat([frame.head(most // 2), frame.tail(most // 2)])
+
+
+MINUS = quantities.MINUS
+
+#: The most decimals a bench file's numbers are read to: a column written with more (a computed
+#: float) is shown as a table shows a computed column (:class:`suspension.report.Table`).
+MOST_DECIMALS = 9
+
+
+def _written_decimals(written):
+    """The fewest decimals that write every number of ``written`` exactly, or None beyond :data:`MOST_DECIMALS`."""
+    written = np.asarray(written, dtype=float)
+    written = written[np.isfinite(written)]
+    for decimals in range(MOST_DECIMALS + 1):
+        scaled = written * 10.0**decimals
+        if np.all(np.abs(scaled - np.round(scaled)) <= 1e-9 * np.maximum(1.0, np.abs(scaled))):
+            return decimals
+    return None
+
+
+def as_given(frame, column, scale=1.0, rows=None):
+    """A column of a bench file as its page lists it: to the precision the file gives, not beyond.
+
+    The file's numbers are read as floats, so their decimals are those that write every number
+    of the column in the file's own unit exactly (``26`` and ``300`` have none: a load recorded to
+    1 N is listed as 26, not 26.0). A column converted to SI on reading (``displacement_mm``), or
+    shown in another unit (metres shown in millimetres, ``scale=1e3``), is listed to the decimals
+    of that step in the unit shown: 0.00001 m is 0.01 mm, two decimals.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        The file as loaded (:mod:`suspension.data`), its ``attrs["conversions"]`` naming the
+        columns converted to SI.
+    column : str
+        The SI column (``force_N``).
+    scale : float, optional
+        Shown value = SI value x ``scale``.
+    rows : pandas.DataFrame, optional
+        The rows listed (:func:`shown_rows`); all of ``frame`` by default.
+
+    Returns
+    -------
+    list of str
+        The numbers, negative ones with a minus sign (U+2212).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> f = pd.DataFrame({"force_N": [0.0, 26.0, 300.0], "displacement_m": [0.0, 0.00836, 0.0895]})
+    >>> as_given(f, "force_N"), as_given(f, "displacement_m", scale=1e3)
+    (['0', '26', '300'], ['0.00', '8.36', '89.50'])
+    >>> inches = pd.DataFrame({"displacement_m": [0.0, 0.33 * 0.0254]})  # 0.01 in, 0.254 mm
+    >>> inches.attrs["conversions"] = [("displacement_in", "displacement_m", 0.0254)]
+    >>> as_given(inches, "displacement_m", scale=1e3)
+    ['0.0', '8.4']
+    """
+    factor = {si: factor for _, si, factor in frame.attrs.get("conversions", ())}.get(column, 1.0)
+    values = frame[column].to_numpy(dtype=float)
+    decimals = _written_decimals(values / factor)
+    shown = (frame if rows is None else rows)[column].to_numpy(dtype=float) * scale
+    if decimals is None:  # more decimals than a bench reads to: three significant digits of the least
+        finite = np.abs(values[np.isfinite(values) & (values != 0)] * scale)
+        decimals = int(min(6, max(0, 2 - np.floor(np.log10(finite.min()))))) if finite.size else 0
+    else:  # the file's step in the unit shown, to the decimals that write it
+        step = 10.0**-decimals * factor * scale
+        decimals = max(0, math.ceil(-math.log10(step) - 1e-9))
+    texts = []
+    for value in shown:
+        text = f"{value:.{decimals}f}" if np.isfinite(value) else "–"
+        texts.append((text.lstrip("-") if text != "–" and float(text) == 0 else text).replace("-", MINUS))
+    return texts
 
 
 def rows_note(n, most=SHOWN_ROWS):

@@ -168,14 +168,14 @@ class DamperTest:  # numpydoc ignore=EX01
 
     @property
     def table(self):  # numpydoc ignore=RT01,EX01
-        """The data as the page shows them: row of the file, stroke, piston speed (m/s), force (N)."""
+        """The data as the page shows them: row, stroke, piston speed (m/s), force (N), to the file's precision."""
         rows = _bench.shown_rows(self.data)
         return pd.DataFrame(
             {
                 "row of the file": rows.index.to_numpy(),
                 "stroke": rows["stroke"].to_numpy(),
-                "piston speed v (m/s)": rows["velocity_m_per_s"].to_numpy(),
-                "force F (N)": rows["force_N"].to_numpy(),
+                "piston speed v (m/s)": _bench.as_given(self.data, "velocity_m_per_s", rows=rows),
+                "force F (N)": _bench.as_given(self.data, "force_N", rows=rows),
             }
         )
 

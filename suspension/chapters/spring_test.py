@@ -83,13 +83,13 @@ class SpringTest:  # numpydoc ignore=EX01
 
     @property
     def table(self):  # numpydoc ignore=RT01,EX01
-        """The data as the page shows them: row of the file, load (N), deflection (mm)."""
+        """The data as the page shows them: row of the file, load (N), deflection (mm), to the file's precision."""
         rows = _bench.shown_rows(self.data)
         return pd.DataFrame(
             {
                 "row of the file": rows.index.to_numpy(),
-                "load F (N)": rows["force_N"].to_numpy(),
-                "deflection x (mm)": 1e3 * rows["displacement_m"].to_numpy(),
+                "load F (N)": _bench.as_given(self.data, "force_N", rows=rows),
+                "deflection x (mm)": _bench.as_given(self.data, "displacement_m", scale=1e3, rows=rows),
             }
         )
 

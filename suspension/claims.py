@@ -774,7 +774,7 @@ def reading(table, digits=5):
     >>> rows.loc["x_30", "Recomputed"], rows.loc["x_30", "Verdict and reason"][0]
     ('ẋ(0) = −1.1667\xa0m/s', '✗ erratum')
     >>> rows.loc["roots_50", "Recomputed"][0]  # printed as a complex pair, shown as one
-    '−7.0000 ± 3.5071i\xa01/s'
+    '−7.000 ± 3.507i\xa01/s'
     """
     rows = []
     for _, row in table.iterrows():

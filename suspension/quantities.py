@@ -237,7 +237,11 @@ def _q(key, meaning, unit="", decimals=0, chapter="", symbol="", **kw):
 
 # One entry per quantity, grouped by the chapter that computes it. The digits: the fitted
 # slopes to 0.1 of their unit (standard errors of a few units); masses derived from them to
-# 0.1 kg; ratios and damping ratios as the paper prints them or to four digits.
+# 0.1 kg; ratios and damping ratios as the paper prints them or to four digits. A quantity that a
+# table sets beside its fitted counterpart, computed with the paper's k and c (the "paper's"
+# columns of the regimes and of Figure 5: zeta_paper, root_paper, decay_640_paper, wd_640_paper),
+# has the fitted one's decimals, so that a row compares like with like; the values the paper
+# prints are quoted as printed (the claims table's column "The paper prints").
 _ENTRIES = [
     # --- the paper's printed values (suspension.paper), as printed ---
     _q("paper_k", "spring rate printed by the paper", "N/m", 0, "", "k"),
@@ -312,7 +316,7 @@ _ENTRIES = [
     _q("m_fig4", "a mass of Figure 4 (an input; the family of the table and legend)", "kg", None, "free_response", "m"),
     _q("paper_m_fig5", "mass of Figure 5 printed by the paper", "kg", 0, "", "m"),
     _q("zeta_fit", "damping ratio at a mass of the table, fitted k and c", "", 3, "free_response", r"\zeta"),
-    _q("zeta_paper", "damping ratio at a mass of the table, the paper's k and c", "", 5, "free_response", r"\zeta"),
+    _q("zeta_paper", "damping ratio at a mass of the table, the paper's k and c", "", 3, "free_response", r"\zeta"),
     _q(
         "zeta_table",
         "damping ratio in a column of masses, fitted k and c and the paper's at 640 kg",
@@ -325,15 +329,15 @@ _ENTRIES = [
     _q("zeta_50_paper", "damping ratio at 50 kg, the paper's k and c", "", 5, "free_response", r"\zeta"),
     _q("zeta_640_paper", "damping ratio at 640 kg, the paper's k and c", "", 5, "free_response", r"\zeta"),
     _q("root_fit", "part of a characteristic root, fitted k and c", "1/s", 3, "free_response", r"\lambda"),
-    _q("root_paper", "part of a characteristic root, the paper's k and c", "1/s", 4, "free_response", r"\lambda"),
-    _q("wd_paper", "damped frequency at a mass of the claims, the paper's k and c", "rad/s", 4, "claims", r"\omega_d"),
+    _q("root_paper", "part of a characteristic root, the paper's k and c", "1/s", 3, "free_response", r"\lambda"),
+    _q("wd_paper", "damped frequency at a mass of the claims, the paper's k and c", "rad/s", 3, "claims", r"\omega_d"),
     _q("decay_fig5", "decay rate c/(2m) of the Figure 5 mass, fitted k and c", "1/s", 3, "free_response", "a"),
     _q("wd_fig5", "damped frequency of the Figure 5 mass, fitted k and c", "rad/s", 3, "free_response", r"\omega_d"),
     _q("fd_fig5", "damped frequency of the Figure 5 mass in Hz, fitted k and c", "Hz", 3, "free_response", "f_d"),
     _q("period_fig5", "damped period of the Figure 5 mass, fitted k and c", "s", 3, "free_response", "T_d"),
     _q("periods_2pct_fig5", "damped periods until the Figure 5 envelope is below 2 % of x(0)", "", 2, "free_response"),
-    _q("decay_640_paper", "decay rate c/(2m) of 640 kg, the paper's k and c", "1/s", 4, "free_response", "a"),
-    _q("wd_640_paper", "damped frequency of 640 kg, the paper's k and c", "rad/s", 4, "free_response", r"\omega_d"),
+    _q("decay_640_paper", "decay rate c/(2m) of 640 kg, the paper's k and c", "1/s", 3, "free_response", "a"),
+    _q("wd_640_paper", "damped frequency of 640 kg, the paper's k and c", "rad/s", 3, "free_response", r"\omega_d"),
     _q("fd_640_paper", "damped frequency of 640 kg in Hz, the paper's k and c", "Hz", 3, "free_response", "f_d"),
     _q("gap_fig4", "largest gap, fitted to printed curves, Fig. 4", "mm", 2, "free_response", scale=1e3, significant=2),
     _q("gap_fig5", "largest gap, fitted to printed curves, Fig. 5", "mm", 2, "free_response", scale=1e3, significant=2),

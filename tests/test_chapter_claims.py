@@ -177,8 +177,8 @@ def test_a_heavy_scenario_brings_the_damping_ratio_into_the_papers_range():
 
 def test_range_phrase_every_branch_and_its_rounding():
     assert claims.range_phrase(0.31) == "above the range the paper states"
-    assert claims.range_phrase(0.19999999) == "inside the range the paper states"  # written 0.20000
-    assert claims.range_phrase(0.199994) == "below the range the paper states"  # written 0.19999
+    assert claims.range_phrase(0.1999999) == "inside the range the paper states"  # written 0.200
+    assert claims.range_phrase(0.19949) == "below the range the paper states"  # written 0.199
     assert claims.range_phrase(0.2) == claims.range_phrase(0.3) == "inside the range the paper states"
 
 
@@ -226,9 +226,9 @@ def test_a_complex_pair_is_shown_as_one_by_its_field_not_its_text(committed):
     as_text = dataclasses.replace(pair, form="text")
     renamed = dataclasses.replace(pair, printed="the roots -7 and 3.51 (as a pair)")
     shown = table_module.reading(table_module.claims_table([pair, as_text, renamed]))
-    assert shown.iloc[0]["Recomputed"][0] == "−7.0000 ± 3.5071i\xa01/s"
-    assert shown.iloc[1]["Recomputed"][0] == "−7.0000, 3.5071\xa01/s"
-    assert shown.iloc[2]["Recomputed"][0] == "−7.0000 ± 3.5071i\xa01/s"
+    assert shown.iloc[0]["Recomputed"][0] == "−7.000 ± 3.507i\xa01/s"
+    assert shown.iloc[1]["Recomputed"][0] == "−7.000, 3.507\xa01/s"
+    assert shown.iloc[2]["Recomputed"][0] == "−7.000 ± 3.507i\xa01/s"
 
 
 def test_a_claim_refuses_a_form_or_keys_that_do_not_fit():
@@ -255,7 +255,7 @@ def test_every_pasted_field_renders_as_a_number_or_a_phrase(committed):
             if isinstance(item, str | int | float) or (isinstance(item, tuple) and name.endswith("_ci")):
                 shown = report.rendered(name, item)
                 assert len(str(shown).split()) <= report.MAX_WORDS, name
-    assert str(report.rendered("zeta_paper_shock", committed.zeta_paper_shock)) == f"{committed.zeta_paper_shock:.5f}"
+    assert str(report.rendered("zeta_paper_shock", committed.zeta_paper_shock)) == f"{committed.zeta_paper_shock:.3f}"
     assert str(report.rendered("aw_640_paper", committed.aw_640_paper)) == f"{committed.aw_640_paper:.3f}\xa0m/s²"
     assert str(report.rendered("tally_not_checked", 1)) == "1" and paper.FIG5_MASS == 640.0
 

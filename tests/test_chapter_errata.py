@@ -134,16 +134,17 @@ def test_the_ivp_solution_meets_the_equation_and_the_initial_conditions(mass):
 
 
 def test_numeric_writes_each_number_as_its_quantity_one_precision_each():
-    """Issue 23: e^{-7.0t} beside 3.5071 and 2.119 (5 digits, its zero dropped) in one erratum."""
+    """Issue 23: e^{-7.0t} beside 3.5071 and 2.119 (5 digits, its zero dropped) in one erratum; now
+    every rate to the roots' 0.001 1/s, the fitted roots' digits (a row of a table compares like with like)."""
     t = errata.t
     shown = errata.numeric(sp.Rational(1, 3) * sp.exp(-sp.Rational(35, 4) * t) * sp.sin(sp.sqrt(2) * t))
-    assert sp.latex(shown, full_prec=True) == r"0.33333 e^{- 8.75 t} \sin{\left(1.4142 t \right)}"
+    assert sp.latex(shown, full_prec=True) == r"0.33333 e^{- 8.75 t} \sin{\left(1.414 t \right)}"
     # an exact number as it is, any other to its quantity's decimals, trailing zeros kept
-    rates = [sp.latex(errata.written(v, "root_paper"), full_prec=True) for v in (-7, sp.Rational(1, 10), 2.118998)]
-    assert rates == ["-7", "0.1", "2.1190"]
+    rates = [sp.latex(errata.written(v, "root_paper"), full_prec=True) for v in (-7, sp.Rational(1, 10), 2.11998)]
+    assert rates == ["-7", "0.1", "2.120"]
     x50 = errata.numeric(errata.ivp_solution(50))
     assert x50.atoms(sp.exp) == {sp.exp(-7 * t)}  # e^{-7 t}, not e^{-7.0 t}
-    assert {sp.latex(f, full_prec=True) for f in x50.atoms(sp.Float)} == {"0.1", "3.5071", "0.19959"}
+    assert {sp.latex(f, full_prec=True) for f in x50.atoms(sp.Float)} == {"0.1", "3.507", "0.19959"}
 
 
 @pytest.mark.parametrize("mass", [30, 50, 640])

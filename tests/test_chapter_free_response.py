@@ -120,8 +120,8 @@ def test_the_paper_values_against_mpmath_and_the_errata(committed):
     # errata 7, 10 and 11; issue 22: the undamped 0.348 Hz is not the 0.337 Hz of the free oscillation
     assert shown == {
         "zeta_40_paper": "0.99959",
-        "decay_640_paper": "0.5469\xa01/s",
-        "wd_640_paper": "2.1190\xa0rad/s",
+        "decay_640_paper": "0.547\xa01/s",
+        "wd_640_paper": "2.119\xa0rad/s",
         "fn_640_paper": "0.348\xa0Hz",
         "fd_640_paper": "0.337\xa0Hz",
         "sag_640_paper": "2048\xa0mm",
@@ -190,28 +190,31 @@ def test_the_table_against_numpy_roots(committed):
         "Figure 5, paper's",
     ]
     rows = table.set_index("m (kg)")
-    # errata 7 to 10, at their digits: (damping ratio, regime) and the roots
-    assert rows.loc["30", "λ, paper's (1/s)"] == ("−5.8405", "and −17.4929")
+    # errata 7 to 10: (damping ratio, regime) and the roots; the regime tells 0.99959 (underdamped)
+    # from the critical 1 where the row's digits, the fitted ones', do not
+    assert rows.loc["30", "λ, paper's (1/s)"] == ("−5.840", "and −17.493")
     assert rows.loc["40", ["ζ, paper's", "λ, paper's (1/s)"]].tolist() == [
-        ("0.99959", "underdamped"),
-        ("−8.7500", "± 0.2500i"),
+        ("1.000", "underdamped"),
+        ("−8.750", "± 0.250i"),
     ]
-    assert rows.loc["50", "λ, paper's (1/s)"] == ("−7.0000", "± 3.5071i")
+    assert rows.loc["50", "λ, paper's (1/s)"] == ("−7.000", "± 3.507i")
     assert rows.loc["640", ["ζ, paper's", "λ, paper's (1/s)"]].tolist() == [
-        ("0.24990", "underdamped"),
-        ("−0.5469", "± 2.1190i"),
+        ("0.250", "underdamped"),
+        ("−0.547", "± 2.119i"),
     ]
     assert rows.loc["39.967", ["ζ, paper's", "λ, paper's (1/s)"]].tolist() == [
-        ("1.00000", "critical"),
-        ("−8.7571", "double"),
+        ("1.000", "critical"),
+        ("−8.757", "double"),
     ]
     # the fitted critical mass is lighter than the paper's: overdamped with the paper's values
-    assert rows.loc["39.7", "ζ, paper's"] == ("1.00332", "overdamped")
+    assert rows.loc["39.7", "ζ, paper's"] == ("1.003", "overdamped")
     assert rows.loc["39.7", ["ζ, fitted", "λ, fitted (1/s)"]].tolist() == [("1.000", "critical"), ("−8.787", "double")]
-    # the damping ratio of Figure 5 to its column's digits (issue 23: 0.25 among 3-decimal values)
-    assert rows.loc["639.48", "ζ, paper's"][0] == "0.25000" and rows.loc["635.2", "ζ, fitted"][0] == "0.250"
-    assert {len(z.split(".")[1]) for z, _ in rows["ζ, fitted"]} == {3}
-    assert {len(z.split(".")[1]) for z, _ in rows["ζ, paper's"]} == {5}
+    # a row compares like with like: the fitted and the paper's values to the same decimals (issue 23)
+    for fitted, papers in (("ζ, fitted", "ζ, paper's"), ("λ, fitted (1/s)", "λ, paper's (1/s)")):
+        for (a, a_detail), (b, b_detail) in zip(rows[fitted], rows[papers], strict=True):
+            assert len(a.split(".")[1]) == len(b.split(".")[1]) == 3, (a, b)
+            if "." in a_detail and "." in b_detail:  # a second root, or an imaginary part, in both
+                assert len(a_detail.split(".")[1]) == len(b_detail.split(".")[1]), (a_detail, b_detail)
     k, c = _fits()
     for m, key in ((30.0, "30"), (40.0, "40"), (50.0, "50"), (640.0, "640")):
         assert rows.loc[key, "λ, fitted (1/s)"] == _root_cell(m, c, k, "root_fit")
@@ -221,15 +224,16 @@ def test_the_table_against_numpy_roots(committed):
 
 def test_the_table_of_figure_5(committed):
     table = committed.table_fig5
-    # a row a quantity, a column a pair of k and c: no column holds 0.549 above 0.5469 (issue 23)
+    # a row a quantity, a column a pair of k and c, each row to one precision: 0.549 beside 0.547,
+    # not beside 0.5469 (issue 23)
     shown = table.set_index("quantity")
     assert shown.to_dict("index") == {
         "m (kg)": {"fitted k and c": "635.2", "paper's k and c": "640"},
         "a = c/(2m) (1/s)": {
             "fitted k and c": quantities.number("decay_fig5", committed.decay_fig5),
-            "paper's k and c": "0.5469",
+            "paper's k and c": "0.547",
         },
-        "ω_d (rad/s)": {"fitted k and c": quantities.number("wd_fig5", committed.wd_fig5), "paper's k and c": "2.1190"},
+        "ω_d (rad/s)": {"fitted k and c": quantities.number("wd_fig5", committed.wd_fig5), "paper's k and c": "2.119"},
         "f_d = ω_d/2π (Hz)": {
             "fitted k and c": quantities.number("fd_fig5", committed.fd_fig5),
             "paper's k and c": "0.337",
@@ -482,7 +486,7 @@ def test_the_circles_phrase_at_its_edge():
 def test_the_roots_cell():
     assert free_response.roots_text(-1 - 2j, -1 + 2j, "root_fit", "underdamped", 1.0) == ("−1.000", "± 2.000i")
     assert free_response.roots_text(-9 + 0j, -1 + 0j, "root_fit", "overdamped", 5.0) == ("−1.000", "and −9.000")
-    assert free_response.roots_text(-5 + 1e-7j, -5 - 1e-7j, "root_paper", "critical", 5.0) == ("−5.0000", "double")
+    assert free_response.roots_text(-5 + 1e-7j, -5 - 1e-7j, "root_paper", "critical", 5.0) == ("−5.000", "double")
 
 
 def test_the_paper_constants_are_the_papers():

@@ -332,7 +332,7 @@ def test_a_row_of_two_kinds_of_quantity_names_each_in_its_unit(table):
     rows = claims_mod.reading(table)
     for key, mass in (("x_50", 50), ("x_640", 640)):
         found = rows.loc[key, "Recomputed"][0]
-        assert f"omega_d = {abs(roots(mass)[0].imag):.4f}\xa0rad/s" in found, found
+        assert f"omega_d = {abs(roots(mass)[0].imag):.3f}\xa0rad/s" in found, found
         assert re.search(r"(?<![/\w])a = \S+\xa01/s, omega_d", found), found
     for key, cell in rows["Recomputed"].items():  # a cell of several units names each value
         units = set(re.findall(r"\xa0(1/s|rad/s)\b", cell[0] if isinstance(cell, tuple) else cell))

@@ -250,7 +250,7 @@ def test_textbook_order_equals_the_expression_and_prints_as_a_textbook(expr, gen
 def test_the_errata_write_each_solutions_numbers_to_one_precision_each():
     """Issue 23: e^{-7.0t}, and 2.119 beside 3.5071 (five digits, a zero dropped) in the solutions.
 
-    A rate or a frequency is written as the roots are (root_paper, to 0.0001 1/s), a constant as
+    A rate or a frequency is written as the roots are (root_paper, to 0.001 1/s), a constant as
     the constants (to 0.01 mm), an exact number as it is; each is the paper's root at that mass.
     """
     stored = "\n".join(_latex_outputs("errata"))
@@ -264,7 +264,7 @@ def test_the_errata_write_each_solutions_numbers_to_one_precision_each():
                         mass,
                         part,
                     )
-    assert re.search(r"e\^\{- 7 t\}", stored) and r"\cos{\left(2.1190 t \right)}" in stored
+    assert re.search(r"e\^\{- 7 t\}", stored) and r"\cos{\left(2.119 t \right)}" in stored
 
 
 # --- one symbol, one quantity -------------------------------------------------------------------
@@ -426,8 +426,8 @@ def test_the_glued_table_of_roots_shows_lambda_1_first():
     table = free_response.results(inputs.current({})).table.set_index("m (kg)")
     l1, l2 = model.characteristic_roots(30.0, paper.C, paper.K)
     main, detail = table.loc["30", "λ, paper's (1/s)"]
-    assert float(main.replace("−", "-")) == pytest.approx(float(l1.real), abs=5e-5)
-    assert float(detail.removeprefix("and ").replace("−", "-")) == pytest.approx(float(l2.real), abs=5e-5)
+    assert float(main.replace("−", "-")) == pytest.approx(float(l1.real), abs=5e-4)
+    assert float(detail.removeprefix("and ").replace("−", "-")) == pytest.approx(float(l2.real), abs=5e-4)
     stored = _stored_text(ROOT / "notebooks" / "claims.ipynb")
     assert re.search(r"−5\.84\d*, −17\.49\d*", stored), "the claims notebook's stored table: lambda_1 first"
 

@@ -178,7 +178,7 @@ def test_other_renderings_are_those_a_reader_would_take_for_the_same_quantity():
     assert not _pattern("2.03", True, "m").search("2.03 mm") and _pattern("2.03", True, "m").search("2.03 m,")
     # the input zeta = 0.25 in the paper's column of damping ratios, but not to another precision
     zeta = {text for text, _, _ in other_renderings("zeta_fig5", 0.25)}
-    assert "0.25000" not in zeta and "0.2500" in zeta
+    assert "0.250" not in zeta and "0.2500" in zeta and "0.25000" in zeta
     sag = {text for text, _, _ in other_renderings("sag_640_paper", 2.047748)}
     assert "2047.7" not in sag and "2047.75" in sag
     assert "3066" in {text for text, _, _ in other_renderings("k_fit", 3065.8)}  # no column of spring rates

@@ -1351,7 +1351,7 @@ def test_the_paper_s_claims_table_gives_each_kind_of_quantity_in_one_unit():
         shown = re.findall(rf"{wd:.4f}(i?) ?(1/s|rad/s)", table)
         assert ("", "rad/s") in shown, f"omega_d at {mass} kg, {wd:.4f}, not in rad/s in Table 5: {shown}"
         assert ("", "1/s") not in shown, f"omega_d at {mass} kg, {wd:.4f}, given in 1/s in Table 5: {shown}"
-    assert "3.5071i 1/s" in table  # the imaginary part of a root stays a root's, in 1/s
+    assert "3.507i 1/s" in table  # the imaginary part of a root stays a root's, in 1/s
 
 
 def test_erratum_2_labels_the_paper_s_root_beside_the_correct_ones():

@@ -232,7 +232,7 @@ def written(value, key):
     Examples
     --------
     >>> [sp.latex(written(v, "root_paper"), full_prec=True) for v in (-7, sp.Rational(35, 4), 2.118998)]
-    ['-7', '8.75', '2.1190']
+    ['-7', '8.75', '2.119']
     """
     decimals = quantities.get(key).decimals
     number = float(value)
@@ -268,7 +268,7 @@ def numeric(expr, rates="root_paper", others="constant_paper"):
     Examples
     --------
     >>> numeric(sp.exp(-7 * t) * (sp.cos(sp.sqrt(12.3) * t) / 10 + sp.sin(t) / 3))
-    (0.33333*sin(t) + 0.1*cos(3.5071*t))*exp(-7*t)
+    (0.33333*sin(t) + 0.1*cos(3.507*t))*exp(-7*t)
     """
 
     def number(value, rate):  # a real or a complex number, its parts written apart

@@ -314,9 +314,9 @@ def roots_text(l1, l2, key, state, decay):
     Examples
     --------
     >>> roots_text(-7 + 3.5071j, -7 - 3.5071j, "root_paper", "underdamped", 7.0)
-    ('−7.0000', '± 3.5071i')
+    ('−7.000', '± 3.507i')
     >>> roots_text(-5.8405 + 0j, -17.4929 + 0j, "root_paper", "overdamped", 11.67)
-    ('−5.8405', 'and −17.4929')
+    ('−5.840', 'and −17.493')
     >>> roots_text(-8.75 + 1e-8j, -8.75 - 1e-8j, "root_fit", "critical", 8.75)
     ('−8.750', 'double')
     """

@@ -209,6 +209,27 @@ def _with_fallback_font(text):
         text.set_fontproperties(props)
 
 
+#: The texts that :func:`literal` returned: a user's name, drawn as typed (its straight quotes too).
+_LITERALS = set()
+
+
+def _typographic_quotes(text):
+    """A figure's words with the typographic quotes of prose ("the paper’s"), a user's name as typed.
+
+    The figures' legends, titles and axis labels are prose
+    (:func:`suspension.quantities.apostrophes`); a name passed through :func:`literal` keeps its
+    straight quotes, as its page shows it.
+    """
+    shown = text.get_text()
+    if "'" not in shown:
+        return
+    names = sorted((name for name in _LITERALS if name and name in shown), key=len, reverse=True)
+    parts = re.split("(" + "|".join(map(re.escape, names)) + ")", shown) if names else [shown]
+    typeset = "".join(part if i % 2 else quantities.apostrophes(part) for i, part in enumerate(parts))
+    if typeset != shown:
+        text.set_text(typeset)
+
+
 class BookFigure(Figure):
     """A figure that Jupyter shows, and the book stores and shows, as SVG.
 
@@ -245,6 +266,7 @@ class BookFigure(Figure):
         ['sans-serif']
         """
         for text in self.findobj(Text):
+            _typographic_quotes(text)
             _with_fallback_font(text)
         super().draw(renderer)
 
@@ -395,7 +417,9 @@ def literal(text):
     '\u200b_under.csv'
     """
     text = str(text).replace("$", r"\$")
-    return "\u200b" + text if text.startswith("_") else text
+    text = "\u200b" + text if text.startswith("_") else text
+    _LITERALS.add(text)  # drawn as typed: its quotes stay straight (_typographic_quotes)
+    return text
 
 
 #: The most characters of a file name a legend shows; a longer one is shortened in its middle.

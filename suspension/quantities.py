@@ -35,7 +35,18 @@ import math
 import numbers
 import re
 
-__all__ = ["NBSP", "QUANTITIES", "Quantity", "get", "hold_units", "interval", "number", "text", "with_unit"]
+__all__ = [
+    "NBSP",
+    "QUANTITIES",
+    "Quantity",
+    "apostrophes",
+    "get",
+    "hold_units",
+    "interval",
+    "number",
+    "text",
+    "with_unit",
+]
 
 MINUS = "\N{MINUS SIGN}"
 #: Between a number and its unit, inside a unit and inside a number: a space no line ends at.
@@ -229,6 +240,46 @@ def hold_units(text, after_number=False):
     if after_number and UNIT_SPACE.match("0" + text, 1):
         text = NBSP + text[1:]
     return UNIT_SPACE.sub(NBSP, text).replace("N s/m", f"N{NBSP}s/m")
+
+
+# A straight quote in prose: an opening one before a word (not after one), else an apostrophe or
+# a closing quote after a letter ("paper's", "shocks' travel"), but not a prime (x'(0), x''(t));
+# outside maths ($...$, matplotlib's).
+_OPENING = re.compile(r"(?<![\w'\u2019])'(?=\w)")
+_CLOSING = re.compile(r"(?<=[^\W\d_])'(?!['(])|(?<=[.,!?])'(?=\s|$)")
+_MATHS = re.compile(r"(?<!\\)\$.*?(?<!\\)\$")
+
+
+def apostrophes(text):
+    """Make the straight quotes of prose typographic: the apostrophe and closing quote ’, the opening ‘.
+
+    Code and the names a user supplies keep their straight quotes: this is for the book's own
+    words (a table's head, a figure's legend), and maths between ``$`` is left as it is (a prime).
+
+    Parameters
+    ----------
+    text : str
+        Prose.
+
+    Returns
+    -------
+    str
+        ``text`` with its quotes made typographic.
+
+    Examples
+    --------
+    >>> apostrophes("the paper's k, the shocks' travel, 'no bend' and $x'$")
+    "the paper’s k, the shocks’ travel, ‘no bend’ and $x'$"
+    >>> apostrophes("x'(0) and x''(t) are derivatives")
+    "x'(0) and x''(t) are derivatives"
+    """
+    parts = []
+    end = 0
+    for found in _MATHS.finditer(text):
+        parts += [_CLOSING.sub("\u2019", _OPENING.sub("\u2018", text[end : found.start()])), found.group()]
+        end = found.end()
+    parts.append(_CLOSING.sub("\u2019", _OPENING.sub("\u2018", text[end:])))
+    return "".join(parts)
 
 
 def _q(key, meaning, unit="", decimals=0, chapter="", symbol="", **kw):

@@ -37,6 +37,7 @@ __all__ = [
     "paste",
     "paste_results",
     "rendered",
+    "hold_formulas",
     "show_warnings",
     "typeset",
 ]
@@ -303,7 +304,8 @@ def typeset(text, html=True):
     minus before a number the minus sign, ``^2`` a superscript; ``e^{...}`` and letter
     subscripts such as ``omega_d`` become ``<sup>``/``<sub>`` (kept as ``^{...}``/``_d`` with
     ``html=False``). Text that is HTML is escaped first; in HTML a typed number is held to its
-    unit by a no-break space (:func:`suspension.quantities.hold_units`).
+    unit by a no-break space (:func:`suspension.quantities.hold_units`). Straight quotes of
+    prose become typographic ones (:func:`suspension.quantities.apostrophes`): "the paper’s".
 
     Parameters
     ----------
@@ -322,14 +324,15 @@ def typeset(text, html=True):
     >>> typeset("zeta = 0.25 gives lambda_1 = -5.84 and c = 2 sqrt(mk)", html=False)
     'ζ = 0.25 gives λ₁ = −5.84 and c = 2 √(mk)'
     >>> typeset("x(t) = A(e^{-5.84t} + e^{-17.49t})")
-    'x(t) = A(e<sup>−5.84t</sup> + e<sup>−17.49t</sup>)'
+    'x(t)\xa0=\xa0A(e<sup>−5.84t</sup> + e<sup>−17.49t</sup>)'
     >>> typeset("omega_d in m/s^2 and m/s^1.5, a_w < 1, zeta >= 0.707")
-    'ω<sub>d</sub> in m/s² and m/s<sup>1.5</sup>, a<sub>w</sub> &lt; 1, ζ ≥ 0.707'
+    'ω<sub>d</sub> in m/s² and m/s<sup>1.5</sup>, a<sub>w</sub> &lt; 1, ζ\xa0≥\xa00.707'
     >>> typeset("F_{0,d} and a_{w,f}, R_c^2")
     'F<sub>0,d</sub> and a<sub>w,f</sub>, R<sub>c</sub>²'
     """
     import html as _html
 
+    text = quantities.apostrophes(text)  # prose: the paper’s (a user's name is not typeset: _shown)
     if html:
         text = _html.escape(text, quote=False)
     for name, letter in _GREEK.items():
@@ -347,7 +350,38 @@ def typeset(text, html=True):
         text = re.sub(r"\^([\d.]+)", r"<sup>\1</sup>", text)
         text = re.sub(r"(?<=[A-Za-zα-ω])_([A-Za-z]{1,4})(?=\b|[²³])", r"<sub>\1</sub>", text)  # R_c²
         text = quantities.hold_units(text)  # a page's line never ends between "640" and "kg"
+        text = hold_formulas(text)  # nor inside "ω_d = 2.119" or "cos 2.12t"
     return text
+
+
+_RELATION = re.compile(r" ([=±≥≤]) (?=\S)")
+_FUNCTION = re.compile(r"\b(cos|sin|cosh|sinh|exp|ln) (?=\S)")
+
+
+def hold_formulas(text):
+    """A typed formula held together by no-break spaces: no line ends at its "=" or inside "cos 2.12t".
+
+    A line may still end after a formula's comma, or at its "+": "c/2m = 0.547 1/s, ω_d = 2.119
+    rad/s" breaks, if it must, after "1/s,".
+
+    Parameters
+    ----------
+    text : str
+        Typeset text (:func:`typeset`).
+
+    Returns
+    -------
+    str
+        ``text`` with a no-break space each side of ``=``, ``±``, ``≥`` and ``≤`` and after a
+        function's name.
+
+    Examples
+    --------
+    >>> hold_formulas("ω_d = 2.119 rad/s, x = A cos 2.12t, −7 ± 3.5i")
+    'ω_d\xa0=\xa02.119 rad/s, x\xa0=\xa0A cos\xa02.12t, −7\xa0±\xa03.5i'
+    """
+    nbsp = quantities.NBSP
+    return _FUNCTION.sub(rf"\1{nbsp}", _RELATION.sub(rf"{nbsp}\1{nbsp}", text))
 
 
 #: A two-line cell's detail with more words than this is a reason: folded under a summary on a phone.

@@ -6,7 +6,7 @@ import re
 import numpy as np
 import pytest
 
-from suspension import plots
+from suspension import plots, quantities
 from suspension.data import load_damper_test, load_spring_test
 from suspension.fit import damping_coefficients, spring_rate
 
@@ -437,7 +437,7 @@ def test_a_curve_under_the_critical_one_stays_visible():
         if line.get_marker() == "o" and len(line.get_xdata())
     ]
     legend = [text.get_text() for text in fig.axes[0].get_legend().get_texts()]
-    assert legend.count(plots.PRINTED_LABEL) == 1, "one legend entry for the paper's k and c"
+    assert legend.count(quantities.apostrophes(plots.PRINTED_LABEL)) == 1, "one legend entry for the paper's k and c"
     assert len(set(marked)) == len(marked), "markers of the printed curves would stack on each other"
 
 
@@ -716,3 +716,12 @@ def test_figure_3_s_legend_is_compact_and_whole():
     assert box.height <= whole.height / 6, f"the legend takes {box.height / whole.height:.0%} of the figure's height"
     assert whole.x0 <= box.x0 and box.x1 <= whole.x1 and box.y1 <= whole.y1, (box, whole)
     assert len(legend.get_texts()) == 3 and all(t.get_fontsize() >= plots.SMALLEST_FONT for t in legend.get_texts())
+
+
+def test_a_legend_s_prose_has_typographic_quotes_and_a_file_name_its_own():
+    """The figures' words are prose ("the paper’s printed k"); a bench file's name is drawn as typed."""
+    df = load_spring_test(DATA / "spring_test.csv")
+    fig = plots.spring_figure(df, spring_rate(df), source="data/rider's spring.csv", paper_k=K)
+    drawn = re.findall(r"<!-- (.*?) -->", fig.to_svg())
+    assert any("the paper’s printed k" in text for text in drawn), drawn
+    assert "rider's spring.csv" in drawn and not any("'" in text for text in drawn if "rider" not in text)

@@ -92,7 +92,8 @@ def test_text_is_escaped_and_typeset():
 
 def test_two_line_cells():
     t = report.Table(pd.DataFrame({"claim": [("m = 40 kg", "Sec. 3")]}))
-    assert cells(t._repr_html_())[0][0].startswith("m = 40\xa0kg<br><small")  # number and unit held together
+    # number and unit held together, and the formula at its "="
+    assert cells(t._repr_html_())[0][0].startswith("m\xa0=\xa040\xa0kg<br><small")
     assert "m = 40 kg (Sec. 3)" in repr(t)
     with pytest.raises(ValueError, match=r"a \(main, detail\) pair, got \('a', 'b', 'c'\)"):
         report.Table(pd.DataFrame({"claim": [("a", "b", "c")]}))
@@ -203,3 +204,23 @@ def test_a_blank_cell_is_marked_so_that_a_phone_s_card_leaves_it_out():
     rows = report.Table(frame)._repr_html_().split("<tbody>")[1].split("</tr>")
     marks = [["blank" in c for c in re.findall(r"<td([^>]*)>", row)] for row in rows if "<td" in row]
     assert marks == [[False, False, False], [False, True, True]]
+
+
+def test_a_head_s_prose_has_typographic_quotes_and_a_user_s_name_its_own():
+    """ "ζ, paper’s" in a head and a cell; a file name the user gave keeps its straight quote."""
+    from suspension.chapters.bench import Name
+
+    frame = pd.DataFrame({"ζ, paper's": ["x'(0) of the paper's 'printed' form"], "file": [Name("rider's.csv")]})
+    html = report.Table(frame)._repr_html_()
+    assert "<th>ζ, paper’s</th>" in html
+    assert cells(html) == [["x'(0) of the paper’s ‘printed’ form", '<span class="pasted-name">rider\'s.csv</span>']]
+    assert "paper’s" in repr(report.Table(frame)) and "rider's.csv" in repr(report.Table(frame))
+
+
+def test_a_formula_in_a_cell_keeps_its_line_at_its_relations_and_functions():
+    """Issue 23: "ω_d =" at a line's end in the claims table, "2.1190 rad/s" on the next."""
+    html = report.Table(pd.DataFrame({"x": ["c/2m = 0.547 1/s, omega_d = 2.119 rad/s, x = A cos 2.12t ± 1"]}))
+    cell = cells(html._repr_html_())[0][0]
+    assert "c/2m\xa0=\xa00.547\xa01/s, ω<sub>d</sub>\xa0=\xa02.119\xa0rad/s" in cell
+    assert "cos\xa02.12t\xa0±\xa01" in cell
+    assert "c/2m = 0.547 1/s" in repr(html)  # the plain text as typed

@@ -61,9 +61,18 @@ def test_erratum_13_on_the_committed_absorber_file(committed):
     ratio = slope["rebound"] / slope["compression"]
     assert committed.c_asymmetry == f"the rebound damping is the larger, {ratio:.2f} times the compression damping"
     assert committed.damper_csv == "data/damper_test.csv"
-    table = committed.strokes
-    assert list(table["stroke"]) == ["rebound", "compression"]
-    assert list(table["damping coefficient c (N s/m)"]) == [f"{slope[s]:.1f}" for s in ("rebound", "compression")]
+
+
+def test_erratum_13_refers_to_the_strokes_table_instead_of_repeating_it():
+    """The coefficients of both strokes are the absorber test's table: the erratum points to it."""
+    import nbformat
+
+    notebook = nbformat.read(ROOT / "notebooks" / "errata.ipynb", as_version=4)
+    markdown = "\n".join(c.source for c in notebook.cells if c.cell_type == "markdown")
+    code = "\n".join(c.source for c in notebook.cells if c.cell_type == "code")
+    erratum = markdown[markdown.index("## 13.") : markdown.index("## 14.")]
+    assert "{numref}`tbl-damper-strokes`" in erratum
+    assert "glued-table" not in erratum and "r.strokes" not in code  # no second table of the same rows
 
 
 def _write_damper(path, c_rebound, c_compression=None):
@@ -88,7 +97,6 @@ def test_erratum_13_on_other_absorber_files(tmp_path, c_compression, phrase):
     r = errata.results(inputs.current({"SUSPENSION_DAMPER_CSV": str(path)}))
     assert r.c_asymmetry == phrase
     assert r.damper_csv == path.name or r.damper_csv == str(path)  # a user's file, named literally
-    assert len(r.strokes) == (1 if c_compression is None else 2)
     assert r.bench_status == "only the spring test is the committed reconstruction"
 
 

@@ -19,7 +19,6 @@ Examples
 import dataclasses
 import math
 
-import pandas as pd
 import sympy as sp
 
 from .. import measures, model, paper, quantities
@@ -104,16 +103,6 @@ class Errata:  # numpydoc ignore=EX01
     paper_tested_deflection: float
     shock_length: float
     feasibility_640: str
-
-    @property
-    def strokes(self):  # numpydoc ignore=RT01,EX01
-        """Each stroke of the absorber file and its damping coefficient, as the page shows them."""
-        return pd.DataFrame(
-            {
-                "stroke": list(self.fits),
-                "damping coefficient c (N s/m)": [quantities.number("c_fit", f.slope) for f in self.fits.values()],
-            }
-        )
 
 
 def asymmetry_phrase(fits):

@@ -119,6 +119,15 @@ def test_every_reference_is_cited_and_every_citation_listed():
     assert keys <= cited, f"listed but never cited: {sorted(keys - cited)}"
 
 
+def test_a_reference_holds_a_reference_and_no_commentary():
+    """What a source says, or what the book makes of it, is said in the text that cites it: an
+    entry's note is at most a locator ("Table 3.1")."""
+    bib = (ROOT / "book" / "references.bib").read_text()
+    notes = re.findall(r"^\s*note\s*=\s*\{(.*)\}\s*,?\s*$", bib, re.M)
+    locator = re.compile(r"(Table|Section|Chapter|Figure|p\.|pp\.) [\w.–-]+")
+    assert [note for note in notes if not locator.fullmatch(note)] == []
+
+
 @built
 def test_a_count_of_nothing_is_written_none():
     """The claims tally on the home page: "none differs", not "0 differ"."""

@@ -1348,9 +1348,9 @@ def test_the_paper_s_claims_table_gives_each_kind_of_quantity_in_one_unit():
     table = _paper_claims_table().replace("\u2212", "-")
     for mass in (50, 640):  # omega_d of the paper's k and c, here from numpy
         wd = np.sqrt(4 * mass * PAPER_K - PAPER_C**2) / (2 * mass)
-        shown = re.findall(rf"{wd:.4f}(i?) ?(1/s|rad/s)", table)
-        assert ("", "rad/s") in shown, f"omega_d at {mass} kg, {wd:.4f}, not in rad/s in Table 5: {shown}"
-        assert ("", "1/s") not in shown, f"omega_d at {mass} kg, {wd:.4f}, given in 1/s in Table 5: {shown}"
+        shown = re.findall(rf"{wd:.3f}(i?) ?(1/s|rad/s)", table)
+        assert ("", "rad/s") in shown, f"omega_d at {mass} kg, {wd:.3f}, not in rad/s in Table 5: {shown}"
+        assert ("", "1/s") not in shown, f"omega_d at {mass} kg, {wd:.3f}, given in 1/s in Table 5: {shown}"
     assert "3.507i 1/s" in table  # the imaginary part of a root stays a root's, in 1/s
 
 
@@ -1364,10 +1364,10 @@ def test_erratum_2_labels_the_paper_s_root_beside_the_correct_ones():
         text = " ".join(" ".join(_pages(pdf)).split()).replace("\u2212", "-")
         start = text.index("2. Signs of the force balance")
         erratum = text[start : text.index("3. The damped frequency", start)]
-        at = erratum.find(f"{grow:.4f}")
-        assert at >= 0, f"{pdf.name}: erratum 2 does not give the growing root {grow:.4f}"
+        at = erratum.find(f"{grow:.3f}")
+        assert at >= 0, f"{pdf.name}: erratum 2 does not give the growing root {grow:.3f}"
         assert "as written" in erratum[max(0, at - 30) : at], f"{pdf.name}: {erratum[max(0, at - 80) : at + 20]!r}"
-        assert f"{abs(decay[0].imag):.4f}" in erratum[at:], f"{pdf.name}: no root of eq. (7) beside it"
+        assert f"{abs(decay[0].imag):.3f}" in erratum[at:], f"{pdf.name}: no root of eq. (7) beside it"
 
 
 def test_the_paper_s_conclusion_derives_or_prints_each_number_it_gives():
@@ -1391,3 +1391,89 @@ def test_the_paper_s_conclusion_derives_or_prints_each_number_it_gives():
     assert set(derived) <= set(given), f"the conclusion does not derive the load per shock from {derived}"
     elsewhere = set(re.findall(number, rest)) | set(derived)
     assert [n for n in given if n not in elsewhere] == [], f"numbers the paper neither prints nor derives: {given}"
+
+
+def _words_of(pdf):
+    """Per page, its lines as lists of words (xMin, yMin, xMax, yMax, text) (pdftotext -bbox-layout)."""
+    out = _run(_tool("pdftotext"), "-bbox-layout", str(pdf), "-")
+    word = r'<word xMin="([\d.]+)" yMin="([\d.]+)" xMax="([\d.]+)" yMax="([\d.]+)">(.*?)</word>'
+    return [
+        [
+            [(*map(float, w[:4]), html.unescape(w[4])) for w in re.findall(word, line)]
+            for line in re.findall(r"<line .*?</line>", page, flags=re.S)
+        ]
+        for page in re.findall(r"<page .*?</page>", out, flags=re.S)
+    ]
+
+
+def wide_unit_spaces(pages, most=0.3, cells=0.6):
+    """Where a number and its unit on one line are set farther apart than ``most`` of the unit's
+    height: a justified line stretches a no-break space as it does a space ("700   N   s/m"), and the
+    print's face sets a no-break space half as wide again as a space. (The unit's box, not the
+    number's: a formula's number has a box of its own height.) A gap of ``cells`` or more is two
+    cells of a table's row ("39.7" and "m_c, fitted"), not a space."""
+    found = []
+    for number, lines in enumerate(pages, 1):
+        for line in lines:
+            for (_, _, x1, _, text), (x2, y0, _, y1, after) in itertools.pairwise(line):
+                if re.fullmatch(r"[−-]?\d+(\.\d+)?", text) and UNIT.fullmatch(after.rstrip(".,;:)")):
+                    if most * (y1 - y0) < x2 - x1 < cells * (y1 - y0):
+                        found.append((number, f"{text} {after}", round((x2 - x1) / (y1 - y0), 2)))
+    return found
+
+
+@pytest.mark.parametrize("which", ["book", "paper"])
+def test_a_number_and_its_unit_are_not_spread_apart_by_justification(which):
+    """Issue 23: "640  kg" and "700  N  s/m" in justified lines (pdf_print.JOIN holds them in one box)."""
+    pages = _words_of(PDF if which == "book" else PAPER)
+    found = wide_unit_spaces(pages)
+    assert found == [], f"{which}.pdf: numbers set apart from their units: {found[:10]}"
+
+
+def test_the_unit_space_check_finds_a_wide_space():
+    line = [(100.0, 200.0, 112.0, 210.0, "700"), (117.0, 200.0, 124.0, 210.0, "N")]
+    assert wide_unit_spaces([[line]]) == [(1, "700 N", 0.5)]
+    assert wide_unit_spaces([[[line[0], (120.0, 200.0, 124.0, 210.0, "N")]]]) == []  # two cells of a row
+    assert wide_unit_spaces([[[line[0], (114.0, 200.0, 120.0, 210.0, "N")]]]) == []
+    assert wide_unit_spaces([[[line[0], (114.0, 200.0, 120.0, 210.0, "Newton")]]]) == []  # not a unit
+
+
+@pytest.mark.parametrize("which", ["book", "paper"])
+def test_no_line_ends_in_an_opening_quote_nor_starts_with_a_full_stop(which):
+    """Issue 23: 'Paper: “' at a line's end, its formula on the next (pdf_print.JOIN's span.pdf-open);
+    and a number held to its unit keeps the full stop after it ("40 kg" | ". The damping ratio")."""
+    ends = []
+    for number, lines in enumerate(_lines_of(PDF if which == "book" else PAPER), 1):
+        for _, _, words in lines:
+            if words and (words[-1][-1] in "“‘" or re.match(r"\. [A-Z]", " ".join(words))):
+                ends.append((number, " ".join(words)[:40]))
+    assert ends == [], f"{which}.pdf: lines that end in an opening quote or start with a full stop: {ends}"
+
+
+def test_the_execution_table_s_header_reads_as_its_columns():
+    """Issue 23: "Run Time (s)" justified over its column, "Run" and "Time" set apart ("Run ... Time")."""
+    for lines in _words_of(PDF):
+        texts = {w[4] for line in lines for w in line}
+        if not {"Document", "Modified", "Method", "Status"} <= texts:
+            continue
+        line = next(line for line in lines if "Run" in [w[4] for w in line])
+        run = [w[4] for w in line].index("Run")
+        assert [w[4] for w in line][run + 1 : run + 2] == ["Time"], line
+        gap = line[run + 1][0] - line[run][2]
+        assert gap < 0.5 * (line[run][3] - line[run][1]), f"'Run' and 'Time' {gap:.1f} pt apart"
+        return
+    pytest.fail("no header of the execution table (Document, Modified, ...) in book.pdf")
+
+
+def test_the_paper_s_notation_heading_starts_below_the_model_s_drawing():
+    """Issue 23: paper.pdf set the model's floated drawing beside "1.1 Notation"; a heading clears it."""
+    seen = False
+    for lines in _words_of(PAPER):
+        words = [w for line in lines for w in line]
+        heading = [w for before, w in itertools.pairwise(words) if (before[4], w[4]) == ("1.1", "Notation")]
+        caption = [w for before, w in itertools.pairwise(words) if (before[4], w[4]) == ("Fig.", "1")]
+        seen = seen or bool(heading)
+        if heading and caption:  # on one page: the heading below the drawing and its caption
+            below = [w[3] for line in lines if any(w in caption for w in line) for w in line]
+            assert heading[0][1] > max(below), "the Notation heading sits beside Figure 1"
+    assert seen, "no heading 1.1 Notation in paper.pdf"

@@ -140,6 +140,90 @@ def start_pages(texts, headings):
     return found
 
 
+# Line breaks of the printed prose (justified): what a no-break space joins ("640 kg", "700 N s/m",
+# quantities.NBSP) is one box (span.pdf-held, inline-block), since Chromium stretches a no-break
+# space to justify a line as it does a space, and in the box the no-break space (half an em in the
+# print's face, half as wide again as its space) is a space; an opening quote, bracket or minus sign at the end of
+# a text before a formula keeps it (span.pdf-open: no line ends at 'Paper: “' or '−'); and a
+# name the user supplies, or inline code, may break after a '/' or '_' (<wbr>), not stretch its
+# line's spaces. The words are unchanged (pdftotext reads a gap either way).
+JOIN = r"""
+async () => {
+  if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
+  const prose = '.bd-article';  // its paragraphs, headings, captions, cells and references
+  const skip = 'pre, code, kbd, samp, .math, mjx-container, script, style, svg, .pasted-name';
+  const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+  const texts = [];
+  while (walker.nextNode()) texts.push(walker.currentNode);
+  let held = 0, opened = 0, breaks = 0;
+  for (const node of texts) {
+    const parent = node.parentElement;
+    if (!parent || !parent.closest(prose) || parent.closest(skip)) continue;
+    const text = node.nodeValue;
+    const next = node.nextSibling;
+    const opener = /[\u201c\u2018(\[\u2212]$/.exec(text);
+    if (opener && next && next.nodeType === 1 && next.matches('.math, mjx-container, span.math')) {
+      const box = document.createElement('span');
+      box.className = 'pdf-open';
+      const tail = node.splitText(text.length - 1);
+      tail.replaceWith(box);
+      box.append(tail, next);
+      opened += 1;
+    }
+    const value = node.nodeValue;
+    const runs = [...value.matchAll(/[^\s\u00a0]+(?:\u00a0[^\s\u00a0]+)+/g)];
+    if (!runs.length) continue;
+    const parts = [];
+    let at = 0;
+    for (const run of runs) {
+      parts.push(document.createTextNode(value.slice(at, run.index)));
+      const box = document.createElement('span');
+      box.className = 'pdf-held';
+      box.textContent = run[0].replace(/\u00a0/g, ' ');  // the box holds them: a space of the text's width
+      parts.push(box);
+      at = run.index + run[0].length;
+      held += 1;
+    }
+    parts.push(document.createTextNode(value.slice(at)));
+    node.replaceWith(...parts);
+  }
+  // a formula and its unit (book_build's span.number-unit, nowrap): a space of the text's width too
+  for (const el of document.querySelectorAll('.number-unit')) {
+    for (const node of el.childNodes) {
+      if (node.nodeType === 3) node.nodeValue = node.nodeValue.replace(/\u00a0/g, ' ');
+    }
+  }
+  // a box keeps the punctuation after it (a line may end after a box, and "." would open the
+  // next): the full stop of "... straddles 40 kg." in the text after a pasted number
+  for (const box of document.querySelectorAll('.pdf-held, .number-unit')) {
+    let el = box;
+    while (!el.nextSibling && el.parentElement && el.parentElement.matches('span, a, em, strong')) {
+      el = el.parentElement;
+    }
+    const next = el.nextSibling;
+    const stop = next && next.nodeType === 3 && /^[.,;:!?)\]\u2019\u201d]+/.exec(next.nodeValue);
+    if (stop) {
+      next.nodeValue = next.nodeValue.slice(stop[0].length);
+      box.append(stop[0]);
+    }
+  }
+  for (const el of document.querySelectorAll('.pasted-name, p code, li code, figcaption code')) {
+    if (el.closest('pre')) continue;
+    for (const node of [...el.childNodes]) {
+      if (node.nodeType !== 3 || !/[\/_]./.test(node.nodeValue)) continue;
+      const parts = [];
+      for (const piece of node.nodeValue.split(/(?<=[\/_])(?=.)/)) {
+        if (parts.length) { parts.push(document.createElement('wbr')); breaks += 1; }
+        parts.push(document.createTextNode(piece));
+      }
+      node.replaceWith(...parts);
+    }
+  }
+  return { held, opened, breaks };
+}
+"""
+
+
 # The web book's dropdowns (sphinx-design's details.sd-dropdown), unfolded into blocks of the
 # text: a title and the content, with the dropdown's own pdf-* classes (pdf-hide). Chromium
 # prints an opened <details> box as grey raster images; a div is printed as text.
@@ -619,9 +703,11 @@ def print_pdf(page_path, pdf_path, browser=None, paper_path=None):
         page.goto(page_path.as_uri(), wait_until="load")
         page.wait_for_load_state("networkidle")
         page.evaluate(UNFOLD)  # before the checks: what the dropdowns hold is printed too
+        joins = page.evaluate(JOIN)
         links = page.evaluate(LINKS)
         state = page.evaluate(STATE, INTERACTIVE)
         state["links"] = links
+        state["joins"] = joins
         found = problems(state)
         if outside:
             found.append(f"requests outside file:// (refused): {outside[:5]}")

@@ -575,6 +575,38 @@ def test_an_edited_stylesheet_reaches_the_output_when_no_page_is_out_of_date(tmp
     assert not (out / "page.html_t").exists()  # a template is Sphinx's to render
 
 
+def test_a_formula_ending_in_an_equals_sign_keeps_the_pasted_number_after_it():
+    """A line ended between "(ζ =" and "0.99959)" (a reader's finding): formula, space and number are one
+    nowrap span; a pasted phrase, a user's name or a formula not ending in "=" are left to break."""
+    from docutils import nodes
+    from docutils.core import publish_doctree
+
+    book_build = load_extension("book_build")
+
+    def paragraph(formula, pasted, *classes):
+        para = nodes.paragraph()
+        para += [nodes.Text("("), nodes.math(formula, formula), nodes.Text(" ")]
+        para += nodes.inline(pasted, pasted, classes=["pasted-text", *classes])
+        para += nodes.Text(")")
+        return para
+
+    doc = publish_doctree("")
+    cases = [
+        paragraph(r"\zeta =", "0.99959"),
+        paragraph("m_c =", "−39.967 kg"),
+        paragraph(r"\zeta =", "slightly underdamped, as the paper says"),
+        paragraph("x =", "5 mm", "pasted-name"),
+        paragraph(r"\zeta", "0.25"),
+    ]
+    doc += cases
+    book_build.UnitSpaces(doc).apply()
+    held = [[node for node in para.findall(nodes.inline) if "number-unit" in node["classes"]] for para in cases]
+    assert [len(spans) for spans in held] == [1, 1, 0, 0, 0]
+    assert held[0][0].astext() == "\\zeta =\xa00.99959" and isinstance(held[0][0][0], nodes.math)
+    assert cases[0].astext() == "(\\zeta =\xa00.99959)" and cases[1].astext() == "(m_c =\xa0−39.967\xa0kg)"
+    assert cases[2].astext() == "(\\zeta = slightly underdamped, as the paper says)"
+
+
 def test_a_typed_number_keeps_its_unit_and_code_maths_and_names_stay_as_typed():
     """A line of the HTML or the PDF ended between "640" and "kg" typed in the Markdown (a reader's finding)."""
     from docutils import nodes

@@ -461,6 +461,7 @@ class UnitSpaces(SphinxTransform):
     default_priority = 760  # after the smart quotes (750), which leave digits and spaces alone
 
     def apply(self, **kwargs):
+        self._hold_pasted_values()
         for text in list(self.document.findall(nodes.Text)):
             parent = text.parent
             if parent is None or any(_as_typed(node) for node in _lineage(parent)):
@@ -485,6 +486,37 @@ class UnitSpaces(SphinxTransform):
             joined = quantities.hold_units(str(text))
             if joined != str(text):
                 parent.replace(text, nodes.Text(joined))
+
+    def _hold_pasted_values(self):
+        """``$\\zeta =$ {glue:text}`zeta_40```: the formula, the space and a pasted number in one nowrap span.
+
+        A line ended between "(ζ =" and "0.99959)" (a reader's finding). Only a pasted number short
+        enough to move to the next line with its formula (a phrase or a name breaks as text does).
+        """
+        for math in list(self.document.findall(nodes.math)):
+            parent = math.parent
+            if parent is None or not math.astext().rstrip().endswith(("=", "<", ">", r"\approx")):
+                continue
+            place = parent.index(math)
+            if place + 2 >= len(parent):
+                continue
+            space, value = parent[place + 1], parent[place + 2]
+            classes = value.get("classes", []) if isinstance(value, nodes.inline) else []
+            if not (isinstance(space, nodes.Text) and str(space).isspace() and "pasted-text" in classes):
+                continue
+            if "pasted-name" in classes or len(value.astext()) > PASTED_HELD or not NUMBER_FIRST.match(value.astext()):
+                continue
+            together = nodes.inline("", "", classes=["number-unit"])
+            for node in (math, space, value):
+                parent.remove(node)
+            together += [math, nodes.Text("\u00a0"), value]
+            parent.insert(place, together)
+
+
+#: The longest pasted number held to the formula before it (``_hold_pasted_values``), in characters:
+#: a value with its unit and interval ("639.48 kg"), not a phrase.
+PASTED_HELD = 24
+NUMBER_FIRST = re.compile(r"[−+-]?\d")
 
 
 def _as_typed(node):  # code, maths, raw HTML, or a name the user supplies (module notes, 6)

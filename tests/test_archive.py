@@ -10,6 +10,7 @@ import hashlib
 import json
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -148,7 +149,13 @@ def test_unpacked_a_notebook_runs_on_its_own_data(made, tmp_path):
     assert all(path.is_relative_to(project.resolve()) for path in files), files
     nb = nbformat.read(project / "notebooks" / "spring_test.ipynb", as_version=4)
     shown = json.dumps([cell.get("outputs", []) for cell in nb.cells])
-    assert "151.0" in shown  # the edited load, read from the archive's copy
+    (table,) = [
+        o["data"]["application/papermill.record/text/plain"]
+        for cell in nb.cells
+        for o in cell.get("outputs", [])
+        if o.get("metadata", {}).get("scrapbook", {}).get("name") == "tbl-spring-data"
+    ]
+    assert re.search(r"(?<![\d.])151(?![\d.])", table)  # the edited load, read from the archive's copy
     assert '"output_type": "error"' not in shown
 
 

@@ -349,8 +349,9 @@ def test_the_comparison_with_the_build_fails_on_each_kind_of_change(executed, ch
     if change == "a table's number":
         key = GLUE_PREFIX + "text/plain"
         table = _pasted(committed, "tbl-spring-data")  # the data table, pasted into a dropdown
-        assert "150.0" in table.data[key]
-        table.data[key] = table.data[key].replace("150.0", "151.0")
+        load = re.compile(r"(?<![\d.])150(?![\d.])")  # the load of 150 N, to the file's whole newtons
+        assert load.search(table.data[key])
+        table.data[key] = load.sub("151", table.data[key], count=1)
     elif change == "a pasted number":
         key = GLUE_PREFIX + "text/plain"
         output = _pasted(committed, "k_fit")

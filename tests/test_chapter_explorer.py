@@ -109,6 +109,7 @@ print(explorer.page(explorer.results(inputs.current({}))))
 """
 
 
+@pytest.mark.slow  # executes the chapter twice, each in an interpreter of its own: make test runs it
 def test_the_html_is_self_contained_and_the_same_at_every_execution():
     """Two executions, each in a fresh interpreter as a kernel is, give the same page."""
     first, second = (

@@ -40,6 +40,7 @@ __all__ = [
     "QUANTITIES",
     "Quantity",
     "apostrophes",
+    "fixed",
     "get",
     "hold_units",
     "interval",
@@ -138,10 +139,7 @@ class Quantity:  # numpydoc ignore=EX01
             return (out if float(out) != 0 else "0").replace("-", MINUS)
         else:
             decimals = self.decimals
-        out = f"{shown:.{decimals}f}"
-        if float(out) == 0:  # no "-0.0"
-            out = out.lstrip("-")
-        return out.replace("-", MINUS)
+        return fixed(shown, decimals)
 
     def text(self, value):
         """The value and its unit, as the book writes them in a sentence.
@@ -597,6 +595,32 @@ def get(key):
         if family is not None:
             return family
     raise KeyError(f"{key!r} is not a key quantity of suspension.quantities")
+
+
+def fixed(value, decimals):
+    """``value`` to ``decimals`` places as the book writes a number: a minus sign, and no "−0.0".
+
+    Parameters
+    ----------
+    value : float
+        A finite number, in the unit shown.
+    decimals : int
+        Places after the point, >= 0.
+
+    Returns
+    -------
+    str
+        The number.
+
+    Examples
+    --------
+    >>> fixed(-14.71, 1), fixed(-0.04, 1), fixed(26.0, 0)
+    ('−14.7', '0.0', '26')
+    """
+    out = f"{value:.{decimals}f}"
+    if float(out) == 0:  # no "-0.0"
+        out = out.lstrip("-")
+    return out.replace("-", MINUS)
 
 
 def number(key, value):

@@ -355,8 +355,6 @@ def shown_rows(frame, most=SHOWN_ROWS):
     return pd.concat([frame.head(most // 2), frame.tail(most // 2)])
 
 
-MINUS = quantities.MINUS
-
 #: The most decimals a bench file's numbers are read to: a column written with more (a computed
 #: float) is shown as a table shows a computed column (:class:`suspension.report.Table`).
 MOST_DECIMALS = 9
@@ -420,11 +418,7 @@ def as_given(frame, column, scale=1.0, rows=None):
     else:  # the file's step in the unit shown, to the decimals that write it
         step = 10.0**-decimals * factor * scale
         decimals = max(0, math.ceil(-math.log10(step) - 1e-9))
-    texts = []
-    for value in shown:
-        text = f"{value:.{decimals}f}" if np.isfinite(value) else "–"
-        texts.append((text.lstrip("-") if text != "–" and float(text) == 0 else text).replace("-", MINUS))
-    return texts
+    return [quantities.fixed(value, decimals) if np.isfinite(value) else "–" for value in shown]
 
 
 def rows_note(n, most=SHOWN_ROWS):

@@ -470,8 +470,10 @@ def test_on_a_phone_and_a_tablet(browser, shots, page_path):
     with opened(browser, page_path, PHONE) as (page, _):
         page.evaluate(WAIT_FOR_MATHJAX)
         page.screenshot(path=shots / shot_name(page_path, PHONE, "light"), full_page=True)
+        # the dark shot at once, of the page as the light one shows it: the checks below open panels
+        wrong = in_the_dark(page, shots / shot_name(page_path, PHONE, "dark"))
         wide = page.evaluate(SIDEWAYS)
-        wrong = [] if wide["width"] <= wide["viewport"] else [f"page {wide['width']} px wide: {wide['out']}"]
+        wrong += [] if wide["width"] <= wide["viewport"] else [f"page {wide['width']} px wide: {wide['out']}"]
         wrong += [
             f"table {t['number']} ({t['head']!r}): {round(t['width'])} px wide, scrolls sideways"
             for t in page.evaluate(TABLES)
@@ -480,7 +482,6 @@ def test_on_a_phone_and_a_tablet(browser, shots, page_path):
         wrong += figure_text(page.context, page.evaluate(IMAGES))
         wrong += small_maths(page.evaluate(MATH_SIZES))
         wrong += header_and_search(page) + panels(page)
-        wrong += in_the_dark(page, shots / shot_name(page_path, PHONE, "dark"))
         blocks = page.evaluate(CUT_OFF)  # opens the folded cells: last
         wrong += [f"equation cut off, {m['need']} > {m['room']} px: {m['text']}" for m in page.evaluate(EQUATIONS)]
         page.set_viewport_size({"width": 800, "height": 900})
@@ -532,7 +533,9 @@ def test_on_the_desktop(browser, shots, page_path):
     with opened(browser, page_path, DESKTOP) as (page, problems):
         state = page.evaluate(WAIT_FOR_MATHJAX)
         page.screenshot(path=shots / shot_name(page_path, DESKTOP, "light"), full_page=True)
-        wrong = header_and_search(page) + code_switch(page)
+        # the dark shot at once, of the page as the light one shows it: the checks below press switches
+        wrong = in_the_dark(page, shots / shot_name(page_path, DESKTOP, "dark"))
+        wrong += header_and_search(page) + code_switch(page)
         wrong += [
             f"a table ({t['head']!r}) without a number and a caption: {t['number']!r}, {t['caption']!r}"
             for t in page.evaluate(TABLES)
@@ -561,7 +564,6 @@ def test_on_the_desktop(browser, shots, page_path):
             )
             if bidi != "isolate"
         ]
-        wrong += in_the_dark(page, shots / shot_name(page_path, DESKTOP, "dark"))
         blocks = page.evaluate(CUT_OFF)  # opens the folded cells: after the screenshots
     wrong += rendering(problems, state) + cut_off(blocks)
     assert wrong == [], "\n".join(wrong)
